@@ -1,0 +1,39 @@
+//! polybound's pure core: functions from a validated [`Grasp`] to reports.
+//!
+//! Parsing happens before (in `polybound-model`), rendering after (in the binary). Here the
+//! file's field is chosen — Q when no square root appears, Q(√d) otherwise — and the exact
+//! engine (`polybound-geometry`) or the float mirror (`polybound-float`) is run.
+
+pub mod bound;
+pub mod error;
+pub mod floats;
+
+pub use bound::{bound_report, BoundOptions, BoundOutput, ExactBound};
+pub use error::CoreError;
+
+/// Which engine computes a report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Engine {
+    #[default]
+    Exact,
+    Float,
+}
+
+use polybound_exact::OrderedField;
+use polybound_geometry::{GraspMatrix, PointContact};
+use polybound_model::Grasp;
+
+/// The engine's view of the contacts.
+pub fn point_contacts<F: OrderedField>(g: &Grasp<F>) -> Vec<PointContact<F>> {
+    g.contacts
+        .iter()
+        .map(|c| PointContact {
+            position: c.position.clone(),
+            normal: c.normal.clone(),
+        })
+        .collect()
+}
+
+pub fn grasp_matrix<F: OrderedField>(g: &Grasp<F>) -> GraspMatrix<F> {
+    GraspMatrix::new(&point_contacts(g))
+}

@@ -1,0 +1,373 @@
+//! The number grammar of SPEC.md, read exactly from text.
+//!
+//! ```text
+//! expr   := term (('+' | '-') term)*
+//! term   := unary (('*' | '/') unary)*
+//! unary  := ('+' | '-') unary | atom
+//! atom   := decimal | 'sqrt' '(' expr ')' | '(' expr ')'
+//! decimal:= digits ['.' digits] [('e'|'E') ['+'|'-'] digits]  (also '.5' and '5.')
+//! ```
+//! `sqrt` takes a nonnegative rational; √(p/q) = √(pq)/q is reduced to s√d with d
+//! square-free, so `sqrt(12)` is `2*sqrt(3)` and `sqrt(4)` is `2`. All roots in one number
+//! must share d. Limits keep adversarial text from running away: see the constants.
+
+use crate::Quadratic;
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Pow, Signed, ToPrimitive, Zero};
+use std::fmt;
+
+/// Longest number text accepted (characters).
+pub const MAX_NUMBER_CHARS: usize = 200;
+/// Largest |exponent| in scientific notation.
+pub const MAX_EXPONENT: i64 = 400;
+/// Largest integer under a square root (after clearing its denominator).
+pub const MAX_RADICAND: u64 = 1_000_000_000_000;
+
+/// A parsed number and the radicand it used, if any.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParsedNumber {
+    pub value: Quadratic,
+    /// d of the square root that appeared in the text (even when it cancelled, e.g. `sqrt(2)-sqrt(2)`).
+    pub radicand: Option<u64>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct NumberError {
+    /// Byte offset in the text where the problem is.
+    pub at: usize,
+    pub message: String,
+}
+
+impl fmt::Display for NumberError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} (at character {})", self.message, self.at + 1)
+    }
+}
+impl std::error::Error for NumberError {}
+
+/// Parses one exact number from its text.
+pub fn parse_number(text: &str) -> Result<ParsedNumber, NumberError> {
+    if text.chars().count() > MAX_NUMBER_CHARS {
+        return Err(NumberError {
+            at: 0,
+            message: format!(
+                "number is {} characters long; the limit is {MAX_NUMBER_CHARS}",
+                text.chars().count()
+            ),
+        });
+    }
+    let mut p = Parser {
+        s: text.as_bytes(),
+        i: 0,
+        radicand: None,
+    };
+    p.skip_ws();
+    if p.i == p.s.len() {
+        return Err(p.err("empty number"));
+    }
+    let value = p.expr(0)?;
+    p.skip_ws();
+    if p.i != p.s.len() {
+        return Err(p.err(&format!("unexpected `{}`", p.rest_char())));
+    }
+    Ok(ParsedNumber {
+        value,
+        radicand: p.radicand,
+    })
+}
+
+struct Parser<'a> {
+    s: &'a [u8],
+    i: usize,
+    radicand: Option<u64>,
+}
+
+const MAX_DEPTH: usize = 32;
+
+impl Parser<'_> {
+    fn err(&self, m: &str) -> NumberError {
+        NumberError {
+            at: self.i,
+            message: m.to_string(),
+        }
+    }
+    fn rest_char(&self) -> char {
+        std::str::from_utf8(&self.s[self.i..])
+            .ok()
+            .and_then(|r| r.chars().next())
+            .unwrap_or('?')
+    }
+    fn skip_ws(&mut self) {
+        while self.i < self.s.len() && self.s[self.i] == b' ' {
+            self.i += 1;
+        }
+    }
+    fn peek(&mut self) -> Option<u8> {
+        self.skip_ws();
+        self.s.get(self.i).copied()
+    }
+
+    fn expr(&mut self, depth: usize) -> Result<Quadratic, NumberError> {
+        if depth > MAX_DEPTH {
+            return Err(self.err("expression nested too deeply"));
+        }
+        let mut v = self.term(depth)?;
+        while let Some(c @ (b'+' | b'-')) = self.peek() {
+            self.i += 1;
+            let t = self.term(depth)?;
+            v = if c == b'+' { v + t } else { v - t };
+        }
+        Ok(v)
+    }
+
+    fn term(&mut self, depth: usize) -> Result<Quadratic, NumberError> {
+        let mut v = self.unary(depth)?;
+        while let Some(c @ (b'*' | b'/')) = self.peek() {
+            self.i += 1;
+            let at = self.i;
+            let t = self.unary(depth)?;
+            if c == b'*' {
+                v = v * t;
+            } else {
+                if crate::OrderedField::is_zero(&t) {
+                    return Err(NumberError {
+                        at,
+                        message: "division by zero".into(),
+                    });
+                }
+                v = v / t;
+            }
+        }
+        Ok(v)
+    }
+
+    fn unary(&mut self, depth: usize) -> Result<Quadratic, NumberError> {
+        match self.peek() {
+            Some(b'-') => {
+                self.i += 1;
+                Ok(-self.unary(depth + 1)?)
+            }
+            Some(b'+') => {
+                self.i += 1;
+                self.unary(depth + 1)
+            }
+            _ => self.atom(depth),
+        }
+    }
+
+    fn atom(&mut self, depth: usize) -> Result<Quadratic, NumberError> {
+        match self.peek() {
+            Some(b'(') => {
+                self.i += 1;
+                let v = self.expr(depth + 1)?;
+                if self.peek() != Some(b')') {
+                    return Err(self.err("expected `)`"));
+                }
+                self.i += 1;
+                Ok(v)
+            }
+            Some(b's') => {
+                if !self.s[self.i..].starts_with(b"sqrt") {
+                    return Err(self.err(&format!("unexpected `{}`", self.rest_char())));
+                }
+                self.i += 4;
+                if self.peek() != Some(b'(') {
+                    return Err(self.err("expected `(` after sqrt"));
+                }
+                self.i += 1;
+                let at = self.i;
+                let arg = self.expr(depth + 1)?;
+                if self.peek() != Some(b')') {
+                    return Err(self.err("expected `)`"));
+                }
+                self.i += 1;
+                self.sqrt(arg, at)
+            }
+            Some(c) if c.is_ascii_digit() || c == b'.' => self.decimal(),
+            Some(_) => Err(self.err(&format!("unexpected `{}`", self.rest_char()))),
+            None => Err(self.err("number ends too early")),
+        }
+    }
+
+    fn digits(&mut self) -> &[u8] {
+        let start = self.i;
+        while self.i < self.s.len() && self.s[self.i].is_ascii_digit() {
+            self.i += 1;
+        }
+        &self.s[start..self.i]
+    }
+
+    fn decimal(&mut self) -> Result<Quadratic, NumberError> {
+        let start = self.i;
+        let int_part = self.digits().to_vec();
+        let mut frac = Vec::new();
+        if self.s.get(self.i) == Some(&b'.') {
+            self.i += 1;
+            frac = self.digits().to_vec();
+        }
+        if int_part.is_empty() && frac.is_empty() {
+            self.i = start;
+            return Err(self.err("expected digits"));
+        }
+        let mut exp: i64 = 0;
+        if matches!(self.s.get(self.i), Some(b'e' | b'E')) {
+            self.i += 1;
+            let neg = match self.s.get(self.i) {
+                Some(b'-') => {
+                    self.i += 1;
+                    true
+                }
+                Some(b'+') => {
+                    self.i += 1;
+                    false
+                }
+                _ => false,
+            };
+            let e = self.digits();
+            if e.is_empty() {
+                return Err(self.err("expected exponent digits"));
+            }
+            let e: i64 = std::str::from_utf8(e)
+                .ok()
+                .and_then(|t| t.parse().ok())
+                .unwrap_or(i64::MAX);
+            if e > MAX_EXPONENT {
+                return Err(NumberError {
+                    at: start,
+                    message: format!("exponent beyond ±{MAX_EXPONENT}"),
+                });
+            }
+            exp = if neg { -e } else { e };
+        }
+        let mut all = int_part;
+        all.extend_from_slice(&frac);
+        let mantissa = BigInt::parse_bytes(&all, 10).unwrap_or_else(BigInt::zero);
+        let scale = exp - frac.len() as i64;
+        let ten = BigInt::from(10u32);
+        let r = if scale >= 0 {
+            BigRational::from_integer(mantissa * Pow::pow(&ten, scale as u64))
+        } else {
+            BigRational::new(mantissa, Pow::pow(&ten, (-scale) as u64))
+        };
+        Ok(Quadratic::from_rational(r))
+    }
+
+    fn sqrt(&mut self, arg: Quadratic, at: usize) -> Result<Quadratic, NumberError> {
+        let e = |m: String| NumberError { at, message: m };
+        let r = arg
+            .as_rational()
+            .cloned()
+            .ok_or_else(|| e("sqrt takes a rational argument".into()))?;
+        if Signed::is_negative(&r) {
+            return Err(e("square root of a negative number".into()));
+        }
+        if Zero::is_zero(&r) {
+            return Ok(Quadratic::from_rational(<BigRational as Zero>::zero()));
+        }
+        // √(p/q) = √(pq)/q
+        let n = r.numer() * r.denom();
+        let n = n
+            .to_u64()
+            .filter(|&n| n <= MAX_RADICAND)
+            .ok_or_else(|| e(format!("radicand {} is beyond the limit {MAX_RADICAND}", n)))?;
+        let (s, d) = square_free_split(n);
+        let coef = BigRational::new(BigInt::from(s), r.denom().clone());
+        if d == 1 {
+            return Ok(Quadratic::from_rational(coef));
+        }
+        match self.radicand {
+            Some(prev) if prev != d => {
+                return Err(e(format!(
+                    "mixed square-root radicands sqrt({prev}) and sqrt({d}): one file must use one"
+                )))
+            }
+            _ => self.radicand = Some(d),
+        }
+        Ok(Quadratic::new(<BigRational as Zero>::zero(), coef, d))
+    }
+}
+
+/// n = s²·d with d square-free (trial division; n ≤ 10¹², so at most 10⁶ steps).
+pub(crate) fn square_free_split(mut n: u64) -> (u64, u64) {
+    let (mut s, mut d) = (1u64, 1u64);
+    let mut p = 2u64;
+    while p * p <= n {
+        let mut e = 0;
+        while n % p == 0 {
+            n /= p;
+            e += 1;
+        }
+        s *= p.pow(e / 2);
+        if e % 2 == 1 {
+            d *= p;
+        }
+        p += if p == 2 { 1 } else { 2 };
+    }
+    d *= n;
+    let _ = BigInt::one();
+    (s, d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::OrderedField;
+
+    fn q(t: &str) -> String {
+        parse_number(t).unwrap().value.to_string()
+    }
+
+    #[test]
+    fn grammar_examples_of_spec() {
+        assert_eq!(q("0.1"), "1/10");
+        assert_eq!(q("-3"), "-3");
+        assert_eq!(q("6/4"), "3/2");
+        assert_eq!(q("1e-3"), "1/1000");
+        assert_eq!(q("2.5E2"), "250");
+        assert_eq!(q("sqrt(3)/2"), "1/2*sqrt(3)");
+        assert_eq!(q("-1/2+1/3*sqrt(3)"), "-1/2+1/3*sqrt(3)");
+        assert_eq!(q("sqrt(12)"), "2*sqrt(3)");
+        assert_eq!(q("sqrt(4)"), "2");
+        assert_eq!(q("sqrt(1/2)"), "1/2*sqrt(2)");
+        assert_eq!(q("sqrt(3)*sqrt(3)"), "3");
+        assert_eq!(q("1/(1+sqrt(2))"), "-1+sqrt(2)");
+        assert_eq!(q(" 1 / 3 "), "1/3");
+        assert_eq!(q(".5"), "1/2");
+    }
+
+    #[test]
+    fn errors_say_what() {
+        let e = |t: &str| parse_number(t).unwrap_err().message;
+        assert_eq!(e(""), "empty number");
+        assert_eq!(e("1/0"), "division by zero");
+        assert_eq!(e("abc"), "unexpected `a`");
+        assert_eq!(e("1.2.3"), "unexpected `.`");
+        assert_eq!(e("sqrt(-2)"), "square root of a negative number");
+        assert!(e("sqrt(2)+sqrt(3)").starts_with("mixed square-root radicands sqrt(2) and sqrt(3)"));
+        assert!(e("1e999").starts_with("exponent beyond"));
+        assert!(e(&"9".repeat(300)).contains("limit is 200"));
+        assert_eq!(e("sqrt(sqrt(2))"), "sqrt takes a rational argument");
+        assert_eq!(e("(1"), "expected `)`");
+        assert_eq!(e("inf"), "unexpected `i`");
+        assert_eq!(e("NaN"), "unexpected `N`");
+    }
+
+    #[test]
+    fn square_free_split_is_correct_by_brute_force() {
+        for n in 1..2000u64 {
+            let (s, d) = square_free_split(n);
+            assert_eq!(s * s * d, n);
+            for p in 2..=d {
+                assert!(d % (p * p) != 0, "{n}: d={d} not square-free");
+            }
+        }
+    }
+
+    #[test]
+    fn radicand_reported_even_when_cancelled() {
+        let p = parse_number("sqrt(2)-sqrt(2)").unwrap();
+        assert!(p.value.is_zero());
+        assert_eq!(p.radicand, Some(2));
+    }
+}

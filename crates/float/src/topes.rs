@@ -1,0 +1,72 @@
+//! Topes of the central plane arrangement {q ∈ R³ : ĝ_j · q = 0} (MATH.md fact 1),
+//! enumerated without a 2^(2k) search.
+//!
+//! Every full-dimensional cell has a ray U on the line of two non-parallel planes i, j;
+//! next to U it has a 2-face in some plane l through U, leaving U along e ⊥ U in that
+//! plane; and it lies on one side f = ±U × e of plane l. The cell therefore contains
+//! U + δe + δ²f for small δ > 0, whose sign vector is the lexicographic sign of
+//! (ĝ_c·U, ĝ_c·e, ĝ_c·f). Running over all pairs {i, j}, l ∈ {i, j} and all signs of
+//! U, e, f visits every (U, plane through U) combination, so every cell, and every
+//! candidate is a real cell because U, e, f span R³ (no column is ⊥ to all three).
+//! Repeated, parallel and concurrent planes need no special case.
+
+use crate::vec3::{cross, dot, norm, scale, unit, V3};
+use std::collections::BTreeSet;
+
+/// Sign character of a value already judged nonzero.
+fn sign_char(x: f64) -> char {
+    if x > 0.0 {
+        '+'
+    } else {
+        '-'
+    }
+}
+
+/// Lexicographic sign vector at U + δe + δ²f for an orthonormal frame (U, e, f) and unit
+/// columns: the sign of the first of ĝ_c·U, ĝ_c·e, ĝ_c·f with |·| > ε. For a unit
+/// column at least one |component| ≥ 1/√3 > ε, so the fallback is never reached in
+/// practice; it keeps the function total. O(columns).
+fn lexicographic_signs(cols: &[V3], frame: [V3; 3], eps: f64) -> String {
+    cols.iter()
+        .map(|&g| {
+            let components = frame.map(|x| dot(g, x));
+            let decided = components.iter().find(|d| d.abs() > eps);
+            let fallback = components.iter().max_by(|a, b| a.abs().total_cmp(&b.abs()));
+            sign_char(*decided.or(fallback).unwrap_or(&1.0))
+        })
+        .collect()
+}
+
+/// All topes over `+-`, sorted and distinct, for unit columns. O(n² pairs × 16
+/// candidates × n columns) = O(k³).
+pub(crate) fn enumerate_topes(cols: &[V3], eps: f64) -> Vec<String> {
+    let n = cols.len();
+    let mut topes = BTreeSet::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            let u = cross(cols[i], cols[j]);
+            // Parallel planes meet in no line: no ray from this pair.
+            if norm(u) <= eps {
+                continue;
+            }
+            let Some(u) = unit(u) else { continue };
+            for su in [1.0, -1.0] {
+                let ray = scale(u, su);
+                for l in [i, j] {
+                    let Some(edge) = unit(cross(ray, cols[l])) else {
+                        continue;
+                    };
+                    for se in [1.0, -1.0] {
+                        let e = scale(edge, se);
+                        let side = cross(ray, e);
+                        for sf in [1.0, -1.0] {
+                            let frame = [ray, e, scale(side, sf)];
+                            topes.insert(lexicographic_signs(cols, frame, eps));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    topes.into_iter().collect()
+}

@@ -1,0 +1,161 @@
+//! The polyhedral bound P̄ = U ∩ closure(V) = ∪_X U ∩ K̄_X over the topes X, as pieces with
+//! relative-interior sign vectors, dimensions, true facets and vertices (SPEC "bound").
+//!
+//! Two independent routes compute the same [`Bound`]:
+//! - [`Algorithm::Basis`] (default, MATH.md facts 3 and 5): the vertices of U ∩ K̄_X are the
+//!   basic solutions conforming to X; signs, dimension and facets follow from vertex sets.
+//! - [`Algorithm::Simplex`] (the paper's Appendix C): per tope an exact LP decides whether U
+//!   meets K̄_X (ASK, in the 3-row form of MATH.md fact 2); LPs find which coordinates vanish
+//!   on the piece, and a descent through faces {y_j = 0} finds facets and vertices.
+//! Tests assert that both give identical results.
+
+use crate::basic::{basic_solutions, distinct_points};
+use crate::grasp::GraspMatrix;
+use crate::linalg::{affine_dimension, rank};
+use crate::signs::SignVector;
+use crate::topes::topes;
+use polybound_exact::OrderedField;
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt;
+
+/// Which route computes the pieces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Algorithm {
+    #[default]
+    Basis,
+    Simplex,
+}
+
+/// One maximal piece U ∩ K̄_X.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Piece<F> {
+    /// Signs of the relative interior (0 where the piece lies in y_j = 0).
+    pub signs: SignVector,
+    pub dimension: usize,
+    /// Coordinates j (0-based) whose face {y_j = 0} is nonempty and of dimension one less.
+    pub facets: Vec<usize>,
+    /// Sorted lexicographically.
+    pub vertices: Vec<Vec<F>>,
+}
+
+/// The bound for one wrench.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Bound<F> {
+    pub rank: usize,
+    pub kernel_dimension: usize,
+    pub topes: Vec<SignVector>,
+    /// Topes whose open orthant U meets.
+    pub interior_quadrants: usize,
+    /// Sorted by the sign string.
+    pub pieces: Vec<Piece<F>>,
+    /// All distinct vertices of P̄, sorted.
+    pub vertices: Vec<Vec<F>>,
+    /// −Ḡ†w.
+    pub min_norm_solution: Vec<F>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum BoundError {
+    /// Ḡ has rank < 3 and w is outside its range: no contact forces balance it.
+    Unbalanced { rank: usize },
+}
+
+impl fmt::Display for BoundError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BoundError::Unbalanced { rank } => write!(
+                f,
+                "the contacts cannot balance this wrench: the grasp matrix has rank {rank} and the wrench is outside its range"
+            ),
+        }
+    }
+}
+impl std::error::Error for BoundError {}
+
+/// Computes P̄ for the wrench `w` by the chosen route.
+pub fn bound<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    w: &[F; 3],
+    algorithm: Algorithm,
+) -> Result<Bound<F>, BoundError> {
+    let rank = g.rank();
+    if !g.balances(w) {
+        return Err(BoundError::Unbalanced { rank });
+    }
+    let min_norm_solution = g
+        .min_norm_solution(w)
+        .ok_or(BoundError::Unbalanced { rank })?;
+    let topes = topes(g);
+    let per_tope: Vec<(SignVector, TopePiece<F>)> = match algorithm {
+        Algorithm::Basis => crate::by_basis::tope_pieces(g, w, &topes),
+        Algorithm::Simplex => crate::by_simplex::tope_pieces(g, w, &topes),
+    };
+    let interior_quadrants = per_tope.iter().filter(|(_, p)| !p.signs.has_zero()).count();
+    let pieces = maximal_pieces(per_tope.into_iter().map(|(_, p)| p).collect());
+    let vertices: Vec<Vec<F>> = match algorithm {
+        Algorithm::Basis => distinct_points(&basic_solutions(g, w)),
+        Algorithm::Simplex => {
+            let all: BTreeSet<Vec<F>> = pieces
+                .iter()
+                .flat_map(|p| p.vertices.iter().cloned())
+                .collect();
+            all.into_iter().collect()
+        }
+    };
+    Ok(Bound {
+        rank,
+        kernel_dimension: g.dim() - rank,
+        topes,
+        interior_quadrants,
+        pieces,
+        vertices,
+        min_norm_solution,
+    })
+}
+
+/// A nonempty U ∩ K̄_X, described by either route.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct TopePiece<F> {
+    pub signs: SignVector,
+    pub dimension: usize,
+    pub facets: Vec<usize>,
+    pub vertices: Vec<Vec<F>>,
+}
+
+/// Distinct relative-interior sign vectors name distinct sets; a set is contained in another
+/// iff its sign vector conforms to the other's. Keep the maximal ones, sorted by sign string.
+fn maximal_pieces<F: OrderedField>(candidates: Vec<TopePiece<F>>) -> Vec<Piece<F>> {
+    let mut by_signs: BTreeMap<String, TopePiece<F>> = BTreeMap::new();
+    for c in candidates {
+        by_signs.entry(c.signs.to_string()).or_insert(c);
+    }
+    let all: Vec<SignVector> = by_signs.values().map(|p| p.signs.clone()).collect();
+    by_signs
+        .into_values()
+        .filter(|p| !all.iter().any(|s| *s != p.signs && p.signs.conforms_to(s)))
+        .map(|p| Piece {
+            signs: p.signs,
+            dimension: p.dimension,
+            facets: p.facets,
+            vertices: p.vertices,
+        })
+        .collect()
+}
+
+/// Dimension of {y : Ḡy = −w, y_j = 0 for j in `zero`} when it is nonempty:
+/// (number of free coordinates) − rank of Ḡ on them.
+pub(crate) fn affine_hull_dimension<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    zero: &SignVector,
+) -> usize {
+    let free: Vec<usize> = (0..g.dim()).filter(|&j| zero.0[j] != 0).collect();
+    let rows: Vec<Vec<F>> = (0..3)
+        .map(|r| free.iter().map(|&j| g.columns[j][r].clone()).collect())
+        .collect();
+    free.len() - if free.is_empty() { 0 } else { rank(&rows) }
+}
+
+/// Affine dimension of a nonempty vertex list.
+pub(crate) fn dimension_of<F: OrderedField>(vs: &[&Vec<F>]) -> usize {
+    affine_dimension(vs).unwrap_or(0)
+}

@@ -1,0 +1,23 @@
+//! The exact engine of polybound: everything between a validated grasp and a bound, over any
+//! exact ordered field ([`polybound_exact::OrderedField`]: Q or Q(√d)). No floating point.
+//!
+//! - [`grasp`]: the grasp matrix Ḡ, its rank and kernel, −Ḡ†w.
+//! - [`topes`]: the topes of the arrangement ḡ_j·p = 0 (the 2k-orthants V occupies).
+//! - [`basic`]: basic solutions, the vertices of P̄ (MATH.md fact 3).
+//! - [`bound`]: pieces, facets and vertices of P̄ by two independent routes.
+//! - [`response`]: the unique force change for a known stiffness Σ (eq. 25).
+
+pub mod basic;
+pub mod bound;
+mod by_basis;
+mod by_simplex;
+pub mod grasp;
+pub mod linalg;
+pub mod response;
+pub mod signs;
+pub mod topes;
+
+pub use basic::{basic_solutions, BasicSolution};
+pub use bound::{bound, Algorithm, Bound, BoundError, Piece};
+pub use grasp::{GraspMatrix, PointContact};
+pub use signs::SignVector;

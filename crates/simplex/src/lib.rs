@@ -1,0 +1,476 @@
+//! An exact two-phase simplex method for polybound.
+//!
+//! Solves linear programs over any exact ordered field ([`OrderedField`]: the rationals, or a
+//! real quadratic field Q(√d)) with no rounding anywhere, so "optimal", "infeasible" and
+//! "unbounded" are proofs rather than estimates.
+//!
+//! * [`minimize_standard`] — minimize c·x subject to A x = b, x ≥ 0.
+//! * [`feasible_point`] — phase 1 only: some x ≥ 0 with A x = b.
+//! * [`Problem`] — a small builder for the general form (free variables, ≤ / = / ≥ rows,
+//!   minimize or maximize), converted to standard form internally.
+//!
+//! # Method
+//!
+//! A dense tableau, two phases. Phase 1 flips the rows with bᵢ < 0, appends one artificial
+//! variable per row and minimizes their sum; a positive optimum means infeasible. Artificials
+//! still basic (necessarily at value 0) are then pivoted out on any nonzero entry of a real
+//! column, and a row with no such entry is a linear combination of the other rows and is
+//! dropped as redundant. Phase 2 minimizes c·x from that basis.
+//!
+//! Pivoting follows **Bland's rule**: the entering column is the smallest index with a
+//! negative reduced cost, and ratio-test ties are broken by the smallest index of the
+//! leaving basic variable. With exact arithmetic a degenerate pivot (step length 0) is a real
+//! event, not a rounding artefact, and polybound's LPs are highly degenerate; Bland's rule
+//! is the simplest rule that provably never cycles. It may take more pivots than a
+//! "steepest" rule, which is acceptable at our sizes (3 rows × a few hundred columns, or
+//! ~100 rows in the general form).
+//!
+//! # Cost
+//!
+//! One pivot costs O(rows × columns) field operations (one elimination over the dense
+//! tableau; zero entries are skipped). The number of pivots is finite but, as for every
+//! simplex rule, not polynomially bounded in the worst case.
+//!
+//! # Preconditions
+//!
+//! Dimensions must be consistent (`a.len() == b.len()`, every row of `a` as long as `c`,
+//! variable indices below `num_vars`); a violation panics with a message saying which. Every
+//! other input — zero rows, zero columns, redundant or contradictory rows, negative
+//! right-hand sides — is handled without panicking. Values must all lie in one field (for
+//! [`polybound_exact::Quadratic`]: one radicand).
+
+mod problem;
+
+pub use polybound_exact::OrderedField;
+pub use problem::{Problem, Relation, Sense};
+
+/// The result of a linear program.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Outcome<F> {
+    /// No x satisfies the constraints.
+    Infeasible,
+    /// Feasible, and the objective decreases without bound (increases, for a maximization).
+    Unbounded,
+    /// An optimal basic solution.
+    Optimal(Solution<F>),
+}
+
+impl<F> Outcome<F> {
+    /// The solution, if the outcome is [`Outcome::Optimal`].
+    pub fn solution(&self) -> Option<&Solution<F>> {
+        match self {
+            Outcome::Optimal(s) => Some(s),
+            _ => None,
+        }
+    }
+}
+
+/// An optimal basic feasible solution.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Solution<F> {
+    /// The optimal point.
+    pub x: Vec<F>,
+    /// The objective value at `x`.
+    pub value: F,
+    /// The basic column of each remaining (non-redundant) row; every coordinate of `x`
+    /// outside `basis` is zero.
+    pub basis: Vec<usize>,
+    /// The constraint rows kept (increasing); the others were found to be linear
+    /// combinations of these and dropped. `rows.len() == basis.len()` is the rank of A, and
+    /// the square submatrix A[rows][basis] is nonsingular.
+    pub rows: Vec<usize>,
+}
+
+/// Minimize c·x subject to A x = b, x ≥ 0.
+///
+/// `a` is dense and row-major: `a.len()` rows of `c.len()` columns. Rows may be redundant
+/// and `b` may have negative entries.
+///
+/// # Panics
+/// If `a.len() != b.len()` or a row of `a` does not have `c.len()` entries.
+pub fn minimize_standard<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F]) -> Outcome<F> {
+    let n = c.len();
+    check_dims(a, b, n);
+    let Some(mut t) = phase_one(a, b, n) else {
+        return Outcome::Infeasible;
+    };
+    // Phase 2 reduced costs from scratch for the current basis: z_j = c_j − Σ_i c_{B(i)} T_ij,
+    // and z_rhs = −Σ_i c_{B(i)} T_i,rhs = −(objective value).
+    let mut z: Vec<F> = c
+        .iter()
+        .cloned()
+        .chain(std::iter::once(F::zero()))
+        .collect();
+    for (row, &bv) in t.t.iter().zip(&t.basis) {
+        let cb = &c[bv];
+        if cb.is_zero() {
+            continue;
+        }
+        for (zj, tij) in z.iter_mut().zip(row) {
+            if !tij.is_zero() {
+                *zj = take(zj) - cb.clone() * tij;
+            }
+        }
+    }
+    t.z = z;
+    if t.run().is_err() {
+        return Outcome::Unbounded;
+    }
+    let x = t.point(n);
+    let value = -t.z[n].clone();
+    Outcome::Optimal(Solution {
+        x,
+        value,
+        basis: t.basis,
+        rows: t.kept_rows,
+    })
+}
+
+/// Phase 1 only: some x ≥ 0 with A x = b (a basic one), or `None` if there is none.
+///
+/// The number of columns is taken from the rows of `a`; with no rows at all it is unknown,
+/// and the answer is `Some(vec![])`.
+///
+/// # Panics
+/// If `a.len() != b.len()` or the rows of `a` have different lengths.
+pub fn feasible_point<F: OrderedField>(a: &[Vec<F>], b: &[F]) -> Option<Vec<F>> {
+    let n = a.first().map_or(0, Vec::len);
+    check_dims(a, b, n);
+    phase_one(a, b, n).map(|t| t.point(n))
+}
+
+fn check_dims<F>(a: &[Vec<F>], b: &[F], n: usize) {
+    assert_eq!(
+        a.len(),
+        b.len(),
+        "polybound-simplex: A has {} rows but b has {} entries",
+        a.len(),
+        b.len()
+    );
+    for (i, row) in a.iter().enumerate() {
+        assert_eq!(
+            row.len(),
+            n,
+            "polybound-simplex: row {i} of A has {} entries, expected {n}",
+            row.len()
+        );
+    }
+}
+
+/// Moves a value out of a slot, leaving zero (lets us use the by-value operators without
+/// cloning the left operand).
+fn take<F: OrderedField>(v: &mut F) -> F {
+    std::mem::replace(v, F::zero())
+}
+
+/// A dense simplex tableau in canonical form for `basis`.
+#[derive(Clone, Debug)]
+struct Tableau<F> {
+    /// rows × (cols + 1), row-major; the last entry of each row is the right-hand side.
+    /// Column `basis[i]` is the i-th unit vector.
+    t: Vec<Vec<F>>,
+    /// Reduced costs (length cols + 1); the last entry is −(current objective value).
+    z: Vec<F>,
+    /// The basic column of each row.
+    basis: Vec<usize>,
+    /// Original constraint rows still represented (filled in by phase 1).
+    kept_rows: Vec<usize>,
+}
+
+impl<F: OrderedField> Tableau<F> {
+    fn cols(&self) -> usize {
+        self.z.len() - 1
+    }
+
+    /// Pivots column `s` into the basis in row `r` (T_rs must be nonzero).
+    fn pivot(&mut self, r: usize, s: usize) {
+        let p = self.t[r][s].clone();
+        debug_assert!(!p.is_zero(), "pivot on a zero entry");
+        if p != F::one() {
+            for v in self.t[r].iter_mut().filter(|v| !v.is_zero()) {
+                *v = take(v) / &p;
+            }
+        }
+        // Only the nonzero entries of the pivot row change the other rows.
+        let support: Vec<(usize, F)> = self.t[r]
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| !v.is_zero())
+            .map(|(j, v)| (j, v.clone()))
+            .collect();
+        let eliminate = |row: &mut Vec<F>| {
+            let f = row[s].clone();
+            if f.is_zero() {
+                return;
+            }
+            for (j, pv) in &support {
+                row[*j] = take(&mut row[*j]) - f.clone() * pv;
+            }
+        };
+        for (i, row) in self.t.iter_mut().enumerate() {
+            if i != r {
+                eliminate(row);
+            }
+        }
+        eliminate(&mut self.z);
+        self.basis[r] = s;
+    }
+
+    /// Bland's rule from the current (feasible) basis until optimal. `Err(s)` if column `s`
+    /// has a negative reduced cost and no positive entry: the objective is unbounded below
+    /// along the ray that raises x_s.
+    fn run(&mut self) -> Result<(), usize> {
+        let rhs = self.cols();
+        loop {
+            // Smallest-index entering column with a negative reduced cost.
+            let Some(s) = (0..rhs).find(|&j| self.z[j].is_negative()) else {
+                return Ok(());
+            };
+            // Ratio test over rows with a positive entry in column s; ties go to the smallest
+            // basic variable index (the half of Bland's rule that is easy to forget).
+            let mut leave: Option<(usize, F)> = None;
+            for (i, row) in self.t.iter().enumerate() {
+                if !row[s].is_positive() {
+                    continue;
+                }
+                let ratio = row[rhs].clone() / &row[s];
+                let better = match &leave {
+                    None => true,
+                    Some((k, best)) => match ratio.cmp(best) {
+                        std::cmp::Ordering::Less => true,
+                        std::cmp::Ordering::Equal => self.basis[i] < self.basis[*k],
+                        std::cmp::Ordering::Greater => false,
+                    },
+                };
+                if better {
+                    leave = Some((i, ratio));
+                }
+            }
+            match leave {
+                Some((r, _)) => self.pivot(r, s),
+                None => return Err(s),
+            }
+        }
+    }
+
+    /// The basic solution, in the first `n` columns.
+    fn point(&self, n: usize) -> Vec<F> {
+        let rhs = self.cols();
+        let mut x = vec![F::zero(); n];
+        for (row, &bv) in self.t.iter().zip(&self.basis) {
+            if bv < n {
+                x[bv] = row[rhs].clone();
+            }
+        }
+        x
+    }
+}
+
+/// Phase 1. Returns a feasible tableau over the `n` real columns (artificial columns removed,
+/// redundant rows dropped, `z` left for the caller to set), or `None` if infeasible.
+fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], n: usize) -> Option<Tableau<F>> {
+    let m = a.len();
+    // Rows with bᵢ < 0 are negated so that the all-artificial basis x = 0, art = |b| is
+    // feasible. Columns: n real, then m artificial (identity), then the right-hand side.
+    let mut t = Vec::with_capacity(m);
+    for (i, (row, bi)) in a.iter().zip(b).enumerate() {
+        let flip = bi.is_negative();
+        let sign = |v: &F| if flip { -v.clone() } else { v.clone() };
+        let mut r: Vec<F> = row.iter().map(sign).collect();
+        r.extend((0..m).map(|k| if k == i { F::one() } else { F::zero() }));
+        r.push(sign(bi));
+        t.push(r);
+    }
+    // Phase 1 objective: minimize the sum of artificials. With that basis the reduced cost
+    // of a real column is −(column sum), of an artificial 0, and z_rhs = −Σ|bᵢ|.
+    let mut z = vec![F::zero(); n + m + 1];
+    for row in &t {
+        for j in (0..n).chain(std::iter::once(n + m)) {
+            if !row[j].is_zero() {
+                z[j] = take(&mut z[j]) - &row[j];
+            }
+        }
+    }
+    let mut tab = Tableau {
+        t,
+        z,
+        basis: (n..n + m).collect(),
+        kept_rows: (0..m).collect(),
+    };
+    // The phase-1 objective is bounded below by 0, so "unbounded" cannot happen here.
+    if tab.run().is_err() {
+        unreachable!("phase 1 of the simplex is bounded below by zero");
+    }
+    if tab.z[n + m].is_negative() {
+        return None; // minimum of Σ artificials is positive
+    }
+    // Drive the artificials (all at value 0 now) out of the basis. Pivoting on any nonzero
+    // entry of a real column is allowed — even a negative one — because the row's
+    // right-hand side is 0, so the pivot moves no basic value. A row whose real part is all
+    // zero says (original row k) = combination of the rows whose artificials are nonbasic,
+    // where k is the row of its basic artificial: drop it.
+    let mut redundant = vec![false; m];
+    for r in 0..m {
+        if tab.basis[r] < n {
+            continue;
+        }
+        match (0..n).find(|&j| !tab.t[r][j].is_zero()) {
+            Some(j) => tab.pivot(r, j),
+            None => redundant[r] = true,
+        }
+    }
+    let mut dropped = vec![false; m];
+    for r in (0..m).filter(|&r| redundant[r]) {
+        dropped[tab.basis[r] - n] = true;
+    }
+    let mut keep = redundant.iter().map(|d| !d);
+    tab.t.retain(|_| keep.next().unwrap_or(true));
+    let mut keep = redundant.iter().map(|d| !d);
+    tab.basis.retain(|_| keep.next().unwrap_or(true));
+    tab.kept_rows = (0..m).filter(|&k| !dropped[k]).collect();
+    // Remove the artificial columns; every basic column is now real.
+    for row in &mut tab.t {
+        row.drain(n..n + m);
+    }
+    tab.z = vec![F::zero(); n + 1];
+    Some(tab)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use polybound_exact::Rational;
+
+    fn q(n: i64, d: i64) -> Rational {
+        Rational::new(n.into(), d.into())
+    }
+
+    /// Beale's example in tableau form at the slack basis {x1, x2, x3} (columns 0, 1, 2).
+    fn beale() -> (Vec<Vec<Rational>>, Vec<Rational>, Vec<Rational>) {
+        let a = vec![
+            vec![
+                q(1, 1),
+                q(0, 1),
+                q(0, 1),
+                q(1, 4),
+                q(-60, 1),
+                q(-1, 25),
+                q(9, 1),
+            ],
+            vec![
+                q(0, 1),
+                q(1, 1),
+                q(0, 1),
+                q(1, 2),
+                q(-90, 1),
+                q(-1, 50),
+                q(3, 1),
+            ],
+            vec![
+                q(0, 1),
+                q(0, 1),
+                q(1, 1),
+                q(0, 1),
+                q(0, 1),
+                q(1, 1),
+                q(0, 1),
+            ],
+        ];
+        let b = vec![q(0, 1), q(0, 1), q(1, 1)];
+        let c = vec![
+            q(0, 1),
+            q(0, 1),
+            q(0, 1),
+            q(-3, 4),
+            q(150, 1),
+            q(-1, 50),
+            q(6, 1),
+        ];
+        (a, b, c)
+    }
+
+    /// The premise of the Beale regression test: under the textbook rule (most negative
+    /// reduced cost enters; ratio ties go to the topmost row) this LP really cycles — after
+    /// six degenerate pivots the slack basis {x1, x2, x3} is back and the objective has not
+    /// moved. If this failed, the Beale test below would prove nothing about cycling.
+    #[test]
+    fn beale_cycles_under_dantzig_rule() {
+        let (a, b, c) = beale();
+        let t = a
+            .iter()
+            .zip(&b)
+            .map(|(r, bi)| r.iter().cloned().chain([bi.clone()]).collect())
+            .collect();
+        let z = c.iter().cloned().chain([q(0, 1)]).collect();
+        let mut tab = Tableau {
+            t,
+            z,
+            basis: vec![0, 1, 2],
+            kept_rows: vec![0, 1, 2],
+        };
+        let rhs = tab.cols();
+        let mut seen = vec![tab.basis.clone()];
+        for _ in 0..6 {
+            let s = (0..rhs)
+                .filter(|&j| tab.z[j].is_negative())
+                .min_by(|&i, &j| tab.z[i].cmp(&tab.z[j]).then(i.cmp(&j)));
+            let s = s.expect("not optimal yet");
+            let r = (0..tab.t.len())
+                .filter(|&i| tab.t[i][s].is_positive())
+                .min_by(|&i, &k| {
+                    (tab.t[i][rhs].clone() / &tab.t[i][s])
+                        .cmp(&(tab.t[k][rhs].clone() / &tab.t[k][s]))
+                        .then(i.cmp(&k))
+                })
+                .expect("bounded");
+            tab.pivot(r, s);
+            assert_eq!(
+                tab.z[rhs],
+                q(0, 1),
+                "every pivot of the cycle is degenerate"
+            );
+            seen.push(tab.basis.clone());
+        }
+        let sorted = |v: &Vec<usize>| {
+            let mut v = v.clone();
+            v.sort();
+            v
+        };
+        assert_eq!(sorted(&seen[6]), vec![0, 1, 2], "bases visited: {seen:?}");
+        assert!(seen[1..6].iter().all(|bs| sorted(bs) != vec![0, 1, 2]));
+    }
+
+    /// Bland's rule on the same LP terminates at the optimum −1/20.
+    ///
+    /// Derivation. Primal: x* = (3/100, 0, 0, 1/25, 0, 1, 0) satisfies the rows (row 1:
+    /// 3/100 + 1/100 − 4/100 = 0; row 2: 1/50 − 1/50 = 0; row 3: 0 + 1 = 1) with value
+    /// −3/4·1/25 − 1/50 = −1/20. Dual: y = (0, −3/2, −1/20) has Aᵀy ≤ c (column by column:
+    /// 0 ≤ 0, −3/2 ≤ 0, −1/20 ≤ 0, −3/4 ≤ −3/4, 135 ≤ 150, 3/100 − 1/20 = −1/50 ≤ −1/50,
+    /// −9/2 ≤ 6) and b·y = −1/20, so −1/20 is optimal by weak duality. The reduced costs
+    /// c − Aᵀy are strictly positive off {x1, x4, x6}, so x* is the unique optimum.
+    #[test]
+    fn beale_terminates_with_bland() {
+        let (a, b, c) = beale();
+        let y = [q(0, 1), q(-3, 2), q(-1, 20)];
+        for j in 0..7 {
+            let aty = (0..3).fold(q(0, 1), |acc, i| acc + &a[i][j] * &y[i]);
+            assert!(aty <= c[j], "dual certificate, column {j}");
+        }
+        let Outcome::Optimal(s) = minimize_standard(&a, &b, &c) else {
+            panic!("Beale's LP is bounded and feasible")
+        };
+        assert_eq!(s.value, q(-1, 20));
+        assert_eq!(
+            s.x,
+            vec![
+                q(3, 100),
+                q(0, 1),
+                q(0, 1),
+                q(1, 25),
+                q(0, 1),
+                q(1, 1),
+                q(0, 1)
+            ]
+        );
+    }
+}

@@ -1,0 +1,169 @@
+//! The general form: a builder that converts to standard form for [`minimize_standard`].
+
+use crate::{minimize_standard, OrderedField, Outcome, Solution};
+
+/// The relation of a constraint row to its right-hand side.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Relation {
+    /// coeffs·x ≤ rhs
+    Le,
+    /// coeffs·x = rhs
+    Eq,
+    /// coeffs·x ≥ rhs
+    Ge,
+}
+
+/// Direction of optimization.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Sense {
+    Minimize,
+    Maximize,
+}
+
+/// A linear program in general form, built row by row.
+///
+/// Variables are `0..num_vars`, nonnegative unless [`Problem::set_free`]. Coefficients are
+/// sparse `(variable, value)` lists; a variable listed twice in one list has its values
+/// added. Without [`Problem::set_objective`] the objective is 0 (a feasibility problem).
+///
+/// # Standard form used by [`Problem::solve`]
+/// Columns `0..num_vars` are the variables (xᵢ⁺ for a free xᵢ); then one column xᵢ⁻ per free
+/// variable, in increasing order of i (xᵢ = xᵢ⁺ − xᵢ⁻); then one slack per ≤ or ≥ row, in
+/// row order (+s for ≤, −s for ≥). Rows are the constraints in the order added.
+/// [`Solution::basis`] and [`Solution::rows`] of the result refer to this layout.
+///
+/// # Panics
+/// The builder methods panic on a variable index ≥ `num_vars`.
+#[derive(Clone, Debug)]
+pub struct Problem<F> {
+    num_vars: usize,
+    free: Vec<bool>,
+    rows: Vec<(Vec<(usize, F)>, Relation, F)>,
+    sense: Sense,
+    objective: Vec<(usize, F)>,
+}
+
+impl<F: OrderedField> Problem<F> {
+    /// A problem in `num_vars` variables, all ≥ 0, no constraints, objective 0.
+    pub fn new(num_vars: usize) -> Self {
+        Problem {
+            num_vars,
+            free: vec![false; num_vars],
+            rows: Vec::new(),
+            sense: Sense::Minimize,
+            objective: Vec::new(),
+        }
+    }
+
+    pub fn num_vars(&self) -> usize {
+        self.num_vars
+    }
+
+    /// Makes `var` unrestricted in sign.
+    pub fn set_free(&mut self, var: usize) {
+        self.check(var);
+        self.free[var] = true;
+    }
+
+    /// Adds the row coeffs·x `rel` rhs.
+    pub fn add_constraint(&mut self, coeffs: Vec<(usize, F)>, rel: Relation, rhs: F) {
+        coeffs.iter().for_each(|(v, _)| self.check(*v));
+        self.rows.push((coeffs, rel, rhs));
+    }
+
+    /// Sets (replaces) the objective.
+    pub fn set_objective(&mut self, sense: Sense, coeffs: Vec<(usize, F)>) {
+        coeffs.iter().for_each(|(v, _)| self.check(*v));
+        self.sense = sense;
+        self.objective = coeffs;
+    }
+
+    fn check(&self, var: usize) {
+        assert!(
+            var < self.num_vars,
+            "polybound-simplex: variable {var} out of range (problem has {} variables)",
+            self.num_vars
+        );
+    }
+
+    /// Solves the problem. `x` is in the original variables and `value` in the original
+    /// sense (the maximum, for [`Sense::Maximize`]).
+    pub fn solve(&self) -> Outcome<F> {
+        let nv = self.num_vars;
+        // Column of xᵢ⁻ for each free variable.
+        let mut neg_col = vec![None; nv];
+        let mut ncols = nv;
+        for (i, slot) in neg_col.iter_mut().enumerate() {
+            if self.free[i] {
+                *slot = Some(ncols);
+                ncols += 1;
+            }
+        }
+        let first_slack = ncols;
+        ncols += self
+            .rows
+            .iter()
+            .filter(|(_, rel, _)| *rel != Relation::Eq)
+            .count();
+
+        // Writes coefficient v of variable i into a dense standard-form row.
+        let put = |row: &mut Vec<F>, i: usize, v: &F| {
+            row[i] = std::mem::replace(&mut row[i], F::zero()) + v;
+            if let Some(k) = neg_col[i] {
+                row[k] = std::mem::replace(&mut row[k], F::zero()) - v;
+            }
+        };
+
+        let mut a = Vec::with_capacity(self.rows.len());
+        let mut b = Vec::with_capacity(self.rows.len());
+        let mut slack = first_slack;
+        for (coeffs, rel, rhs) in &self.rows {
+            let mut row = vec![F::zero(); ncols];
+            for (i, v) in coeffs {
+                put(&mut row, *i, v);
+            }
+            match rel {
+                Relation::Le => row[slack] = F::one(),
+                Relation::Ge => row[slack] = -F::one(),
+                Relation::Eq => {}
+            }
+            if *rel != Relation::Eq {
+                slack += 1;
+            }
+            a.push(row);
+            b.push(rhs.clone());
+        }
+        // Maximize c·x = −minimize (−c)·x.
+        let mut c = vec![F::zero(); ncols];
+        for (i, v) in &self.objective {
+            let v = match self.sense {
+                Sense::Minimize => v.clone(),
+                Sense::Maximize => -v.clone(),
+            };
+            put(&mut c, *i, &v);
+        }
+
+        match minimize_standard(&a, &b, &c) {
+            Outcome::Optimal(s) => {
+                let x = (0..nv)
+                    .map(|i| match neg_col[i] {
+                        Some(k) => s.x[i].clone() - &s.x[k],
+                        None => s.x[i].clone(),
+                    })
+                    .collect();
+                let value = match self.sense {
+                    Sense::Minimize => s.value,
+                    Sense::Maximize => -s.value,
+                };
+                Outcome::Optimal(Solution {
+                    x,
+                    value,
+                    basis: s.basis,
+                    rows: s.rows,
+                })
+            }
+            Outcome::Infeasible => Outcome::Infeasible,
+            Outcome::Unbounded => Outcome::Unbounded,
+        }
+    }
+}

@@ -1,0 +1,105 @@
+//! Rendering of reports: JSON for scripts, text for people.
+
+use polybound_core::BoundOutput;
+use polybound_exact::Quadratic;
+use polybound_model::Grasp;
+use std::fmt::Write;
+
+pub fn bound_json(out: &BoundOutput) -> String {
+    let mut s = match out {
+        BoundOutput::Exact(e) => serde_json::to_string_pretty(&e.report),
+        BoundOutput::Float(r) => serde_json::to_string_pretty(r),
+    }
+    .expect("reports serialize");
+    s.push('\n');
+    s
+}
+
+pub fn bound_text(g: &Grasp<Quadratic>, out: &BoundOutput) -> String {
+    let mut s = String::new();
+    if let Some(n) = &g.name {
+        let _ = writeln!(s, "{n}");
+    }
+    match out {
+        BoundOutput::Exact(e) => {
+            let r = &e.report;
+            let _ = writeln!(
+                s,
+                "polyhedral bound P̄ (exact, in {}), wrench ({})",
+                r.field,
+                e.wrench.join(", ")
+            );
+            let _ = writeln!(
+                s,
+                "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
+                r.contacts, r.rank, r.kernel_dimension
+            );
+            let _ = writeln!(
+                s,
+                "  topes (orthants occupied by V): {}; met in their interior by U: {}",
+                r.topes, r.interior_quadrants
+            );
+            let _ = writeln!(s, "  coordinates: {}", r.coordinates.join(" "));
+            let _ = writeln!(s, "  -Ḡ†w = ({})", r.min_norm_solution.join(", "));
+            let _ = writeln!(s, "\n{} pieces:", r.pieces.len());
+            for p in &r.pieces {
+                let facets = if p.facets.is_empty() {
+                    "none".to_string()
+                } else {
+                    p.facets.join(" ")
+                };
+                let _ = writeln!(
+                    s,
+                    "  {}  dimension {}, facets on y = 0 for: {}",
+                    p.signs, p.dimension, facets
+                );
+                for v in &p.vertices {
+                    let _ = writeln!(s, "      ({})", v.join(", "));
+                }
+            }
+            let _ = writeln!(
+                s,
+                "\n{} vertices of P̄ (exact  ≈ decimal):",
+                r.vertices.len()
+            );
+            for (v, d) in r.vertices.iter().zip(&e.vertex_decimals) {
+                let _ = writeln!(s, "  ({})  ≈ ({})", v.join(", "), d.join(", "));
+            }
+        }
+        BoundOutput::Float(r) => {
+            let _ = writeln!(s, "polyhedral bound P̄ (float engine, f64: not certified)");
+            let _ = writeln!(
+                s,
+                "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
+                r.contacts, r.rank, r.kernel_dimension
+            );
+            let _ = writeln!(
+                s,
+                "  topes: {}; met in their interior by U: {}",
+                r.topes, r.interior_quadrants
+            );
+            let _ = writeln!(s, "\n{} pieces:", r.pieces.len());
+            for p in &r.pieces {
+                let _ = writeln!(
+                    s,
+                    "  {}  dimension {}, facets: {}",
+                    p.signs,
+                    p.dimension,
+                    p.facets.join(" ")
+                );
+            }
+            let _ = writeln!(s, "\n{} vertices:", r.vertices.len());
+            for v in &r.vertices {
+                let _ = writeln!(
+                    s,
+                    "  ({})",
+                    v.iter()
+                        .map(|x| format!("{x:.6}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
+            }
+        }
+    }
+    s
+}
