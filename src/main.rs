@@ -1,13 +1,13 @@
 //! `polybound`: a thin command line over the polybound libraries. Parsing of arguments and
 //! files, and rendering of reports, happen here; everything else is in `crates/`.
 
+mod cmd;
 mod render;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use polybound_core::{BoundOptions, CoreError, Engine};
+use cmd::{core_err, load, Common};
+use polybound_core::BoundOptions;
 use polybound_geometry::Algorithm;
-use polybound_model::{parse_grasp, Grasp};
-use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Exact polyhedral bounds on the contact forces of planar quasi-rigid grasps and fixtures
@@ -17,19 +17,14 @@ use std::process::ExitCode;
 /// fractions ("1/3"), decimals, scientific notation and one square root ("sqrt(3)/2").
 /// Exit codes: 0 success (or pass), 1 fail (check, verify), 2 bad input.
 #[derive(Parser, Debug)]
-#[command(name = "polybound", version, about, long_about = None, after_help = "Example:\n  polybound bound fixtures/paper/example3.json\n  polybound bound fixtures/paper/example3.json --json")]
+#[command(
+    name = "polybound",
+    version,
+    after_help = "Example:\n  polybound bound fixtures/paper/example3.json\n  polybound bound fixtures/paper/example3.json --json"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
-}
-
-#[derive(Clone, Copy, Debug, ValueEnum, Default)]
-enum EngineArg {
-    /// Exact arithmetic in Q or Q(sqrt d): certified.
-    #[default]
-    Exact,
-    /// f64 mirror on faer: fast, not certified.
-    Float,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, Default)]
@@ -39,18 +34,6 @@ enum AlgorithmArg {
     Basis,
     /// The paper's Appendix C: an exact LP per orthant and per face.
     Simplex,
-}
-
-#[derive(clap::Args, Debug)]
-struct Common {
-    /// The grasp file (JSON, see SPEC.md).
-    file: PathBuf,
-    /// Print the machine report (JSON) on stdout instead of the readable one.
-    #[arg(long)]
-    json: bool,
-    /// Which engine computes the report.
-    #[arg(long, value_enum, default_value_t = EngineArg::Exact)]
-    engine: EngineArg,
 }
 
 #[derive(Subcommand, Debug)]
@@ -69,6 +52,15 @@ enum Command {
         #[arg(long, value_name = "I")]
         wrench_vertex: Option<usize>,
     },
+    /// Sign-off: does every contact stay in its friction cone for every wrench of the set,
+    /// whatever the stiffnesses? Exit 0 pass, 1 fail.
+    Check(cmd::check::CheckArgs),
+    /// Preload synthesis: the least scale of the given preload, and an optimal equilibrium preload.
+    Preload(cmd::preload::PreloadArgs),
+    /// Re-checks a certificate written by `check --certificate`. Exit 0 valid, 1 invalid.
+    Verify(cmd::verify::VerifyArgs),
+    /// Pictures: the grasp, the per-contact force envelopes, and P in kernel coordinates.
+    Plot(cmd::plot::PlotArgs),
 }
 
 fn main() -> ExitCode {
@@ -89,33 +81,6 @@ fn main() -> ExitCode {
     }
 }
 
-/// Reads and validates a grasp file; the error names the file.
-fn load(path: &Path) -> Result<Grasp<polybound_exact::Quadratic>, String> {
-    let meta =
-        std::fs::metadata(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    if meta.len() > polybound_model::MAX_FILE_BYTES as u64 {
-        return Err(format!(
-            "{}: file is {} bytes; the limit is {}",
-            path.display(),
-            meta.len(),
-            polybound_model::MAX_FILE_BYTES
-        ));
-    }
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        format!(
-            "{}: not UTF-8 text (byte {})",
-            path.display(),
-            e.utf8_error().valid_up_to()
-        )
-    })?;
-    parse_grasp(&text).map_err(|e| format!("{}: {e}", path.display()))
-}
-
-fn core_err(path: &Path) -> impl Fn(CoreError) -> String + '_ {
-    move |e| format!("{}: {e}", path.display())
-}
-
 fn run(cli: Cli) -> Result<u8, String> {
     match cli.command {
         Command::Bound {
@@ -125,10 +90,7 @@ fn run(cli: Cli) -> Result<u8, String> {
         } => {
             let g = load(&common.file)?;
             let opts = BoundOptions {
-                engine: match common.engine {
-                    EngineArg::Exact => Engine::Exact,
-                    EngineArg::Float => Engine::Float,
-                },
+                engine: common.engine.engine(),
                 algorithm: match algorithm {
                     AlgorithmArg::Basis => Algorithm::Basis,
                     AlgorithmArg::Simplex => Algorithm::Simplex,
@@ -144,5 +106,9 @@ fn run(cli: Cli) -> Result<u8, String> {
             print!("{text}");
             Ok(0)
         }
+        Command::Check(a) => cmd::check::run(a),
+        Command::Preload(a) => cmd::preload::run(a),
+        Command::Verify(a) => cmd::verify::run(a),
+        Command::Plot(a) => cmd::plot::run(a),
     }
 }

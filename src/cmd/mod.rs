@@ -1,0 +1,69 @@
+//! Subcommands. Each command's arguments and driver live in its own module; shared
+//! argument groups and file loading live here.
+
+pub mod check;
+pub mod plot;
+pub mod preload;
+pub mod verify;
+
+use clap::ValueEnum;
+use polybound_core::{CoreError, Engine};
+use polybound_model::{parse_grasp, Grasp};
+use std::path::{Path, PathBuf};
+
+#[derive(Clone, Copy, Debug, ValueEnum, Default)]
+pub enum EngineArg {
+    /// Exact arithmetic in Q or Q(sqrt d): certified.
+    #[default]
+    Exact,
+    /// f64 mirror on faer: fast, not certified.
+    Float,
+}
+
+impl EngineArg {
+    pub fn engine(self) -> Engine {
+        match self {
+            EngineArg::Exact => Engine::Exact,
+            EngineArg::Float => Engine::Float,
+        }
+    }
+}
+
+#[derive(clap::Args, Debug)]
+pub struct Common {
+    /// The grasp file (JSON, see SPEC.md).
+    pub file: PathBuf,
+    /// Print the machine report (JSON) on stdout instead of the readable one.
+    #[arg(long)]
+    pub json: bool,
+    /// Which engine computes the report.
+    #[arg(long, value_enum, default_value_t = EngineArg::Exact)]
+    pub engine: EngineArg,
+}
+
+/// Reads and validates a grasp file; the error names the file.
+pub fn load(path: &Path) -> Result<Grasp<polybound_exact::Quadratic>, String> {
+    let meta =
+        std::fs::metadata(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    if meta.len() > polybound_model::MAX_FILE_BYTES as u64 {
+        return Err(format!(
+            "{}: file is {} bytes; the limit is {}",
+            path.display(),
+            meta.len(),
+            polybound_model::MAX_FILE_BYTES
+        ));
+    }
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "{}: not UTF-8 text (byte {})",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        )
+    })?;
+    parse_grasp(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+pub fn core_err(path: &Path) -> impl Fn(CoreError) -> String + '_ {
+    move |e| format!("{}: {e}", path.display())
+}
