@@ -17,13 +17,6 @@ pub(crate) struct BasicSolution {
     pub y: Vec<f64>,
 }
 
-/// All basic solutions, with the zero threshold ζ that was used to snap them.
-pub(crate) struct Solutions {
-    pub list: Vec<BasicSolution>,
-    /// ζ = ε · max(1, largest |ŷ_j|): entries with |ŷ_j| ≤ ζ were set to exactly 0.
-    pub zeta: f64,
-}
-
 /// rank(Ḡ) by the crate's independence tests (see [`column_rank`]); 2 or 3 for a valid
 /// grasp, because t_i and n_i of one contact are never parallel.
 pub(crate) fn rank(prep: &Prepared, eps: f64) -> usize {
@@ -95,16 +88,29 @@ fn embed(n: usize, basis: &[usize], y_b: &[f64]) -> Vec<f64> {
     y
 }
 
+/// The zero threshold of one solution: ζ(ŷ) = ε · max(1, |ŷ|∞). Its rounding errors
+/// scale with its own size, not with that of other (possibly huge, ill-conditioned)
+/// vertices.
+fn zero_threshold(y: &[f64], eps: f64) -> f64 {
+    eps * y.iter().fold(1.0_f64, |m, v| m.max(v.abs()))
+}
+
 /// Every basis B of size `rank` with an accepted solution, in lexicographic order of B,
-/// snapped to ζ. O(C(2k, r)) solves of O(1) each.
-pub(crate) fn basic_solutions(prep: &Prepared, rank: usize, eps: f64) -> Solutions {
+/// with entries |ŷ_j| ≤ ζ(ŷ) set to exactly 0. O(C(2k, r)) solves of O(1) each.
+pub(crate) fn basic_solutions(prep: &Prepared, rank: usize, eps: f64) -> Vec<BasicSolution> {
     let n = prep.cols.len();
     let g = &prep.cols;
     let w = prep.wrench;
     let mut list = Vec::new();
     let mut accept = |basis: Vec<usize>, y_b: &[f64]| {
         if residual_ok(prep, &basis, y_b, eps) {
-            let y = embed(n, &basis, y_b);
+            let mut y = embed(n, &basis, y_b);
+            let zeta = zero_threshold(&y, eps);
+            for v in &mut y {
+                if v.abs() <= zeta {
+                    *v = 0.0;
+                }
+            }
             list.push(BasicSolution { basis, y });
         }
     };
@@ -123,37 +129,33 @@ pub(crate) fn basic_solutions(prep: &Prepared, rank: usize, eps: f64) -> Solutio
             }
         }
     }
-    let largest = list
-        .iter()
-        .flat_map(|s| s.y.iter())
-        .fold(0.0_f64, |m, y| m.max(y.abs()));
-    let zeta = eps * largest.max(1.0);
-    for s in &mut list {
-        for y in &mut s.y {
-            if y.abs() <= zeta {
-                *y = 0.0;
-            }
-        }
-    }
-    Solutions { list, zeta }
+    list
 }
 
-/// The distinct points among the solutions: two are the same vertex iff they differ by
-/// at most ζ in every coordinate. Sorted by the first coordinate, a point can only equal
-/// kept points whose first coordinate is within ζ, a suffix of the kept list, so this is
-/// O(s log s + s · w) for s solutions and w points in such a window.
-pub(crate) fn distinct_points(solutions: &Solutions) -> Vec<Vec<f64>> {
-    let mut points: Vec<&Vec<f64>> = solutions.list.iter().map(|s| &s.y).collect();
+/// The distinct points among the solutions: a and b are the same vertex iff they differ
+/// by at most ε · max(1, |a|∞, |b|∞) in every coordinate. Sorted by the first
+/// coordinate, a point can only equal kept points whose first coordinate is within the
+/// largest such threshold, a suffix of the kept list, so this is O(s log s + s · w) for
+/// s solutions and w points in such a window.
+pub(crate) fn distinct_points(solutions: &[BasicSolution], eps: f64) -> Vec<Vec<f64>> {
+    let mut points: Vec<&Vec<f64>> = solutions.iter().map(|s| &s.y).collect();
     points.sort_by(|a, b| lexicographic(a, b));
-    let zeta = solutions.zeta;
+    let window = points
+        .iter()
+        .map(|p| zero_threshold(p, eps))
+        .fold(0.0, f64::max);
     let mut kept: Vec<Vec<f64>> = Vec::new();
     for p in points {
         let first = p.first().copied().unwrap_or(0.0);
+        let zeta_p = zero_threshold(p, eps);
         let duplicate = kept
             .iter()
             .rev()
-            .take_while(|q| q.first().copied().unwrap_or(0.0) >= first - zeta)
-            .any(|q| q.iter().zip(p).all(|(a, b)| (a - b).abs() <= zeta));
+            .take_while(|q| q.first().copied().unwrap_or(0.0) >= first - window)
+            .any(|q| {
+                let zeta = zeta_p.max(zero_threshold(q, eps));
+                q.iter().zip(p).all(|(a, b)| (a - b).abs() <= zeta)
+            });
         if !duplicate {
             kept.push(p.clone());
         }

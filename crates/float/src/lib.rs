@@ -30,17 +30,19 @@
 //! *engine units* (exact changes of units that change no answer; see `prepare`):
 //! torques about the contact centroid with lengths in units of the contact spread, every
 //! column ĝ_j of Ḡ scaled to unit length, the wrench scaled to unit length. A coordinate
-//! becomes ŷ_j = y_j |ḡ_j| / |w| (a wrench magnitude relative to |w|). Then:
+//! becomes ŷ_j = y_j |Tḡ_j| / |Tw| (a wrench magnitude relative to the wrench's). Then:
 //! - a column is nonzero on a unit direction x iff |ĝ_j · x| > ε (topes);
 //! - two columns are independent iff |ĝ_i × ĝ_j| > ε, three iff |det| > ε; the rank of
 //!   any set of columns is the size of its largest independent subset by these tests;
 //! - a rank-2 grasp is balanced iff ŵ is within ε of the column plane, else
 //!   [`FloatError::Unbalanced`];
 //! - a basic solution is kept iff |Ĝ_B ŷ_B + ŵ| ≤ ε · max(1, |ŷ_B|₁);
-//! - ζ = ε · max(1, Y), with Y the largest |ŷ_j| over all basic solutions (the size of
-//!   P̄ relative to |w|): entries |ŷ_j| ≤ ζ are set to exactly 0, and two basic solutions
-//!   are the same vertex iff they differ by ≤ ζ in every coordinate. After this snap,
-//!   every sign, conformity and support decision is exact on the snapped values;
+//! - each basic solution has its own zero threshold ζ(ŷ) = ε · max(1, |ŷ|∞) (its rounding
+//!   errors scale with its own size; one ill-conditioned basis with a huge vertex must
+//!   not blur the others): entries |ŷ_j| ≤ ζ(ŷ) are set to exactly 0, and two basic
+//!   solutions a, b are the same vertex iff they differ by ≤ ε · max(1, |a|∞, |b|∞) in
+//!   every coordinate. After this snap, every sign, conformity and support decision is
+//!   exact on the snapped values;
 //! - the simplex method uses ε for pivots and reduced costs, ε · max(1, |b|₁) for
 //!   feasibility (see [`simplex`]).
 //!
@@ -188,6 +190,9 @@ fn prepare_balanced(
     Ok((prep, rank))
 }
 
+/// A basis (column indices, ascending) and its basic solution y (length 2k).
+pub type BasisSolution = (Vec<usize>, Vec<f64>);
+
 /// Every basis B (r = rank(Ḡ) independent columns, indices ascending) whose solution of
 /// Ḡ_B y_B = −w is accepted, with that solution y (zero off B), in lexicographic order of
 /// B. Not deduplicated: a degenerate vertex appears once per basis that yields it.
@@ -196,12 +201,11 @@ pub fn basic_solutions(
     g: &FloatGrasp,
     wrench: [f64; 3],
     tol: &Tolerances,
-) -> Result<Vec<(Vec<usize>, Vec<f64>)>, FloatError> {
+) -> Result<Vec<BasisSolution>, FloatError> {
     let eps = prepare::check_tolerances(tol)?;
     let (prep, rank) = prepare_balanced(g, wrench, eps)?;
     let solutions = basis::basic_solutions(&prep, rank, eps);
-    let out: Vec<(Vec<usize>, Vec<f64>)> = solutions
-        .list
+    let out: Vec<BasisSolution> = solutions
         .into_iter()
         .map(|s| {
             let y = prep.to_user_units(&s.y);
@@ -227,7 +231,7 @@ pub fn bound(g: &FloatGrasp, wrench: [f64; 3], tol: &Tolerances) -> Result<Float
     let (prep, rank) = prepare_balanced(g, wrench, eps)?;
     let topes = topes::enumerate_topes(&prep.cols, eps);
     let solutions = basis::basic_solutions(&prep, rank, eps);
-    let engine_vertices = basis::distinct_points(&solutions);
+    let engine_vertices = basis::distinct_points(&solutions, eps);
     let piece_set = pieces::build(&prep.cols, &engine_vertices, &topes, eps);
 
     let user_vertices: Vec<Vec<f64>> = engine_vertices
@@ -328,7 +332,7 @@ pub fn feasibility_disagreements(
     let eps = prepare::check_tolerances(tol)?;
     let (prep, rank) = prepare_balanced(g, w, eps)?;
     let solutions = basis::basic_solutions(&prep, rank, eps);
-    let vertices = basis::distinct_points(&solutions);
+    let vertices = basis::distinct_points(&solutions, eps);
     let mut disagreements = Vec::new();
     for tope in topes::enumerate_topes(&prep.cols, eps) {
         let by_vertices = vertices

@@ -24,7 +24,11 @@ pub(crate) fn kernel_basis(prep: &Prepared, rank: usize) -> Result<Vec<Vec<f64>>
     let columns: Vec<Vec<f64>> = (rank.min(n)..n)
         .map(|c| (0..n).map(|r| v[(r, c)] + 0.0).collect())
         .collect();
-    finite(columns)
+    if columns.iter().flatten().all(|x| x.is_finite()) {
+        Ok(columns)
+    } else {
+        Err(FloatError::NonFinite("kernel basis".into()))
+    }
 }
 
 /// −Ḡ†w = −V_r S_r⁻¹ U_rᵀ (Tw), keeping the r largest singular values. O(k).
@@ -38,7 +42,7 @@ pub(crate) fn min_norm_solution(prep: &Prepared, rank: usize) -> Result<Vec<f64>
     let mut y = vec![0.0; n];
     for i in 0..rank.min(s.nrows()) {
         let sigma = s[i];
-        if !(sigma > 0.0) {
+        if sigma.is_nan() || sigma <= 0.0 {
             return Err(FloatError::NoConvergence);
         }
         let coefficient = -(u[(0, i)] * w[0] + u[(1, i)] * w[1] + u[(2, i)] * w[2]) / sigma;
@@ -46,13 +50,9 @@ pub(crate) fn min_norm_solution(prep: &Prepared, rank: usize) -> Result<Vec<f64>
             *yj += coefficient * v[(j, i)];
         }
     }
-    finite(vec![y]).map(|mut ys| ys.remove(0))
-}
-
-fn finite(columns: Vec<Vec<f64>>) -> Result<Vec<Vec<f64>>, FloatError> {
-    if columns.iter().flatten().all(|x| x.is_finite()) {
-        Ok(columns)
+    if y.iter().all(|x| x.is_finite()) {
+        Ok(y.into_iter().map(|x| x + 0.0).collect())
     } else {
-        Err(FloatError::NonFinite("SVD result".into()))
+        Err(FloatError::NonFinite("minimum-norm solution".into()))
     }
 }

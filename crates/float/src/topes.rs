@@ -9,6 +9,12 @@
 //! U, e, f visits every (U, plane through U) combination, so every cell, and every
 //! candidate is a real cell because U, e, f span R³ (no column is ⊥ to all three).
 //! Repeated, parallel and concurrent planes need no special case.
+//!
+//! The loops are redundant by a factor of 4 in exact arithmetic (each wedge around U is
+//! counter-clockwise of exactly one of its two boundary rays, so l = i alone, or one
+//! sign of f alone, already visits every cell); they are kept as the contract states
+//! them, because the extra candidates cost little and make the float version more
+//! forgiving near tolerance ties.
 
 use crate::vec3::{cross, dot, norm, scale, unit, V3};
 use std::collections::BTreeSet;
