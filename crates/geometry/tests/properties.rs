@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
-use polybound_geometry::linalg::{dot3, rank};
+use polybound_geometry::linalg::{affine_dimension, dot3, rank};
 use polybound_geometry::response::response;
 use polybound_geometry::topes::{interior_point, topes};
 use polybound_geometry::{bound, Algorithm, GraspMatrix, SignVector};
@@ -73,6 +73,16 @@ fn routes_agree(g: &GraspMatrix<Rational>, w: &[Rational; 3]) -> Result<(), Test
             for v in &b.vertices {
                 let back = g.apply(v);
                 prop_assert!(back.iter().zip(&w).all(|(x, y)| (x.clone() + y).is_zero()), "vertex not in U");
+            }
+            // Dimensions and facets against plain affine ranks of the vertex sets (MATH.md fact 5).
+            for p in &b.pieces {
+                let vs: Vec<&Vec<Rational>> = p.vertices.iter().collect();
+                prop_assert_eq!(affine_dimension(&vs), Some(p.dimension));
+                for j in 0..g.dim() {
+                    let face: Vec<&Vec<Rational>> = vs.iter().copied().filter(|v| v[j].is_zero()).collect();
+                    let is_facet = p.signs.0[j] != 0 && p.dimension > 0 && affine_dimension(&face).map(|d| d + 1) == Some(p.dimension);
+                    prop_assert_eq!(is_facet, p.facets.contains(&j), "facet {} of {}", j, p.signs);
+                }
             }
             // Lemma 3.3
             prop_assert!(b.pieces.iter().any(|p| in_hull(&b.min_norm_solution, &p.vertices)));

@@ -313,6 +313,15 @@ fn edit_distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
+/// At most 40 characters of `text`, for quoting it in a message.
+fn shorten(text: &str) -> String {
+    if text.chars().count() <= 40 {
+        text.to_string()
+    } else {
+        format!("{}…", text.chars().take(40).collect::<String>())
+    }
+}
+
 fn join(path: &str, key: &str) -> String {
     if path.is_empty() {
         key.to_string()
@@ -334,7 +343,7 @@ impl Reader {
             }
         };
         let p = parse_number(text.trim())
-            .map_err(|e| InputError::at(path, format!("`{text}` is not an exact number: {e}")))?;
+            .map_err(|e| InputError::at(path, format!("`{}` is not an exact number: {e}", shorten(&text))))?;
         if let Some(d) = p.radicand {
             match &self.radicand {
                 Some((d0, first)) if *d0 != d => {

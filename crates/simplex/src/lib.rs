@@ -11,11 +11,12 @@
 //!
 //! # Method
 //!
-//! A dense tableau, two phases. Phase 1 flips the rows with bᵢ < 0, appends one artificial
-//! variable per row and minimizes their sum; a positive optimum means infeasible. Artificials
-//! still basic (necessarily at value 0) are then pivoted out on any nonzero entry of a real
-//! column, and a row with no such entry is a linear combination of the other rows and is
-//! dropped as redundant. Phase 2 minimizes c·x from that basis.
+//! A dense tableau, two phases. Phase 1 flips the rows with bᵢ < 0, gives every row an
+//! artificial variable (except rows that already own a slack-like column, which starts out
+//! basic instead) and minimizes the sum of the artificials; a positive optimum means
+//! infeasible. Artificials still basic (necessarily at value 0) are then pivoted out on any
+//! nonzero entry of a real column, and a row with no such entry is a linear combination of
+//! the other rows and is dropped as redundant. Phase 2 minimizes c·x from that basis.
 //!
 //! Pivoting follows **Bland's rule**: the entering column is the smallest index with a
 //! negative reduced cost, and ratio-test ties are broken by the smallest index of the
@@ -29,7 +30,9 @@
 //!
 //! One pivot costs O(rows × columns) field operations (one elimination over the dense
 //! tableau; zero entries are skipped). The number of pivots is finite but, as for every
-//! simplex rule, not polynomially bounded in the worst case.
+//! simplex rule, not polynomially bounded in the worst case. The field operations are not
+//! O(1): tableau entries are ratios of subdeterminants of A, so their bit length grows with
+//! the number of rows, and with many dense rows the big-integer gcds dominate.
 //!
 //! # Preconditions
 //!
@@ -77,7 +80,7 @@ pub struct Solution<F> {
     pub basis: Vec<usize>,
     /// The constraint rows kept (increasing); the others were found to be linear
     /// combinations of these and dropped. `rows.len() == basis.len()` is the rank of A, and
-    /// the square submatrix A[rows][basis] is nonsingular.
+    /// the square submatrix `A[rows][basis]` is nonsingular.
     pub rows: Vec<usize>,
 }
 
@@ -220,36 +223,44 @@ impl<F: OrderedField> Tableau<F> {
     /// has a negative reduced cost and no positive entry: the objective is unbounded below
     /// along the ray that raises x_s.
     fn run(&mut self) -> Result<(), usize> {
+        while let Some((r, s)) = self.choose()? {
+            self.pivot(r, s);
+        }
+        Ok(())
+    }
+
+    /// Bland's choice of the next pivot `(row, column)`; `Ok(None)` at an optimum, `Err(s)`
+    /// if entering column `s` has no positive entry (unbounded).
+    fn choose(&self) -> Result<Option<(usize, usize)>, usize> {
         let rhs = self.cols();
-        loop {
-            // Smallest-index entering column with a negative reduced cost.
-            let Some(s) = (0..rhs).find(|&j| self.z[j].is_negative()) else {
-                return Ok(());
+        // Smallest-index entering column with a negative reduced cost.
+        let Some(s) = (0..rhs).find(|&j| self.z[j].is_negative()) else {
+            return Ok(None);
+        };
+        // Ratio test over rows with a positive entry in column s; ties go to the smallest
+        // basic variable index — the half of Bland's rule that is easy to forget; the
+        // no-cycling proof needs both halves to use the same order of the variables.
+        let mut leave: Option<(usize, F)> = None;
+        for (i, row) in self.t.iter().enumerate() {
+            if !row[s].is_positive() {
+                continue;
+            }
+            let ratio = row[rhs].clone() / &row[s];
+            let better = match &leave {
+                None => true,
+                Some((k, best)) => match ratio.cmp(best) {
+                    std::cmp::Ordering::Less => true,
+                    std::cmp::Ordering::Equal => self.basis[i] < self.basis[*k],
+                    std::cmp::Ordering::Greater => false,
+                },
             };
-            // Ratio test over rows with a positive entry in column s; ties go to the smallest
-            // basic variable index (the half of Bland's rule that is easy to forget).
-            let mut leave: Option<(usize, F)> = None;
-            for (i, row) in self.t.iter().enumerate() {
-                if !row[s].is_positive() {
-                    continue;
-                }
-                let ratio = row[rhs].clone() / &row[s];
-                let better = match &leave {
-                    None => true,
-                    Some((k, best)) => match ratio.cmp(best) {
-                        std::cmp::Ordering::Less => true,
-                        std::cmp::Ordering::Equal => self.basis[i] < self.basis[*k],
-                        std::cmp::Ordering::Greater => false,
-                    },
-                };
-                if better {
-                    leave = Some((i, ratio));
-                }
+            if better {
+                leave = Some((i, ratio));
             }
-            match leave {
-                Some((r, _)) => self.pivot(r, s),
-                None => return Err(s),
-            }
+        }
+        match leave {
+            Some((r, _)) => Ok(Some((r, s))),
+            None => Err(s),
         }
     }
 
@@ -266,72 +277,97 @@ impl<F: OrderedField> Tableau<F> {
     }
 }
 
-/// Phase 1. Returns a feasible tableau over the `n` real columns (artificial columns removed,
-/// redundant rows dropped, `z` left for the caller to set), or `None` if infeasible.
+/// Phase 1. Returns a feasible tableau over the `n` real columns (redundant rows dropped,
+/// `z` left for the caller to set), or `None` if infeasible.
+///
+/// Artificial variables are not stored as columns: the artificial of original row k has
+/// index n + k and appears only in `basis`. Once one leaves the basis it is not allowed back,
+/// so its column is never needed. That is sound: fixing a nonbasic artificial at 0 keeps
+/// the current basis feasible and keeps the phase-1 optimum 0 when the LP is feasible, and
+/// Bland's rule cannot cycle between the finitely many such removals.
 fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], n: usize) -> Option<Tableau<F>> {
     let m = a.len();
-    // Rows with bᵢ < 0 are negated so that the all-artificial basis x = 0, art = |b| is
-    // feasible. Columns: n real, then m artificial (identity), then the right-hand side.
-    let mut t = Vec::with_capacity(m);
-    for (i, (row, bi)) in a.iter().zip(b).enumerate() {
-        let flip = bi.is_negative();
-        let sign = |v: &F| if flip { -v.clone() } else { v.clone() };
-        let mut r: Vec<F> = row.iter().map(sign).collect();
-        r.extend((0..m).map(|k| if k == i { F::one() } else { F::zero() }));
-        r.push(sign(bi));
-        t.push(r);
+    // Rows with bᵢ < 0 are negated so that x = 0 with artificials |b| is feasible.
+    let mut t: Vec<Vec<F>> = a
+        .iter()
+        .zip(b)
+        .map(|(row, bi)| {
+            let flip = bi.is_negative();
+            row.iter()
+                .chain([bi])
+                .map(|v| if flip { -v.clone() } else { v.clone() })
+                .collect()
+        })
+        .collect();
+    // Crash basis: a column whose only nonzero is positive and in row i (a slack, typically)
+    // can be basic in row i from the start, after scaling the row: its value bᵢ/a_ij ≥ 0.
+    // Rows without one get an artificial. For the general form (≤ rows with b ≥ 0) this
+    // skips phase 1 entirely instead of spending a pivot per row on it.
+    let mut basis: Vec<usize> = (n..n + m).collect();
+    for j in 0..n {
+        let mut nz = (0..m).filter(|&i| !t[i][j].is_zero());
+        if let (Some(i), None) = (nz.next(), nz.next()) {
+            if basis[i] >= n && t[i][j].is_positive() {
+                let p = t[i][j].clone();
+                for v in t[i].iter_mut().filter(|v| !v.is_zero()) {
+                    *v = take(v) / &p;
+                }
+                basis[i] = j;
+            }
+        }
     }
-    // Phase 1 objective: minimize the sum of artificials. With that basis the reduced cost
-    // of a real column is −(column sum), of an artificial 0, and z_rhs = −Σ|bᵢ|.
-    let mut z = vec![F::zero(); n + m + 1];
-    for row in &t {
-        for j in (0..n).chain(std::iter::once(n + m)) {
-            if !row[j].is_zero() {
-                z[j] = take(&mut z[j]) - &row[j];
+    // Phase 1 objective: minimize the sum of the artificials. Its reduced costs at this
+    // basis: z_j = −Σ_{artificial rows} T_ij for a real column j, z_rhs = −Σ_{artificial rows} bᵢ.
+    let mut z = vec![F::zero(); n + 1];
+    for (row, &bv) in t.iter().zip(&basis) {
+        if bv < n {
+            continue;
+        }
+        for (zj, v) in z.iter_mut().zip(row) {
+            if !v.is_zero() {
+                *zj = take(zj) - v;
             }
         }
     }
     let mut tab = Tableau {
         t,
         z,
-        basis: (n..n + m).collect(),
+        basis,
         kept_rows: (0..m).collect(),
     };
     // The phase-1 objective is bounded below by 0, so "unbounded" cannot happen here.
     if tab.run().is_err() {
         unreachable!("phase 1 of the simplex is bounded below by zero");
     }
-    if tab.z[n + m].is_negative() {
-        return None; // minimum of Σ artificials is positive
+    if tab.z[n].is_negative() {
+        return None; // the minimum of Σ artificials is positive
     }
     // Drive the artificials (all at value 0 now) out of the basis. Pivoting on any nonzero
-    // entry of a real column is allowed — even a negative one — because the row's
-    // right-hand side is 0, so the pivot moves no basic value. A row whose real part is all
-    // zero says (original row k) = combination of the rows whose artificials are nonbasic,
-    // where k is the row of its basic artificial: drop it.
-    let mut redundant = vec![false; m];
-    for r in 0..m {
-        if tab.basis[r] < n {
-            continue;
-        }
-        match (0..n).find(|&j| !tab.t[r][j].is_zero()) {
-            Some(j) => tab.pivot(r, j),
-            None => redundant[r] = true,
-        }
-    }
-    let mut dropped = vec![false; m];
-    for r in (0..m).filter(|&r| redundant[r]) {
-        dropped[tab.basis[r] - n] = true;
-    }
+    // real entry is allowed — even a negative one — because the row's right-hand side is 0,
+    // so the pivot moves no basic value. An artificial never re-enters, so one still basic
+    // sits in its own row k. If row k's real part is all zero, it is y·[A | b] = 0 for the
+    // row y of B⁻¹, which has y_k = 1 and y = 0 on every other basic artificial: original
+    // row k is a combination of the kept rows. Drop it.
+    let redundant: Vec<bool> = (0..m)
+        .map(|r| {
+            if tab.basis[r] < n {
+                return false;
+            }
+            debug_assert_eq!(tab.basis[r], n + r);
+            match (0..n).find(|&j| !tab.t[r][j].is_zero()) {
+                Some(j) => {
+                    tab.pivot(r, j);
+                    false
+                }
+                None => true,
+            }
+        })
+        .collect();
     let mut keep = redundant.iter().map(|d| !d);
     tab.t.retain(|_| keep.next().unwrap_or(true));
     let mut keep = redundant.iter().map(|d| !d);
     tab.basis.retain(|_| keep.next().unwrap_or(true));
-    tab.kept_rows = (0..m).filter(|&k| !dropped[k]).collect();
-    // Remove the artificial columns; every basic column is now real.
-    for row in &mut tab.t {
-        row.drain(n..n + m);
-    }
+    tab.kept_rows = (0..m).filter(|&k| !redundant[k]).collect();
     tab.z = vec![F::zero(); n + 1];
     Some(tab)
 }
@@ -345,48 +381,56 @@ mod tests {
         Rational::new(n.into(), d.into())
     }
 
+    /// Parses exact fractions like "-1/25" (test data only).
+    fn v(xs: &[&str]) -> Vec<Rational> {
+        xs.iter().map(|x| x.parse().expect("fraction")).collect()
+    }
+
     /// Beale's example in tableau form at the slack basis {x1, x2, x3} (columns 0, 1, 2).
     fn beale() -> (Vec<Vec<Rational>>, Vec<Rational>, Vec<Rational>) {
         let a = vec![
-            vec![
-                q(1, 1),
-                q(0, 1),
-                q(0, 1),
-                q(1, 4),
-                q(-60, 1),
-                q(-1, 25),
-                q(9, 1),
-            ],
-            vec![
-                q(0, 1),
-                q(1, 1),
-                q(0, 1),
-                q(1, 2),
-                q(-90, 1),
-                q(-1, 50),
-                q(3, 1),
-            ],
-            vec![
-                q(0, 1),
-                q(0, 1),
-                q(1, 1),
-                q(0, 1),
-                q(0, 1),
-                q(1, 1),
-                q(0, 1),
-            ],
+            v(&["1", "0", "0", "1/4", "-60", "-1/25", "9"]),
+            v(&["0", "1", "0", "1/2", "-90", "-1/50", "3"]),
+            v(&["0", "0", "1", "0", "0", "1", "0"]),
         ];
-        let b = vec![q(0, 1), q(0, 1), q(1, 1)];
-        let c = vec![
-            q(0, 1),
-            q(0, 1),
-            q(0, 1),
-            q(-3, 4),
-            q(150, 1),
-            q(-1, 50),
-            q(6, 1),
-        ];
+        let b = v(&["0", "0", "1"]);
+        let c = v(&["0", "0", "0", "-3/4", "150", "-1/50", "6"]);
         (a, b, c)
+    }
+
+    /// Both halves of Bland's rule, on a tableau where the textbook choices differ:
+    /// column 1 has the most negative reduced cost but column 0 is the smallest negative
+    /// index; rows 0 and 1 tie in the ratio test (0/1 = 0/2) and row 1 holds the smaller
+    /// basic variable (x2 < x3), so row 1 leaves although row 0 comes first.
+    #[test]
+    fn bland_choices() {
+        let i = |v: i64| q(v, 1);
+        let t = vec![
+            vec![i(1), i(1), i(0), i(1), i(0)],
+            vec![i(2), i(1), i(1), i(0), i(0)],
+        ];
+        let z = vec![i(-1), i(-5), i(0), i(0), i(0)];
+        let tab = Tableau {
+            t,
+            z,
+            basis: vec![3, 2],
+            kept_rows: vec![0, 1],
+        };
+        assert_eq!(tab.choose(), Ok(Some((1, 0))));
+        // A negative reduced cost over a column with no positive entry: unbounded.
+        let t = vec![vec![i(-1), i(1), i(0)]];
+        let tab = Tableau {
+            t,
+            z: vec![i(-1), i(0), i(0)],
+            basis: vec![1],
+            kept_rows: vec![0],
+        };
+        assert_eq!(tab.choose(), Err(0));
+        let tab = Tableau {
+            z: vec![i(0), i(0), i(0)],
+            ..tab
+        };
+        assert_eq!(tab.choose(), Ok(None));
     }
 
     /// The premise of the Beale regression test: under the textbook rule (most negative
@@ -448,6 +492,8 @@ mod tests {
     /// 0 ≤ 0, −3/2 ≤ 0, −1/20 ≤ 0, −3/4 ≤ −3/4, 135 ≤ 150, 3/100 − 1/20 = −1/50 ≤ −1/50,
     /// −9/2 ≤ 6) and b·y = −1/20, so −1/20 is optimal by weak duality. The reduced costs
     /// c − Aᵀy are strictly positive off {x1, x4, x6}, so x* is the unique optimum.
+    /// (x1, x2, x3 are unit columns with b ≥ 0, so the crash basis starts phase 2 exactly at
+    /// the basis the textbook rule cycles from.)
     #[test]
     fn beale_terminates_with_bland() {
         let (a, b, c) = beale();
@@ -460,17 +506,6 @@ mod tests {
             panic!("Beale's LP is bounded and feasible")
         };
         assert_eq!(s.value, q(-1, 20));
-        assert_eq!(
-            s.x,
-            vec![
-                q(3, 100),
-                q(0, 1),
-                q(0, 1),
-                q(1, 25),
-                q(0, 1),
-                q(1, 1),
-                q(0, 1)
-            ]
-        );
+        assert_eq!(s.x, v(&["3/100", "0", "0", "1/25", "0", "1", "0"]));
     }
 }

@@ -20,6 +20,9 @@ pub enum Sense {
     Maximize,
 }
 
+/// One row: sparse coefficients, relation, right-hand side.
+type Constraint<F> = (Vec<(usize, F)>, Relation, F);
+
 /// A linear program in general form, built row by row.
 ///
 /// Variables are `0..num_vars`, nonnegative unless [`Problem::set_free`]. Coefficients are
@@ -38,7 +41,7 @@ pub enum Sense {
 pub struct Problem<F> {
     num_vars: usize,
     free: Vec<bool>,
-    rows: Vec<(Vec<(usize, F)>, Relation, F)>,
+    rows: Vec<Constraint<F>>,
     sense: Sense,
     objective: Vec<(usize, F)>,
 }

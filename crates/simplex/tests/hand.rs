@@ -302,3 +302,101 @@ fn problem_bad_index_panics() {
     let mut p = Problem::<Rational>::new(2);
     p.add_constraint(vec![(2, r(1))], Relation::Le, r(1));
 }
+
+/// Deterministic pseudo-random integers in [lo, hi] (a 64-bit LCG; no floating point).
+fn lcg(state: &mut u64, lo: i64, hi: i64) -> i64 {
+    *state = state
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    lo + ((*state >> 33) % ((hi - lo + 1) as u64)) as i64
+}
+
+/// The size polybound meets: 3 equality rows, a few hundred columns, very degenerate
+/// (entries in −2..2, b = A x0 with a sparse integer x0 ≥ 0). Too big to enumerate, so the
+/// optimum is certified by the dual solution of the returned basis (common::check_dual);
+/// costs ≥ 1 make the LP bounded.
+#[test]
+fn three_rows_many_columns_certified() {
+    let mut st = 7u64;
+    for n in [60usize, 240, 400] {
+        let a: Vec<Vec<Rational>> = (0..3)
+            .map(|_| (0..n).map(|_| r(lcg(&mut st, -2, 2))).collect())
+            .collect();
+        let x0: Vec<Rational> = (0..n)
+            .map(|j| r(if j % 37 == 5 { lcg(&mut st, 0, 3) } else { 0 }))
+            .collect();
+        let b: Vec<Rational> = a.iter().map(|row| dot(row, &x0)).collect();
+        let c: Vec<Rational> = (0..n).map(|_| r(lcg(&mut st, 1, 9))).collect();
+        let s = optimal(minimize_standard(&a, &b, &c));
+        check_solution(&a, &b, &c, &s);
+        assert!(s.value <= dot(&c, &x0), "no worse than the planted point");
+    }
+}
+
+/// The general-form size: 100 rows in 25 variables (75 random ≤ rows with nonnegative
+/// coefficients and b > 0, plus a cap x_i ≤ 10 per variable, so the region is a polytope
+/// containing 0), maximize a positive objective. Checked for feasibility, and against the same
+/// LP stated by hand in standard form, whose optimum is certified by its duals.
+#[test]
+fn hundred_rows_general_form() {
+    let (nv, rows) = (25usize, 75usize);
+    let mut st = 11u64;
+    let mut p = Problem::new(nv);
+    let mut data = Vec::new();
+    for _ in 0..rows {
+        let coeffs: Vec<i64> = (0..nv)
+            .map(|_| {
+                if lcg(&mut st, 0, 3) == 0 {
+                    lcg(&mut st, 1, 5)
+                } else {
+                    0
+                }
+            })
+            .collect();
+        let rhs = lcg(&mut st, 5, 30);
+        p.add_constraint(
+            coeffs.iter().enumerate().map(|(i, &v)| (i, r(v))).collect(),
+            Relation::Le,
+            r(rhs),
+        );
+        data.push((coeffs, rhs));
+    }
+    for i in 0..nv {
+        p.add_constraint(vec![(i, r(1))], Relation::Le, r(10));
+        data.push(((0..nv).map(|k| i64::from(k == i)).collect(), 10));
+    }
+    let obj: Vec<i64> = (0..nv).map(|_| lcg(&mut st, 1, 4)).collect();
+    p.set_objective(
+        Sense::Maximize,
+        obj.iter().enumerate().map(|(i, &v)| (i, r(v))).collect(),
+    );
+    let s = optimal(p.solve());
+    for (coeffs, rhs) in &data {
+        assert!(dot(&ints::<Rational>(coeffs), &s.x) <= r(*rhs));
+    }
+    assert!(s.x.iter().all(|v| !v.is_negative()));
+    assert_eq!(dot(&ints::<Rational>(&obj), &s.x), s.value);
+    // Standard form by hand: [A | I] (x, s) = b, min −obj·x.
+    let m = data.len();
+    let a: Vec<Vec<Rational>> = data
+        .iter()
+        .enumerate()
+        .map(|(i, (coeffs, _))| {
+            coeffs
+                .iter()
+                .map(|&v| r(v))
+                .chain((0..m).map(|k| r(i64::from(k == i))))
+                .collect()
+        })
+        .collect();
+    let b: Vec<Rational> = data.iter().map(|(_, rhs)| r(*rhs)).collect();
+    let c: Vec<Rational> = obj
+        .iter()
+        .map(|&v| r(-v))
+        .chain((0..m).map(|_| r(0)))
+        .collect();
+    let sd = optimal(minimize_standard(&a, &b, &c));
+    check_primal(&a, &b, &c, &sd);
+    check_dual(&a, &b, &c, &sd);
+    assert_eq!(sd.value, -s.value.clone());
+}

@@ -42,12 +42,12 @@ fn row_reduce<F: OrderedField>(m: &mut [Vec<F>]) -> Vec<usize> {
         for v in m[pr].iter_mut() {
             *v = v.clone() / &pv;
         }
-        for i in 0..rows {
-            if i != pr && !m[i][col].is_zero() {
-                let f = m[i][col].clone();
-                for j in 0..cols {
-                    let d = f.clone() * &m[pr][j];
-                    m[i][j] = m[i][j].clone() - d;
+        let pivot_row = m[pr].clone();
+        for (i, row) in m.iter_mut().enumerate() {
+            if i != pr && !row[col].is_zero() {
+                let f = row[col].clone();
+                for (v, p) in row.iter_mut().zip(&pivot_row) {
+                    *v = v.clone() - f.clone() * p;
                 }
             }
         }
@@ -138,6 +138,13 @@ pub fn brute<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F]) -> Brute<F> {
 
 /// Asserts everything a returned standard-form solution promises.
 pub fn check_solution<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F], s: &Solution<F>) {
+    check_primal(a, b, c, s);
+    check_basis(a, &s.x, &s.basis, &s.rows);
+    check_dual(a, b, c, s);
+}
+
+/// x ≥ 0, A x = b, value = c·x, exactly.
+pub fn check_primal<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F], s: &Solution<F>) {
     let n = c.len();
     assert_eq!(s.x.len(), n);
     assert!(s.x.iter().all(|v| !v.is_negative()), "x ≥ 0: {:?}", s.x);
@@ -145,7 +152,38 @@ pub fn check_solution<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F], s: &Solut
         assert_eq!(&dot(row, &s.x), bi, "A x = b");
     }
     assert_eq!(dot(c, &s.x), s.value, "value = c·x");
-    check_basis(a, &s.x, &s.basis, &s.rows);
+}
+
+/// Optimality certificate from the returned basis, independent of any enumeration: the
+/// duals y solving B^T y = c_B (B = A[rows][basis]) must satisfy A[rows]^T y ≤ c (dual
+/// feasibility) and b[rows]·y = value; by weak duality no feasible x does better. Using only
+/// the kept rows is sound because the dropped rows are combinations of them.
+pub fn check_dual<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F], s: &Solution<F>) {
+    let k = s.rows.len();
+    let bt: Vec<Vec<F>> = s
+        .basis
+        .iter()
+        .map(|&j| s.rows.iter().map(|&i| a[i][j].clone()).collect())
+        .collect();
+    let cb: Vec<F> = s.basis.iter().map(|&j| c[j].clone()).collect();
+    let y = solve_on(&bt, &cb, &(0..k).collect::<Vec<_>>()).expect("B nonsingular");
+    for (j, cj) in c.iter().enumerate() {
+        let aty = s
+            .rows
+            .iter()
+            .zip(&y)
+            .fold(F::zero(), |acc, (&i, yi)| acc + a[i][j].clone() * yi);
+        assert!(
+            &aty <= cj,
+            "reduced cost of column {j} is negative at the returned basis"
+        );
+    }
+    let by = s
+        .rows
+        .iter()
+        .zip(&y)
+        .fold(F::zero(), |acc, (&i, yi)| acc + b[i].clone() * yi);
+    assert_eq!(by, s.value, "dual value = primal value");
 }
 
 pub fn check_basis<F: OrderedField>(a: &[Vec<F>], x: &[F], basis: &[usize], rows: &[usize]) {
