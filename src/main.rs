@@ -25,6 +25,9 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Time budget in seconds: past it, polybound stops with exit 2 and says so.
+    #[arg(long, global = true, value_name = "SECONDS")]
+    timeout: Option<f64>,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, Default)]
@@ -72,12 +75,48 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    match run(cli) {
+    let result = match cli.timeout {
+        None => run(cli),
+        Some(t) => with_budget(cli, t),
+    };
+    match result {
         Ok(code) => ExitCode::from(code),
         Err(msg) => {
             eprintln!("polybound: {msg}");
             ExitCode::from(2)
         }
+    }
+}
+
+/// Runs the command on a worker thread and gives up after `seconds`. Exact work cannot be
+/// interrupted midway, so the process exits (nothing is half-written: reports are printed
+/// only when complete).
+fn with_budget(cli: Cli, seconds: f64) -> Result<u8, String> {
+    if !(seconds.is_finite() && seconds > 0.0) {
+        return Err(format!("--timeout must be a positive number of seconds, got {seconds}"));
+    }
+    let what = cli.command.input_name();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(run(cli));
+    });
+    match rx.recv_timeout(std::time::Duration::from_secs_f64(seconds.min(1e9))) {
+        Ok(r) => r,
+        Err(_) => Err(format!("{what}: time budget of {seconds} s exceeded")),
+    }
+}
+
+impl Command {
+    /// The file a command works on, for messages.
+    fn input_name(&self) -> String {
+        let path = match self {
+            Command::Bound { common, .. } => &common.file,
+            Command::Check(a) => &a.common.file,
+            Command::Preload(a) => &a.common.file,
+            Command::Verify(a) => &a.common.file,
+            Command::Plot(a) => &a.common.file,
+        };
+        path.display().to_string()
     }
 }
 

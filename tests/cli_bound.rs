@@ -200,3 +200,28 @@ fn help_teaches() {
         assert!(h.contains(needle), "bound --help lacks {needle}:\n{h}");
     }
 }
+
+/// `--timeout` ends work cleanly: exit 2 and a message naming the file and the budget.
+#[test]
+fn timeout_ends_work_with_exit_2() {
+    // 150 contacts on a circle-ish polygon: C(300, 3) ≈ 4.5 million basic solutions, far more
+    // than a 0.2 s budget allows.
+    let contacts: Vec<String> = (0i64..150)
+        .map(|i| {
+            let (x, y) = (i % 13 - 6, i / 13 - 6);
+            format!(r#"{{"position": [{x}, {y}], "normal": [{}, {}]}}"#, -x.signum().max(1) * (1 + i % 3), 1 + i % 5)
+        })
+        .collect();
+    let text = format!(r#"{{"contacts": [{}], "wrench": [1, 2, 3]}}"#, contacts.join(", "));
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let path = dir.join("big-grasp.json");
+    std::fs::write(&path, text).unwrap();
+    let start = std::time::Instant::now();
+    let o = Command::new(env!("CARGO_BIN_EXE_polybound")).args(["bound", "--timeout", "0.2"]).arg(&path).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o).trim_end(), format!("polybound: {}: time budget of 0.2 s exceeded", path.display()));
+    assert!(start.elapsed().as_secs_f64() < 10.0);
+    let o = polybound(&["bound", "fixtures/paper/example1.json", "--timeout=0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o).trim_end(), "polybound: --timeout must be a positive number of seconds, got 0");
+}
