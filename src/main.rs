@@ -4,10 +4,7 @@
 mod cmd;
 mod render;
 
-use clap::{Parser, Subcommand, ValueEnum};
-use cmd::{core_err, load, Common};
-use polybound_core::BoundOptions;
-use polybound_geometry::Algorithm;
+use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 /// Exact polyhedral bounds on the contact forces of planar quasi-rigid grasps and fixtures
@@ -30,31 +27,13 @@ struct Cli {
     timeout: Option<f64>,
 }
 
-#[derive(Clone, Copy, Debug, ValueEnum, Default)]
-enum AlgorithmArg {
-    /// Vertices as basic solutions (MATH.md fact 3): fast.
-    #[default]
-    Basis,
-    /// The paper's Appendix C: an exact LP per orthant and per face.
-    Simplex,
-}
-
 #[derive(Subcommand, Debug)]
 enum Command {
     /// The polyhedral bound P on the contact-force changes for the file's wrench.
     ///
     /// Prints the topes (orthants occupied by V), the pieces U ∩ K̄_X with their sign
     /// vectors, dimensions, facets and vertices, and the vertices of P̄.
-    Bound {
-        #[command(flatten)]
-        common: Common,
-        /// Route for the pieces (both give identical results).
-        #[arg(long, value_enum, default_value_t = AlgorithmArg::Basis)]
-        algorithm: AlgorithmArg,
-        /// For a file with a wrench set: the 1-based vertex to compute P for.
-        #[arg(long, value_name = "I")]
-        wrench_vertex: Option<usize>,
-    },
+    Bound(cmd::bound::BoundArgs),
     /// Sign-off: does every contact stay in its friction cone for every wrench of the set,
     /// whatever the stiffnesses? Exit 0 pass, 1 fail.
     Check(cmd::check::CheckArgs),
@@ -110,7 +89,7 @@ impl Command {
     /// The file a command works on, for messages.
     fn input_name(&self) -> String {
         let path = match self {
-            Command::Bound { common, .. } => &common.file,
+            Command::Bound(a) => &a.common.file,
             Command::Check(a) => &a.common.file,
             Command::Preload(a) => &a.common.file,
             Command::Verify(a) => &a.common.file,
@@ -122,29 +101,7 @@ impl Command {
 
 fn run(cli: Cli) -> Result<u8, String> {
     match cli.command {
-        Command::Bound {
-            common,
-            algorithm,
-            wrench_vertex,
-        } => {
-            let g = load(&common.file)?;
-            let opts = BoundOptions {
-                engine: common.engine.engine(),
-                algorithm: match algorithm {
-                    AlgorithmArg::Basis => Algorithm::Basis,
-                    AlgorithmArg::Simplex => Algorithm::Simplex,
-                },
-                wrench_vertex,
-            };
-            let out = polybound_core::bound_report(&g, &opts).map_err(core_err(&common.file))?;
-            let text = if common.json {
-                render::bound_json(&out)
-            } else {
-                render::bound_text(&g, &out)
-            };
-            print!("{text}");
-            Ok(0)
-        }
+        Command::Bound(a) => cmd::bound::run(a),
         Command::Check(a) => cmd::check::run(a),
         Command::Preload(a) => cmd::preload::run(a),
         Command::Verify(a) => cmd::verify::run(a),

@@ -25,10 +25,13 @@ pub fn bound_text(g: &Grasp<Quadratic>, out: &BoundOutput) -> String {
             let r = &e.report;
             let _ = writeln!(
                 s,
-                "polyhedral bound P̄ (exact, in {}), wrench ({})",
+                "polyhedral bound P̄ (exact, in {}), {}",
                 r.field,
-                e.wrench.join(", ")
+                e.wrench
             );
+            if r.wrench_choice != "the file's wrench" {
+                let _ = writeln!(s, "  computed for {}", r.wrench_choice);
+            }
             let _ = writeln!(
                 s,
                 "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",

@@ -160,11 +160,6 @@ fn bad_inputs_exit_2_with_one_message_naming_file_and_field() {
             format!(r#"{{"contacts": {TWO}, "wrench": [0, 1, 0], "force": [0, 1], "at": [0, 0]}}"#),
             "polybound: two-wrenches.json: force: give one external wrench: `wrench` and `force` both appear",
         ),
-        (
-            "wrench-set.json",
-            format!(r#"{{"contacts": {TWO}, "wrenches": [[0, 1, 0], [0, 2, 0]]}}"#),
-            "polybound: wrench-set.json: wrench: the file gives a wrench set with 2 vertices; `bound` computes P for one wrench: pass --wrench-vertex I (1..2), or run `check` for the whole set",
-        ),
         ("not-an-object.json", "[1, 2]".into(), "polybound: not-an-object.json: expected an object, found an array"),
         ("empty.json", "".into(), "polybound: empty.json: line 1, column 0: invalid JSON: EOF while parsing a value"),
     ];
@@ -224,4 +219,36 @@ fn timeout_ends_work_with_exit_2() {
     let o = polybound(&["bound", "fixtures/paper/example1.json", "--timeout=0"]);
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(stderr(&o).trim_end(), "polybound: --timeout must be a positive number of seconds, got 0");
+}
+
+/// A wrench set: by default the nominal wrench (here the centroid (0, 3/2, 0) of the two
+/// vertices), `--wrench-vertex I` one vertex, `--whole-set` the union P̄(W).
+#[test]
+fn wrench_sets_choose_what_to_bound() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let path = dir.join("wrench-set.json");
+    std::fs::write(&path, format!(r#"{{"contacts": {TWO}, "wrenches": [[0, 1, 0], [0, 2, 0]]}}"#)).unwrap();
+    let run = |extra: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_polybound")).arg("bound").arg(&path).arg("--json").args(extra).output().unwrap();
+        (o.status.code(), serde_json::from_slice::<serde_json::Value>(&o.stdout).ok(), stderr(&o))
+    };
+    let (code, r, _) = run(&[]);
+    assert_eq!(code, Some(0));
+    let r = r.unwrap();
+    assert_eq!(r["wrenches"], serde_json::json!([["0", "3/2", "0"]]));
+    assert!(r["wrench_choice"].as_str().unwrap().starts_with("the centroid of the wrench set's 2 vertices"));
+    let (code, r, _) = run(&["--wrench-vertex", "2"]);
+    assert_eq!(code, Some(0));
+    assert_eq!(r.unwrap()["wrenches"], serde_json::json!([["0", "2", "0"]]));
+    let (code, r, _) = run(&["--whole-set"]);
+    assert_eq!(code, Some(0));
+    let r = r.unwrap();
+    assert_eq!(r["wrenches"].as_array().unwrap().len(), 2);
+    // The union over a segment of wrenches is one dimension more than each P̄_w.
+    let (_, single, _) = run(&["--wrench-vertex", "1"]);
+    let dim = |v: &serde_json::Value| v["pieces"].as_array().unwrap().iter().map(|p| p["dimension"].as_u64().unwrap()).max().unwrap();
+    assert_eq!(dim(&r), dim(&single.unwrap()) + 1);
+    let (code, _, err) = run(&["--whole-set", "--wrench-vertex", "1"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("cannot be used with"), "{err}");
 }

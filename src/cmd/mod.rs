@@ -1,6 +1,7 @@
 //! Subcommands. Each command's arguments and driver live in its own module; shared
 //! argument groups and file loading live here.
 
+pub mod bound;
 pub mod check;
 pub mod plot;
 pub mod preload;
@@ -66,4 +67,23 @@ pub fn load(path: &Path) -> Result<Grasp<polybound_exact::Quadratic>, String> {
 
 pub fn core_err(path: &Path) -> impl Fn(CoreError) -> String + '_ {
     move |e| format!("{}: {e}", path.display())
+}
+
+/// Writes a report to stdout. A closed pipe (`polybound … | head`) ends the output quietly
+/// instead of panicking.
+pub fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("polybound: cannot write the report: {e}");
+        std::process::exit(2);
+    }
+}
+
+/// [`emit`] with a newline.
+pub fn emitln(text: &str) {
+    emit(&format!("{text}\n"));
 }

@@ -1,16 +1,209 @@
-//! `polybound plot FILE -o OUT.svg`: pictures (not yet implemented).
+//! `polybound plot FILE -o OUT.svg`: pictures of the grasp, the per-contact force envelopes
+//! and P̄ in kernel coordinates ν (crate `polybound-plot`). Errors read `FILE: field: message`.
 
-use super::Common;
+use super::{load, Common, EngineArg};
+use polybound_exact::{parse_number, Quadratic};
+use polybound_plot::{BasisChoice, Figure, PlotOptions, View, DEFAULT_DPI};
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
 pub struct PlotArgs {
     #[command(flatten)]
     pub common: Common,
+    /// Where to write the picture (`.svg`, or `.png` for a PNG).
+    #[arg(short = 'o', long = "output", value_name = "OUT")]
+    pub output: Option<PathBuf>,
+    /// Views to draw: grasp, envelopes, nu (repeat or comma-separate). Default: a sheet with
+    /// every view that applies (nu needs kernel dimension m ≤ 3).
+    #[arg(long, value_name = "VIEW", value_delimiter = ',')]
+    pub view: Vec<String>,
+    /// Basis of ker Ḡ for the ν view: `kernel` (the engine's reduced-echelon basis) or
+    /// `squeeze` (pairwise squeeze forces, the paper's basis; compare Figs. 8, 9, 11).
+    #[arg(long, value_name = "BASIS", default_value = "kernel")]
+    pub basis: String,
+    /// `svg` or `png` (default: from the extension of OUT; PNG is rendered with resvg).
+    #[arg(long, value_name = "FORMAT")]
+    pub format: Option<String>,
+    /// Resolution of a PNG, in dots per inch (the sheet is A4 wide).
+    #[arg(long, value_name = "DPI", default_value_t = DEFAULT_DPI)]
+    pub dpi: f32,
+    /// For a wrench set: the 1-based vertex whose P̄ the ν view draws (default 1).
+    #[arg(long, value_name = "I")]
+    pub wrench_vertex: Option<usize>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Format {
+    Svg,
+    Png,
 }
 
 pub fn run(a: PlotArgs) -> Result<u8, String> {
-    Err(format!(
-        "{}: `plot` is not implemented in this version",
-        a.common.file.display()
-    ))
+    let file = &a.common.file;
+    let err = |field: &str, msg: String| format!("{}: {field}: {msg}", file.display());
+    let out = a.output.clone().ok_or_else(|| {
+        err(
+            "-o",
+            "missing: say where to write the picture, e.g. `polybound plot FILE -o OUT.svg`".into(),
+        )
+    })?;
+    let mut views = Vec::new();
+    for v in &a.view {
+        let view = match v.trim() {
+            "grasp" => View::Grasp,
+            "envelopes" => View::Envelopes,
+            "nu" => View::Nu,
+            other => {
+                return Err(err(
+                    "--view",
+                    format!("unknown view `{other}` (expected grasp, envelopes or nu)"),
+                ))
+            }
+        };
+        views.push(view);
+    }
+    let basis = match a.basis.as_str() {
+        "kernel" => BasisChoice::Kernel,
+        "squeeze" => BasisChoice::Squeeze,
+        other => {
+            return Err(err(
+                "--basis",
+                format!("unknown basis `{other}` (expected kernel or squeeze)"),
+            ))
+        }
+    };
+    let format = match a.format.as_deref() {
+        Some("svg") => Format::Svg,
+        Some("png") => Format::Png,
+        Some(other) => {
+            return Err(err(
+                "--format",
+                format!("unknown format `{other}` (expected svg or png)"),
+            ))
+        }
+        None => match out.extension().and_then(|e| e.to_str()) {
+            Some(e) if e.eq_ignore_ascii_case("png") => Format::Png,
+            _ => Format::Svg,
+        },
+    };
+    if let EngineArg::Float = a.common.engine {
+        return Err(err(
+            "--engine",
+            "pictures are drawn from the exact engine only (every vertex, ν coordinate and cone test is exact); drop --engine float".into(),
+        ));
+    }
+    let g = load(file)?;
+    let opts = PlotOptions {
+        views,
+        basis,
+        wrench_vertex: a.wrench_vertex,
+        source: file.display().to_string(),
+        application_point: application_point(file),
+    };
+    let fig = polybound_plot::figure(&g, &opts).map_err(|e| {
+        if e.field == "view" {
+            err("--view", e.message)
+        } else if e.field == "basis" {
+            err("--basis", e.message)
+        } else {
+            format!("{}: {e}", file.display())
+        }
+    })?;
+    let bytes = match format {
+        Format::Svg => fig.svg.clone().into_bytes(),
+        Format::Png => polybound_plot::svg_to_png(&fig.svg, a.dpi).map_err(|e| {
+            if e.field == "dpi" {
+                err("--dpi", e.message)
+            } else {
+                format!("{}: {e}", file.display())
+            }
+        })?,
+    };
+    std::fs::write(&out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
+    if a.common.json {
+        crate::cmd::emitln(&summary(&fig, &out, format));
+    } else {
+        crate::cmd::emit(&human(&fig, &out, format));
+    }
+    Ok(0)
+}
+
+/// The file's `"at"` point, if the wrench was given as a force at a point. The file has
+/// already been validated by `load`, so anything unexpected here just means "no point".
+fn application_point(file: &Path) -> Option<[Quadratic; 2]> {
+    let text = std::fs::read_to_string(file).ok()?;
+    let v: Value = serde_json::from_str(&text).ok()?;
+    let at = v.get("at")?.as_array()?;
+    if at.len() != 2 {
+        return None;
+    }
+    let num = |x: &Value| -> Option<Quadratic> {
+        let t = match x {
+            Value::String(s) => s.clone(),
+            Value::Number(n) => n.to_string(),
+            _ => return None,
+        };
+        parse_number(&t).ok().map(|p| p.value)
+    };
+    Some([num(&at[0])?, num(&at[1])?])
+}
+
+fn format_name(f: Format) -> &'static str {
+    match f {
+        Format::Svg => "svg",
+        Format::Png => "png",
+    }
+}
+
+fn summary(fig: &Figure, out: &Path, format: Format) -> String {
+    let witness = fig.witness.as_ref().map(|w| {
+        json!({
+            "contact": w.contact,
+            "wrench_vertex": w.wrench_vertex,
+            "force_change": w.force_change,
+            "force": w.force,
+            "violated": w.violated,
+        })
+    });
+    let v = json!({
+        "output": out.display().to_string(),
+        "format": format_name(format),
+        "views": fig.views.iter().map(|v| v.name()).collect::<Vec<_>>(),
+        "skipped": fig.skipped.iter().map(|(v, why)| json!({"view": v.name(), "reason": why})).collect::<Vec<_>>(),
+        "engine": "exact",
+        "kernel_dimension": fig.kernel_dimension,
+        "basis": {
+            "name": fig.basis.name,
+            "description": fig.basis.description,
+            "columns": fig.basis.columns,
+        },
+        "wrench_vertex": fig.wrench_vertex,
+        "wrench_vertices": fig.wrench_vertices,
+        "stays_in_cones": fig.stays_in_cones,
+        "witness": witness,
+    });
+    serde_json::to_string_pretty(&v).unwrap_or_default()
+}
+
+fn human(fig: &Figure, out: &Path, format: Format) -> String {
+    let views: Vec<&str> = fig.views.iter().map(|v| v.name()).collect();
+    let mut s = format!(
+        "wrote {} ({}; views: {}; ν basis: {})\n",
+        out.display(),
+        format_name(format),
+        views.join(", "),
+        fig.basis.name
+    );
+    for (v, why) in &fig.skipped {
+        s.push_str(&format!("  view {} not drawn: {why}\n", v.name()));
+    }
+    match &fig.witness {
+        None => s.push_str("  every force f0 + Δf over P̄ stays in its closed cone\n"),
+        Some(w) => s.push_str(&format!(
+            "  leaves the cone at contact {} (wrench vertex {}): {} fails\n",
+            w.contact, w.wrench_vertex, w.violated
+        )),
+    }
+    s
 }

@@ -1,6 +1,8 @@
-//! `polybound verify CERT`: certificate re-check (not yet implemented).
+//! `polybound verify CERT`: re-checks a certificate written by `check --certificate`, with
+//! the independent code path of `polybound-verify`. Exit 0 valid, 1 invalid, 2 unreadable.
 
-use super::Common;
+use super::{Common, EngineArg};
+use polybound_verify::{verify, Verdict};
 
 #[derive(clap::Args, Debug)]
 pub struct VerifyArgs {
@@ -9,8 +11,46 @@ pub struct VerifyArgs {
 }
 
 pub fn run(a: VerifyArgs) -> Result<u8, String> {
-    Err(format!(
-        "{}: `verify` is not implemented in this version",
-        a.common.file.display()
-    ))
+    let path = &a.common.file;
+    if matches!(a.common.engine, EngineArg::Float) {
+        return Err(format!(
+            "{}: verify re-checks certificates exactly; --engine float does not apply",
+            path.display()
+        ));
+    }
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let verdict = verify(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let (valid, reason) = match &verdict {
+        Verdict::Valid(_) => (true, None),
+        Verdict::Invalid(r) => (false, Some(r.clone())),
+    };
+    if a.common.json {
+        let mut v = serde_json::json!({ "valid": valid, "reason": reason });
+        if let Verdict::Valid(s) = &verdict {
+            v["verdict"] = s.verdict.clone().into();
+            v["min_preload_scale"] = s.min_preload_scale.clone().into();
+            v["contacts"] = s.contacts.into();
+            v["wrench_vertices"] = s.wrench_vertices.into();
+            v["vertices"] = s.vertices.into();
+            v["bases_solved"] = s.bases.into();
+        }
+        let mut out = serde_json::to_string_pretty(&v).expect("serializes");
+        out.push('\n');
+        crate::cmd::emit(&out);
+    } else {
+        match &verdict {
+            Verdict::Valid(s) => crate::cmd::emitln(&format!(
+                "{}: valid certificate: verdict {}, {} vertices at {} wrench vertex(es) re-solved from their bases, completeness proved by solving all {} nonsingular bases; extremes, verdict and min_preload_scale ({}) re-derived",
+                path.display(),
+                s.verdict,
+                s.vertices,
+                s.wrench_vertices,
+                s.bases,
+                s.min_preload_scale.as_deref().unwrap_or("null")
+            )),
+            Verdict::Invalid(r) => crate::cmd::emitln(&format!("{}: INVALID certificate: {r}", path.display())),
+        }
+    }
+    Ok(if valid { 0 } else { 1 })
 }

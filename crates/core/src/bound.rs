@@ -2,7 +2,7 @@
 
 use crate::{floats, grasp_matrix, CoreError, Engine};
 use polybound_exact::{approx_decimal, OrderedField, Quadratic, Rational};
-use polybound_geometry::{bound, Algorithm, Bound};
+use polybound_geometry::{bound, bound_over_set, Algorithm, Bound};
 use polybound_model::report::{BoundReport, PieceReport};
 use polybound_model::{coordinate_labels, Grasp, Wrench, WrenchSet};
 
@@ -12,6 +12,8 @@ pub struct BoundOptions {
     pub algorithm: Algorithm,
     /// 1-based vertex of a wrench set to compute P̄ for.
     pub wrench_vertex: Option<usize>,
+    /// For a wrench set: P̄(W) over the whole set instead of the nominal wrench.
+    pub whole_set: bool,
 }
 
 /// An exact report and decimal renderings of its vertices (for people).
@@ -19,7 +21,8 @@ pub struct BoundOptions {
 pub struct ExactBound {
     pub report: BoundReport<String>,
     pub vertex_decimals: Vec<Vec<String>>,
-    pub wrench: [String; 3],
+    /// The wrench or wrench set, for people.
+    pub wrench: String,
 }
 
 #[derive(Clone, Debug)]
@@ -28,60 +31,108 @@ pub enum BoundOutput {
     Float(BoundReport<f64>),
 }
 
-/// The wrench `bound` computes for: the file's single wrench or the chosen vertex of its set.
-pub fn chosen_wrench(
+/// The wrenches `bound` computes for, and how they were chosen: the file's single wrench;
+/// the chosen vertex of its set; every vertex (`whole_set`: P̄(W) over the set, whose
+/// pieces may have dimension up to m + dim W); or, for a set with no choice made, the set's
+/// nominal wrench (a box's centre, the centroid of a hull's vertices), so that the report
+/// is the SPEC's single-wrench bound.
+pub fn chosen_wrenches(
     g: &Grasp<Quadratic>,
     vertex: Option<usize>,
-) -> Result<Wrench<Quadratic>, CoreError> {
+    whole_set: bool,
+) -> Result<(Vec<Wrench<Quadratic>>, String), CoreError> {
     let vs = g.wrench.vertices();
-    match (&g.wrench, vertex) {
-        (WrenchSet::Single(w), None | Some(1)) => Ok(w.clone()),
-        (_, Some(i)) if i >= 1 && i <= vs.len() => Ok(vs[i - 1].clone()),
-        (_, Some(i)) => Err(CoreError::at("wrench", format!("--wrench-vertex {i} is out of range: the wrench set has {} vertices", vs.len()))),
-        (_, None) if vs.len() == 1 => Ok(vs[0].clone()),
-        (_, None) => Err(CoreError::at(
+    if whole_set && vertex.is_some() {
+        return Err(CoreError::at("wrench", "--whole-set and --wrench-vertex exclude each other"));
+    }
+    match (vertex, &g.wrench) {
+        (Some(i), _) if i >= 1 && i <= vs.len() => {
+            Ok((vec![vs[i - 1].clone()], format!("vertex {i} of {} of the wrench set", vs.len())))
+        }
+        (Some(i), _) => Err(CoreError::at(
             "wrench",
-            format!(
-                "the file gives a wrench set with {} vertices; `bound` computes P for one wrench: pass --wrench-vertex I (1..{}), or run `check` for the whole set",
-                vs.len(),
-                vs.len()
-            ),
+            format!("--wrench-vertex {i} is out of range: the wrench set has {} vertices", vs.len()),
         )),
+        (None, WrenchSet::Single(w)) => Ok((vec![w.clone()], "the file's wrench".into())),
+        (None, _) if whole_set => Ok((vs, "the whole wrench set: P̄(W), the union over W (Prop. 3.2)".into())),
+        (None, WrenchSet::Box { center, .. }) => Ok((
+            vec![center.clone()],
+            "the centre of the wrench box (pass --whole-set for P̄ over the box, or --wrench-vertex I)".into(),
+        )),
+        (None, WrenchSet::Hull(_)) => {
+            let n = Quadratic::from_i64(vs.len() as i64);
+            let c: Wrench<Quadratic> = std::array::from_fn(|a| {
+                vs.iter().fold(Quadratic::zero(), |s, w| s + w[a].clone()) / &n
+            });
+            Ok((
+                vec![c],
+                format!(
+                    "the centroid of the wrench set's {} vertices (pass --whole-set for P̄ over the set, or --wrench-vertex I)",
+                    vs.len()
+                ),
+            ))
+        }
     }
 }
 
 pub fn bound_report(g: &Grasp<Quadratic>, opts: &BoundOptions) -> Result<BoundOutput, CoreError> {
-    let w = chosen_wrench(g, opts.wrench_vertex)?;
+    let (ws, choice) = chosen_wrenches(g, opts.wrench_vertex, opts.whole_set)?;
     match opts.engine {
         Engine::Exact => match g.radicand {
-            None => exact_in::<Rational>(g, &w, opts.algorithm),
-            Some(_) => exact_in::<Quadratic>(g, &w, opts.algorithm),
+            None => exact_in::<Rational>(g, &ws, &choice, opts.algorithm),
+            Some(_) => exact_in::<Quadratic>(g, &ws, &choice, opts.algorithm),
         }
         .map(BoundOutput::Exact),
-        Engine::Float => float_report(g, &w).map(BoundOutput::Float),
+        Engine::Float => match ws.as_slice() {
+            [w] => float_report(g, w, &choice).map(BoundOutput::Float),
+            _ => Err(CoreError::at(
+                "wrench",
+                format!(
+                    "the float engine computes P for one wrench; this set has {} vertices: pass --wrench-vertex I, or use --engine exact for the whole set",
+                    ws.len()
+                ),
+            )),
+        },
     }
 }
 
 fn exact_in<F: OrderedField>(
     g: &Grasp<Quadratic>,
-    w: &Wrench<Quadratic>,
+    ws: &[Wrench<Quadratic>],
+    choice: &str,
     algorithm: Algorithm,
 ) -> Result<ExactBound, CoreError> {
     let gf: Grasp<F> = g
         .convert()
         .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
-    let wf: [F; 3] = std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field"));
-    let b = bound(&grasp_matrix(&gf), &wf, algorithm)
-        .map_err(|e| CoreError::at("wrench", e.to_string()))?;
+    let wf: Vec<[F; 3]> = ws
+        .iter()
+        .map(|w| std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field")))
+        .collect();
+    let gm = grasp_matrix(&gf);
+    let b = match wf.as_slice() {
+        [w] => bound(&gm, w, algorithm),
+        // P̄(W) over the set (Prop. 3.2); its pieces come from one route only.
+        _ => bound_over_set(&gm, &wf),
+    }
+    .map_err(|e| CoreError::at("wrench", e.to_string()))?;
     let vertex_decimals = b
         .vertices
         .iter()
         .map(|v| v.iter().map(|x| approx_decimal(x, 6)).collect())
         .collect();
+    let show = |w: &Wrench<Quadratic>| format!("({})", w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", "));
     Ok(ExactBound {
-        report: exact_report(&b, gf.contacts.len(), &g.field_name()),
+        report: BoundReport {
+            wrenches: ws.iter().map(|w| w.iter().map(|x| x.exact_string()).collect()).collect(),
+            wrench_choice: choice.to_string(),
+            ..exact_report(&b, gf.contacts.len(), &g.field_name())
+        },
         vertex_decimals,
-        wrench: std::array::from_fn(|i| w[i].to_string()),
+        wrench: match ws {
+            [w] => format!("wrench {}", show(w)),
+            _ => format!("wrench set conv{{{}}}", ws.iter().map(show).collect::<Vec<_>>().join(", ")),
+        },
     })
 }
 
@@ -110,12 +161,15 @@ pub fn exact_report<F: OrderedField>(b: &Bound<F>, k: usize, field: &str) -> Bou
         engine: "exact".into(),
         rank: b.rank,
         min_norm_solution: s(&b.min_norm_solution),
+        wrenches: Vec::new(),
+        wrench_choice: String::new(),
     }
 }
 
 fn float_report(
     g: &Grasp<Quadratic>,
     w: &Wrench<Quadratic>,
+    choice: &str,
 ) -> Result<BoundReport<f64>, CoreError> {
     use polybound_float as pf;
     let fg = pf::FloatGrasp {
@@ -156,5 +210,7 @@ fn float_report(
         engine: "float".into(),
         rank: b.rank,
         min_norm_solution: mns,
+        wrenches: vec![wf.to_vec()],
+        wrench_choice: choice.to_string(),
     })
 }

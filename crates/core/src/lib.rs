@@ -5,11 +5,16 @@
 //! engine (`polybound-geometry`) or the float mirror (`polybound-float`) is run.
 
 pub mod bound;
+pub mod check;
 pub mod error;
 pub mod floats;
+pub mod preload;
 
 pub use bound::{bound_report, BoundOptions, BoundOutput, ExactBound};
+pub use check::{check_report, CheckOptions, CheckOutput};
 pub use error::CoreError;
+pub use polybound_signoff::Objective;
+pub use preload::{preload_report, PreloadOptions, PreloadOutput};
 
 /// Which engine computes a report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]

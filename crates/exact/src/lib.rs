@@ -18,7 +18,8 @@ pub use decimal::approx_decimal;
 pub use num_bigint::BigInt;
 pub use num_rational::BigRational;
 pub use parse::{
-    parse_number, NumberError, ParsedNumber, MAX_EXPONENT, MAX_NUMBER_CHARS, MAX_RADICAND,
+    parse_number, parse_value, NumberError, ParsedNumber, MAX_EXPONENT, MAX_NUMBER_BITS,
+    MAX_NUMBER_CHARS, MAX_RADICAND, MAX_VALUE_BITS, MAX_VALUE_CHARS,
 };
 pub use quadratic::Quadratic;
 

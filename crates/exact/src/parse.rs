@@ -10,11 +10,15 @@
 //! `sqrt` takes a nonnegative rational; √(p/q) = √(pq)/q is reduced to s√d with d
 //! square-free, so `sqrt(12)` is `2*sqrt(3)` and `sqrt(4)` is `2`. All roots in one number
 //! must share d. Limits keep adversarial text from running away: see the constants.
+//!
+//! [`parse_number`] reads a number of an input file; [`parse_value`] reads back a value that
+//! polybound printed (a report, a certificate), which may be far longer than any input
+//! number, since it was computed from them.
 
 use crate::Quadratic;
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Pow, Signed, ToPrimitive, Zero};
+use num_traits::{Pow, Signed, ToPrimitive, Zero};
 use std::fmt;
 
 /// Longest number text accepted (characters).
@@ -23,6 +27,34 @@ pub const MAX_NUMBER_CHARS: usize = 200;
 pub const MAX_EXPONENT: i64 = 400;
 /// Largest integer under a square root (after clearing its denominator).
 pub const MAX_RADICAND: u64 = 1_000_000_000_000;
+/// Largest exact value of an input number, and of every step on the way to it, in bits
+/// (numerators and denominators together, [`OrderedField::bit_size`]): 4096 bits hold every
+/// single literal the other limits allow (`1.23…e-400` with 190 digits is ≈ 2600 bits), but
+/// not a product of many (`1e400*1e400*…`), whose size exact arithmetic would pay for at
+/// every step of the engine.
+///
+/// [`OrderedField::bit_size`]: crate::OrderedField::bit_size
+pub const MAX_NUMBER_BITS: u64 = 4096;
+/// Longest printed value [`parse_value`] reads back (characters).
+pub const MAX_VALUE_CHARS: usize = 100_000;
+/// Largest value [`parse_value`] reads back, in bits (what 100 000 decimal digits hold).
+pub const MAX_VALUE_BITS: u64 = 340_000;
+
+/// What one call may read: input numbers are small, printed values may be long.
+#[derive(Clone, Copy)]
+struct Limits {
+    chars: usize,
+    bits: u64,
+}
+
+const INPUT: Limits = Limits {
+    chars: MAX_NUMBER_CHARS,
+    bits: MAX_NUMBER_BITS,
+};
+const PRINTED: Limits = Limits {
+    chars: MAX_VALUE_CHARS,
+    bits: MAX_VALUE_BITS,
+};
 
 /// A parsed number and the radicand it used, if any.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -46,14 +78,27 @@ impl fmt::Display for NumberError {
 }
 impl std::error::Error for NumberError {}
 
-/// Parses one exact number from its text.
+/// Parses one exact number of an input file from its text (within the input limits).
 pub fn parse_number(text: &str) -> Result<ParsedNumber, NumberError> {
-    if text.chars().count() > MAX_NUMBER_CHARS {
+    parse_within(text, INPUT)
+}
+
+/// Reads back a value in the grammar that polybound printed (reports, certificates): the
+/// same grammar as [`parse_number`], with the longer limits [`MAX_VALUE_CHARS`] and
+/// [`MAX_VALUE_BITS`], since a computed value can be longer than any input number.
+pub fn parse_value(text: &str) -> Result<ParsedNumber, NumberError> {
+    parse_within(text, PRINTED)
+}
+
+fn parse_within(text: &str, limits: Limits) -> Result<ParsedNumber, NumberError> {
+    // Bytes bound characters from above: count characters only when the bytes exceed.
+    if text.len() > limits.chars && text.chars().count() > limits.chars {
         return Err(NumberError {
             at: 0,
             message: format!(
-                "number is {} characters long; the limit is {MAX_NUMBER_CHARS}",
-                text.chars().count()
+                "number is {} characters long; the limit is {}",
+                text.chars().count(),
+                limits.chars
             ),
         });
     }
@@ -61,6 +106,7 @@ pub fn parse_number(text: &str) -> Result<ParsedNumber, NumberError> {
         s: text.as_bytes(),
         i: 0,
         radicand: None,
+        max_bits: limits.bits,
     };
     p.skip_ws();
     if p.i == p.s.len() {
@@ -81,6 +127,7 @@ struct Parser<'a> {
     s: &'a [u8],
     i: usize,
     radicand: Option<u64>,
+    max_bits: u64,
 }
 
 const MAX_DEPTH: usize = 32;
@@ -91,6 +138,22 @@ impl Parser<'_> {
             at: self.i,
             message: m.to_string(),
         }
+    }
+    /// `v`, if its exact size is within the limit (checked after every step, so that no
+    /// intermediate value grows beyond twice the limit).
+    fn sized(&self, v: Quadratic, at: usize) -> Result<Quadratic, NumberError> {
+        let bits = crate::OrderedField::bit_size(&v);
+        if bits > self.max_bits {
+            return Err(NumberError {
+                at,
+                message: format!(
+                    "the exact value needs {bits} bits; the limit is {} (about {} decimal digits)",
+                    self.max_bits,
+                    self.max_bits * 3 / 10
+                ),
+            });
+        }
+        Ok(v)
     }
     fn rest_char(&self) -> char {
         std::str::from_utf8(&self.s[self.i..])
@@ -114,9 +177,10 @@ impl Parser<'_> {
         }
         let mut v = self.term(depth)?;
         while let Some(c @ (b'+' | b'-')) = self.peek() {
+            let at = self.i;
             self.i += 1;
             let t = self.term(depth)?;
-            v = if c == b'+' { v + t } else { v - t };
+            v = self.sized(if c == b'+' { v + t } else { v - t }, at)?;
         }
         Ok(v)
     }
@@ -128,7 +192,7 @@ impl Parser<'_> {
             let at = self.i;
             let t = self.unary(depth)?;
             if c == b'*' {
-                v = v * t;
+                v = self.sized(v * t, at - 1)?;
             } else {
                 if crate::OrderedField::is_zero(&t) {
                     return Err(NumberError {
@@ -136,7 +200,7 @@ impl Parser<'_> {
                         message: "division by zero".into(),
                     });
                 }
-                v = v / t;
+                v = self.sized(v / t, at - 1)?;
             }
         }
         Ok(v)
@@ -250,7 +314,7 @@ impl Parser<'_> {
         } else {
             BigRational::new(mantissa, Pow::pow(&ten, (-scale) as u64))
         };
-        Ok(Quadratic::from_rational(r))
+        self.sized(Quadratic::from_rational(r), start)
     }
 
     fn sqrt(&mut self, arg: Quadratic, at: usize) -> Result<Quadratic, NumberError> {
@@ -288,11 +352,17 @@ impl Parser<'_> {
     }
 }
 
-/// n = s²·d with d square-free (trial division; n ≤ 10¹², so at most 10⁶ steps).
+/// n = s²·d with d square-free, for n ≤ [`MAX_RADICAND`] = 10¹².
+///
+/// Trial division by p up to ∛(10¹²) = 10⁴ only (≤ 5000 steps, not the 10⁶ of √n: a file
+/// may hold thousands of square roots of one large prime). What is left, m, has no prime
+/// factor ≤ 10⁴, so at most two (three would exceed 10¹²): m = 1, q, q² or q·q' with q ≠ q'
+/// — a square exactly when it is q², which an integer square root tells.
 pub(crate) fn square_free_split(mut n: u64) -> (u64, u64) {
+    debug_assert!(n <= MAX_RADICAND);
     let (mut s, mut d) = (1u64, 1u64);
     let mut p = 2u64;
-    while p * p <= n {
+    while p <= 10_000 && p * p <= n {
         let mut e = 0;
         while n % p == 0 {
             n /= p;
@@ -304,9 +374,25 @@ pub(crate) fn square_free_split(mut n: u64) -> (u64, u64) {
         }
         p += if p == 2 { 1 } else { 2 };
     }
-    d *= n;
-    let _ = BigInt::one();
+    let r = isqrt(n);
+    if r > 1 && r * r == n {
+        s *= r;
+    } else {
+        d *= n;
+    }
     (s, d)
+}
+
+/// ⌊√n⌋ for n ≤ 10¹² (exact: the float guess is corrected by integer steps).
+fn isqrt(n: u64) -> u64 {
+    let mut r = (n as f64).sqrt() as u64;
+    while r * r > n {
+        r -= 1;
+    }
+    while (r + 1) * (r + 1) <= n {
+        r += 1;
+    }
+    r
 }
 
 #[cfg(test)]
@@ -362,6 +448,101 @@ mod tests {
                 assert!(d % (p * p) != 0, "{n}: d={d} not square-free");
             }
         }
+    }
+
+    /// The old √n trial division, as the reference for large n.
+    fn split_by_full_trial_division(mut n: u64) -> (u64, u64) {
+        let (mut s, mut d, mut p) = (1u64, 1u64, 2u64);
+        while p * p <= n {
+            let mut e = 0;
+            while n % p == 0 {
+                n /= p;
+                e += 1;
+            }
+            s *= p.pow(e / 2);
+            d *= p.pow(e % 2);
+            p += 1;
+        }
+        (s, d * n)
+    }
+
+    #[test]
+    fn square_free_split_of_large_radicands() {
+        // primes and products of primes above the trial bound 10⁴, squares of them, and a
+        // deterministic spread of n up to the limit
+        let (q, q2) = (10_007u64, 10_009u64);
+        let mut ns = vec![
+            999_999_999_989, // the largest prime ≤ 10¹²
+            q * q,
+            q * q2,
+            q * q * 9_973,
+            q * q2 * 9_973,
+            4 * q * q,
+            MAX_RADICAND,
+            999_966_000_289, // 999 983², a prime squared
+            1 << 39,
+        ];
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..300 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            ns.push(x % MAX_RADICAND + 1);
+        }
+        for n in ns {
+            assert_eq!(
+                square_free_split(n),
+                split_by_full_trial_division(n),
+                "n = {n}"
+            );
+        }
+    }
+
+    #[test]
+    fn square_roots_of_a_large_prime_are_cheap() {
+        // A file may hold thousands of them; each must not cost 10⁶ divisions.
+        let t = std::time::Instant::now();
+        for _ in 0..20_000 {
+            parse_number("sqrt(999999999989)").unwrap();
+        }
+        assert!(t.elapsed().as_secs_f64() < 5.0, "{:?}", t.elapsed());
+    }
+
+    #[test]
+    fn values_beyond_the_bit_limit_are_refused_at_the_step_that_grows_them() {
+        // every single literal the other limits allow fits
+        let longest = format!("1.{}e-400", "7".repeat(190));
+        assert!(parse_number(&longest).is_ok());
+        assert!(parse_number("1e400*1e400*1e400").is_ok());
+        let e = parse_number("1e400*1e400*1e400*1e400").unwrap_err();
+        assert_eq!(
+            e.message,
+            "the exact value needs 5318 bits; the limit is 4096 (about 1228 decimal digits)"
+        );
+        assert_eq!(e.at, 17, "the fourth `*`");
+        let e = parse_number("1/1e400/1e400/1e400/1e400").unwrap_err();
+        assert!(e.message.starts_with("the exact value needs"), "{e}");
+        let e = parse_number("1e400*1e400+1e-400*1e-400").unwrap_err();
+        assert!(e.message.starts_with("the exact value needs"), "{e}");
+    }
+
+    #[test]
+    fn printed_values_read_back_beyond_the_input_limits() {
+        let long = format!("-1/{}", "3".repeat(600));
+        assert!(parse_number(&long)
+            .unwrap_err()
+            .message
+            .contains("limit is 200"));
+        let v = parse_value(&long).unwrap().value;
+        assert_eq!(v.to_string(), long);
+        let big = format!("{}*sqrt(2)", "9".repeat(2000));
+        assert_eq!(parse_value(&big).unwrap().value.to_string(), big);
+        assert!(parse_value(&"1".repeat(MAX_VALUE_CHARS + 1))
+            .unwrap_err()
+            .message
+            .contains("limit is 100000"));
+        // the grammar is the same
+        assert_eq!(parse_value("1/0").unwrap_err().message, "division by zero");
     }
 
     #[test]

@@ -124,7 +124,7 @@ pub(crate) struct TopePiece<F> {
 
 /// Distinct relative-interior sign vectors name distinct sets; a set is contained in another
 /// iff its sign vector conforms to the other's. Keep the maximal ones, sorted by sign string.
-fn maximal_pieces<F: OrderedField>(candidates: Vec<TopePiece<F>>) -> Vec<Piece<F>> {
+pub(crate) fn maximal_pieces<F: OrderedField>(candidates: Vec<TopePiece<F>>) -> Vec<Piece<F>> {
     let mut by_signs: BTreeMap<String, TopePiece<F>> = BTreeMap::new();
     for c in candidates {
         by_signs.entry(c.signs.to_string()).or_insert(c);

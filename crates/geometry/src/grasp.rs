@@ -77,22 +77,25 @@ impl<F: OrderedField> GraspMatrix<F> {
         rank(&rows) == self.rank()
     }
 
+    /// Ḡ diag(σ) Ḡᵀ (3×3).
+    pub fn weighted_gram(&self, sigma: &[F]) -> Vec<Vec<F>> {
+        let rows = self.rows();
+        let entry = |a: usize, b: usize| {
+            rows[a]
+                .iter()
+                .zip(&rows[b])
+                .zip(sigma)
+                .fold(F::zero(), |s, ((x, y), sg)| s + x.clone() * y * sg)
+        };
+        (0..3)
+            .map(|a| (0..3).map(|b| entry(a, b)).collect())
+            .collect()
+    }
+
     /// −Ḡ†w: the least-norm y with Ḡ y = −w, i.e. y = Ḡᵀz with ḠḠᵀz = −w (z any solution
     /// when rank < 3; y is unique). `None` if w is not in the range of Ḡ.
     pub fn min_norm_solution(&self, w: &[F; 3]) -> Option<Vec<F>> {
-        let rows = self.rows();
-        let gram: Vec<Vec<F>> = (0..3)
-            .map(|a| {
-                (0..3)
-                    .map(|b| {
-                        rows[a]
-                            .iter()
-                            .zip(&rows[b])
-                            .fold(F::zero(), |s, (x, y)| s + x.clone() * y)
-                    })
-                    .collect()
-            })
-            .collect();
+        let gram = self.weighted_gram(&vec![F::one(); self.dim()]);
         let rhs: Vec<F> = w.iter().map(|x| -x.clone()).collect();
         let z = solve_square(&gram, &rhs).or_else(|| solve_any(&gram, &rhs, 3))?;
         let y: Vec<F> = self

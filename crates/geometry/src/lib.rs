@@ -6,6 +6,7 @@
 //! - [`basic`]: basic solutions, the vertices of P̄ (MATH.md fact 3).
 //! - [`bound`]: pieces, facets and vertices of P̄ by two independent routes.
 //! - [`response`]: the unique force change for a known stiffness Σ (eq. 25).
+//! - [`stiffness`]: the bound sharpened by stiffness intervals (Corollary 3.2).
 
 pub mod basic;
 pub mod bound;
@@ -15,9 +16,12 @@ pub mod grasp;
 pub mod linalg;
 pub mod response;
 pub mod signs;
+pub mod stiffness;
 pub mod topes;
+pub mod wrench_set;
 
 pub use basic::{basic_solutions, BasicSolution};
 pub use bound::{bound, Algorithm, Bound, BoundError, Piece};
 pub use grasp::{GraspMatrix, PointContact};
 pub use signs::SignVector;
+pub use wrench_set::bound_over_set;

@@ -64,11 +64,7 @@ pub fn null_space<F: OrderedField>(rows: &[Vec<F>], cols: usize) -> Vec<Vec<F>> 
 /// Solves A x = b for square nonsingular A; `None` if A is singular.
 pub fn solve_square<F: OrderedField>(a: &[Vec<F>], b: &[F]) -> Option<Vec<F>> {
     let n = a.len();
-    let mut m: Vec<Vec<F>> = a
-        .iter()
-        .zip(b)
-        .map(|(row, bi)| row.iter().cloned().chain([bi.clone()]).collect())
-        .collect();
+    let mut m = augmented(a, b);
     let pivots = row_reduce(&mut m);
     if pivots.len() < n || pivots.iter().any(|&p| p >= n) {
         return None;
@@ -78,11 +74,7 @@ pub fn solve_square<F: OrderedField>(a: &[Vec<F>], b: &[F]) -> Option<Vec<F>> {
 
 /// Some solution of A x = b (A any shape), or `None` if the system is inconsistent.
 pub fn solve_any<F: OrderedField>(a: &[Vec<F>], b: &[F], cols: usize) -> Option<Vec<F>> {
-    let mut m: Vec<Vec<F>> = a
-        .iter()
-        .zip(b)
-        .map(|(row, bi)| row.iter().cloned().chain([bi.clone()]).collect())
-        .collect();
+    let mut m = augmented(a, b);
     let pivots = row_reduce(&mut m);
     if pivots.last() == Some(&cols) {
         return None;
@@ -92,6 +84,14 @@ pub fn solve_any<F: OrderedField>(a: &[Vec<F>], b: &[F], cols: usize) -> Option<
         x[p] = m[r][cols].clone();
     }
     Some(x)
+}
+
+/// [A | b] by rows.
+fn augmented<F: OrderedField>(a: &[Vec<F>], b: &[F]) -> Vec<Vec<F>> {
+    a.iter()
+        .zip(b)
+        .map(|(row, bi)| row.iter().cloned().chain([bi.clone()]).collect())
+        .collect()
 }
 
 /// The affine dimension of a finite point set (−1 for none is reported as `None`).

@@ -7,21 +7,7 @@ use polybound_exact::OrderedField;
 
 /// y(Σ) for σ_j > 0 (in α coordinates); `None` if w is not in the range of Ḡ.
 pub fn response<F: OrderedField>(g: &GraspMatrix<F>, sigma: &[F], w: &[F; 3]) -> Option<Vec<F>> {
-    let rows = g.rows();
-    // K = Ḡ Σ Ḡᵀ (3×3)
-    let k: Vec<Vec<F>> = (0..3)
-        .map(|a| {
-            (0..3)
-                .map(|b| {
-                    rows[a]
-                        .iter()
-                        .zip(&rows[b])
-                        .zip(sigma)
-                        .fold(F::zero(), |s, ((x, y), sg)| s + x.clone() * y * sg)
-                })
-                .collect()
-        })
-        .collect();
+    let k = g.weighted_gram(sigma);
     let rhs = w.to_vec();
     let q = solve_square(&k, &rhs).or_else(|| solve_any(&k, &rhs, 3))?;
     let y: Vec<F> = g

@@ -1,0 +1,166 @@
+//! `polybound preload`: preload synthesis — the least scale of the file's preload and an
+//! optimal equilibrium preload (`polybound-signoff::synthesis`), as a report.
+
+use crate::check::{float_unavailable, setup, unbalanced_error};
+use crate::{CoreError, Engine};
+use polybound_exact::{OrderedField, Quadratic, Rational};
+use polybound_model::report::{OptimalPreload, PreloadEntry, PreloadReport, PreloadRequirement};
+use polybound_model::{coordinate_labels, Grasp};
+use polybound_signoff::{
+    evaluate, min_preload_scale, synthesize, vertices, Objective, Setup, SynthesisFailure,
+};
+
+#[derive(Clone, Debug, Default)]
+pub struct PreloadOptions {
+    pub engine: Engine,
+    pub objective: Objective,
+}
+
+/// The preload report; `optimal_passes` re-checks the optimal preload with the sign-off's
+/// own evaluation (it must pass: closed cones, exact).
+#[derive(Clone, Debug)]
+pub struct PreloadOutput {
+    pub report: PreloadReport<String>,
+    pub optimal_passes: Option<bool>,
+}
+
+pub fn preload_report(
+    g: &Grasp<Quadratic>,
+    opts: &PreloadOptions,
+) -> Result<PreloadOutput, CoreError> {
+    if opts.engine == Engine::Float {
+        return Err(float_unavailable("preload"));
+    }
+    match g.radicand {
+        None => preload_in::<Rational>(g, opts.objective),
+        Some(_) => preload_in::<Quadratic>(g, opts.objective),
+    }
+}
+
+fn strings<F: OrderedField>(v: &[F]) -> Vec<String> {
+    v.iter().map(|x| x.exact_string()).collect()
+}
+
+/// (α_t, α_n) as the world force α_t t + α_n n.
+fn world_force<F: OrderedField>(normal: &[F; 2], p: &[F; 2]) -> [F; 2] {
+    let t = [normal[1].clone(), -normal[0].clone()];
+    [
+        p[0].clone() * &t[0] + p[1].clone() * &normal[0],
+        p[0].clone() * &t[1] + p[1].clone() * &normal[1],
+    ]
+}
+
+fn preload_in<F: OrderedField>(
+    g: &Grasp<Quadratic>,
+    objective: Objective,
+) -> Result<PreloadOutput, CoreError> {
+    let s: Setup<F> = setup(g, "preload")?;
+    let gf: Grasp<F> = g
+        .convert()
+        .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
+    let vs = vertices(&s.grasp, &s.wrench_vertices).map_err(|e| unbalanced_error(g, &e))?;
+    let k = s.contacts();
+    let scale = s
+        .preload
+        .as_ref()
+        .and_then(|p| min_preload_scale(&vs, &s.friction, p));
+    let scaled = match (&s.preload, &scale) {
+        (Some(p), Some(l)) => Some(
+            p.iter()
+                .map(|c| {
+                    vec![
+                        (l.clone() * &c[0]).exact_string(),
+                        (l.clone() * &c[1]).exact_string(),
+                    ]
+                })
+                .collect(),
+        ),
+        _ => None,
+    };
+    let result = synthesize(&s.grasp, &vs, &s.friction, objective);
+    let req = match &result {
+        Ok(x) => x.requirements.clone(),
+        Err(f) => f.requirements.clone(),
+    };
+    let requirements = req
+        .iter()
+        .enumerate()
+        .map(|(i, r)| PreloadRequirement {
+            contact: i + 1,
+            friction: s.friction[i].exact_string(),
+            normal: r[0].exact_string(),
+            slip_positive: r[1].exact_string(),
+            slip_negative: r[2].exact_string(),
+        })
+        .collect();
+    let (optimal, optimal_passes) = match result {
+        Ok(x) => {
+            let passes = evaluate(&vs, &s.friction, &x.preload).worst.is_none();
+            let entries = x
+                .preload
+                .iter()
+                .enumerate()
+                .map(|(i, p)| PreloadEntry {
+                    contact: i + 1,
+                    tangential: p[0].exact_string(),
+                    normal: p[1].exact_string(),
+                    force: strings(&world_force(&gf.contacts[i].normal, p)),
+                })
+                .collect();
+            (
+                OptimalPreload {
+                    feasible: true,
+                    value: Some(x.value.exact_string()),
+                    preload: Some(entries),
+                    reason: None,
+                    conflicting_contacts: None,
+                    interior_margin: None,
+                },
+                Some(passes),
+            )
+        }
+        Err(f) => (infeasible(&f), None),
+    };
+    Ok(PreloadOutput {
+        report: PreloadReport {
+            engine: "exact".into(),
+            field: g.field_name(),
+            coordinates: coordinate_labels(k),
+            objective: objective.name().into(),
+            given_preload: s
+                .preload
+                .as_ref()
+                .map(|p| p.iter().map(|c| strings(c)).collect()),
+            min_preload_scale: scale.map(|l| l.exact_string()),
+            scaled_preload: scaled,
+            requirements,
+            optimal,
+        },
+        optimal_passes,
+    })
+}
+
+fn infeasible<F: OrderedField>(f: &SynthesisFailure<F>) -> OptimalPreload<String> {
+    let list = f
+        .conflicting_contacts
+        .iter()
+        .map(|i| (i + 1).to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let reason = format!(
+        "no equilibrium preload keeps every contact in its friction cone for the whole wrench set: \
+         no preload in the kernel of the grasp matrix lies strictly inside every cone \
+         (largest common slack {}; Lemma 5.1 needs a force-closure preload), so the friction \
+         is too small for this geometry; the cone constraints of contacts {{{list}}} already \
+         conflict (a larger friction coefficient there, or a different contact layout, is needed)",
+        f.interior_margin.exact_string()
+    );
+    OptimalPreload {
+        feasible: false,
+        value: None,
+        preload: None,
+        reason: Some(reason),
+        conflicting_contacts: Some(f.conflicting_contacts.iter().map(|i| i + 1).collect()),
+        interior_margin: Some(f.interior_margin.exact_string()),
+    }
+}

@@ -1,0 +1,135 @@
+//! A stiffness that realises a vertex of P̄: the proof that a failing vertex is physical.
+//!
+//! A vertex y of P̄(w) lies in the closed orthant K̄_X of some tope X. Take p strictly inside
+//! the cell of −X, so sign(ḡ_j·p) = −X_j. With σ_j = −y_j/(ḡ_j·p) > 0 where y_j ≠ 0 we get
+//! y_j = −σ_j ḡ_j·p on the support of y; off the support y_j = 0 needs σ_j = 0, which a
+//! stiffness may not be, so σ_j = ε there. The eq.-(25) response y(Σ_ε) → y as ε → 0⁺ (the
+//! support's columns are independent, so the limit system has y as its unique solution);
+//! we shrink ε = 10⁻¹, 10⁻², … (relative to the smallest σ on the support, so the scale of
+//! p does not matter) until the response is within 1 % of y in the max norm, relative to
+//! max|y| (absolute when y = 0).
+//!
+//! σ is reported in α coordinates (V = −ΣḠᵀq̇ on α components). Values outside Q (in a
+//! Q(√d) file) are rounded to 15 significant digits, which the 1 % test then covers.
+
+use polybound_exact::{approx_decimal, parse_number, OrderedField, Rational};
+use polybound_geometry::response::response;
+use polybound_geometry::topes::{interior_point, topes};
+use polybound_geometry::{GraspMatrix, SignVector};
+
+/// How small ε may get (10^−MAX_EPSILON_EXPONENT).
+pub const MAX_EPSILON_EXPONENT: u32 = 12;
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StiffnessWitness<F> {
+    /// The tope X whose closed orthant holds y (`None` if none was found: a logic error).
+    pub tope: Option<SignVector>,
+    /// The stiffness found, α coordinates, exact rationals; `None` when no ε worked.
+    pub stiffness: Option<Vec<Rational>>,
+    /// ε relative to the smallest support stiffness, as 10^−exponent.
+    pub epsilon_exponent: Option<u32>,
+    /// The eq.-(25) response of `stiffness`.
+    pub response: Option<Vec<F>>,
+    /// max_j |response_j − y_j|.
+    pub distance: Option<F>,
+    /// The 1 % tolerance the distance was held to.
+    pub tolerance: F,
+}
+
+impl<F: OrderedField> StiffnessWitness<F> {
+    pub fn found(&self) -> bool {
+        self.stiffness.is_some()
+    }
+}
+
+fn to_rational<F: OrderedField>(v: &F) -> Rational {
+    if let Some(r) = v.to_quadratic().as_rational() {
+        return r.clone();
+    }
+    let text = approx_decimal(v, 15);
+    parse_number(&text)
+        .ok()
+        .and_then(|p| p.value.as_rational().cloned())
+        .unwrap_or_else(|| Rational::from_i64(1))
+}
+
+fn max_abs<F: OrderedField>(v: impl Iterator<Item = F>) -> F {
+    v.fold(F::zero(), |m, x| {
+        let a = x.abs();
+        if a > m {
+            a
+        } else {
+            m
+        }
+    })
+}
+
+/// Finds Σ whose response to `w` is within 1 % of `y` (a point of P̄(w), e.g. a vertex).
+pub fn stiffness_witness<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    y: &[F],
+    w: &[F; 3],
+) -> StiffnessWitness<F> {
+    let size = max_abs(y.iter().cloned());
+    let hundred = F::from_i64(100);
+    let tolerance = if size.is_zero() {
+        F::one() / &hundred
+    } else {
+        size.clone() / &hundred
+    };
+    let mut out = StiffnessWitness {
+        tope: None,
+        stiffness: None,
+        epsilon_exponent: None,
+        response: None,
+        distance: None,
+        tolerance,
+    };
+    let signs = SignVector::of(y);
+    let Some(x) = topes(g).into_iter().find(|x| signs.conforms_to(x)) else {
+        return out;
+    };
+    out.tope = Some(x.clone());
+    let Some(p) = interior_point(g, &x.negated()) else {
+        return out;
+    };
+    let gp: Vec<F> = g
+        .columns
+        .iter()
+        .map(|c| c[0].clone() * &p[0] + c[1].clone() * &p[1] + c[2].clone() * &p[2])
+        .collect();
+    // σ on the support of y (positive: sign y_j = X_j = −sign ḡ_j·p).
+    let support: Vec<Option<Rational>> = y
+        .iter()
+        .zip(&gp)
+        .map(|(yj, gj)| (!yj.is_zero()).then(|| to_rational(&(-yj.clone() / gj))))
+        .collect();
+    let smallest = support
+        .iter()
+        .flatten()
+        .min()
+        .cloned()
+        .unwrap_or_else(|| Rational::from_i64(1));
+    let ten = Rational::from_i64(10);
+    let mut eps = smallest;
+    for e in 1..=MAX_EPSILON_EXPONENT {
+        eps /= &ten;
+        let sigma: Vec<Rational> = support
+            .iter()
+            .map(|s| s.clone().unwrap_or_else(|| eps.clone()))
+            .collect();
+        let sigma_f: Vec<F> = sigma.iter().map(F::from_rational).collect();
+        let Some(resp) = response(g, &sigma_f, w) else {
+            continue;
+        };
+        let dist = max_abs(resp.iter().zip(y).map(|(a, b)| a.clone() - b));
+        if dist <= out.tolerance {
+            out.stiffness = Some(sigma);
+            out.epsilon_exponent = Some(e);
+            out.response = Some(resp);
+            out.distance = Some(dist);
+            return out;
+        }
+    }
+    out
+}
