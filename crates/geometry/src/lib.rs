@@ -16,7 +16,6 @@ pub mod grasp;
 pub mod linalg;
 pub mod response;
 pub mod signs;
-pub mod stiffness;
 pub mod topes;
 pub mod wrench_set;
 
