@@ -72,7 +72,9 @@ fn main() -> ExitCode {
 /// only when complete).
 fn with_budget(cli: Cli, seconds: f64) -> Result<u8, String> {
     if !(seconds.is_finite() && seconds > 0.0) {
-        return Err(format!("--timeout must be a positive number of seconds, got {seconds}"));
+        return Err(format!(
+            "--timeout must be a positive number of seconds, got {seconds}"
+        ));
     }
     let what = cli.command.input_name();
     let (tx, rx) = std::sync::mpsc::channel();

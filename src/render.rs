@@ -26,8 +26,7 @@ pub fn bound_text(g: &Grasp<Quadratic>, out: &BoundOutput) -> String {
             let _ = writeln!(
                 s,
                 "polyhedral bound P̄ (exact, in {}), {}",
-                r.field,
-                e.wrench
+                r.field, e.wrench
             );
             if r.wrench_choice != "the file's wrench" {
                 let _ = writeln!(s, "  computed for {}", r.wrench_choice);

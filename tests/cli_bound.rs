@@ -5,7 +5,11 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn polybound(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polybound")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().expect("runs")
+    Command::new(env!("CARGO_BIN_EXE_polybound"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs")
 }
 
 fn stdout(o: &Output) -> String {
@@ -56,7 +60,13 @@ fn example4_json_report() {
 /// `--algorithm simplex` (the paper's LP route) prints the same report as the default.
 #[test]
 fn simplex_route_prints_the_same_reports() {
-    for f in ["example1", "example2-vertical", "example2-horizontal", "example3", "example4"] {
+    for f in [
+        "example1",
+        "example2-vertical",
+        "example2-horizontal",
+        "example3",
+        "example4",
+    ] {
         let path = format!("fixtures/paper/{f}.json");
         let a = polybound(&["bound", &path, "--json"]);
         let b = polybound(&["bound", &path, "--json", "--algorithm", "simplex"]);
@@ -70,14 +80,24 @@ fn bound_on(name: &str, text: &str) -> (Option<i32>, String) {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_polybound")).arg("bound").arg(&path).output().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_polybound"))
+        .arg("bound")
+        .arg(&path)
+        .output()
+        .unwrap();
     assert!(stdout(&o).is_empty(), "a failed run prints no report");
     let err = stderr(&o);
     assert_eq!(err.lines().count(), 1, "one line: {err}");
-    (o.status.code(), err.replace(&format!("{}", path.display()), name).trim_end().to_string())
+    (
+        o.status.code(),
+        err.replace(&format!("{}", path.display()), name)
+            .trim_end()
+            .to_string(),
+    )
 }
 
-const TWO: &str = r#"[{"position": [0, 0], "normal": [0, 1]}, {"position": [1, 0], "normal": [0, 1]}]"#;
+const TWO: &str =
+    r#"[{"position": [0, 0], "normal": [0, 1]}, {"position": [1, 0], "normal": [0, 1]}]"#;
 
 #[test]
 fn bad_inputs_exit_2_with_one_message_naming_file_and_field() {
@@ -167,7 +187,9 @@ fn bad_inputs_exit_2_with_one_message_naming_file_and_field() {
     for (name, text, want) in &cases {
         let (code, got) = bound_on(name, text);
         if code != Some(2) || got != *want {
-            failures.push(format!("{name}: exit {code:?}\n  got:  {got}\n  want: {want}"));
+            failures.push(format!(
+                "{name}: exit {code:?}\n  got:  {got}\n  want: {want}"
+            ));
         }
     }
     assert!(failures.is_empty(), "\n{}", failures.join("\n"));
@@ -177,13 +199,35 @@ fn bad_inputs_exit_2_with_one_message_naming_file_and_field() {
 fn missing_file_and_bad_flags_exit_2() {
     let o = polybound(&["bound", "no/such/file.json"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).starts_with("polybound: no/such/file.json: cannot read:"), "{}", stderr(&o));
-    let o = polybound(&["bound", "fixtures/paper/example3.json", "--engine", "quantum"]);
+    assert!(
+        stderr(&o).starts_with("polybound: no/such/file.json: cannot read:"),
+        "{}",
+        stderr(&o)
+    );
+    let o = polybound(&[
+        "bound",
+        "fixtures/paper/example3.json",
+        "--engine",
+        "quantum",
+    ]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("invalid value 'quantum' for '--engine"), "{}", stderr(&o));
-    let o = polybound(&["bound", "fixtures/paper/example3.json", "--wrench-vertex", "2"]);
+    assert!(
+        stderr(&o).contains("invalid value 'quantum' for '--engine"),
+        "{}",
+        stderr(&o)
+    );
+    let o = polybound(&[
+        "bound",
+        "fixtures/paper/example3.json",
+        "--wrench-vertex",
+        "2",
+    ]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--wrench-vertex 2 is out of range: the wrench set has 1 vertices"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--wrench-vertex 2 is out of range: the wrench set has 1 vertices"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
@@ -191,7 +235,13 @@ fn help_teaches() {
     let o = polybound(&["bound", "--help"]);
     assert_eq!(o.status.code(), Some(0));
     let h = stdout(&o);
-    for needle in ["--json", "--engine", "--algorithm", "--wrench-vertex", "FILE"] {
+    for needle in [
+        "--json",
+        "--engine",
+        "--algorithm",
+        "--wrench-vertex",
+        "FILE",
+    ] {
         assert!(h.contains(needle), "bound --help lacks {needle}:\n{h}");
     }
 }
@@ -204,21 +254,41 @@ fn timeout_ends_work_with_exit_2() {
     let contacts: Vec<String> = (0i64..150)
         .map(|i| {
             let (x, y) = (i % 13 - 6, i / 13 - 6);
-            format!(r#"{{"position": [{x}, {y}], "normal": [{}, {}]}}"#, -x.signum().max(1) * (1 + i % 3), 1 + i % 5)
+            format!(
+                r#"{{"position": [{x}, {y}], "normal": [{}, {}]}}"#,
+                -x.signum().max(1) * (1 + i % 3),
+                1 + i % 5
+            )
         })
         .collect();
-    let text = format!(r#"{{"contacts": [{}], "wrench": [1, 2, 3]}}"#, contacts.join(", "));
+    let text = format!(
+        r#"{{"contacts": [{}], "wrench": [1, 2, 3]}}"#,
+        contacts.join(", ")
+    );
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
     let path = dir.join("big-grasp.json");
     std::fs::write(&path, text).unwrap();
     let start = std::time::Instant::now();
-    let o = Command::new(env!("CARGO_BIN_EXE_polybound")).args(["bound", "--timeout", "0.2"]).arg(&path).output().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_polybound"))
+        .args(["bound", "--timeout", "0.2"])
+        .arg(&path)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2));
-    assert_eq!(stderr(&o).trim_end(), format!("polybound: {}: time budget of 0.2 s exceeded", path.display()));
+    assert_eq!(
+        stderr(&o).trim_end(),
+        format!(
+            "polybound: {}: time budget of 0.2 s exceeded",
+            path.display()
+        )
+    );
     assert!(start.elapsed().as_secs_f64() < 10.0);
     let o = polybound(&["bound", "fixtures/paper/example1.json", "--timeout=0"]);
     assert_eq!(o.status.code(), Some(2));
-    assert_eq!(stderr(&o).trim_end(), "polybound: --timeout must be a positive number of seconds, got 0");
+    assert_eq!(
+        stderr(&o).trim_end(),
+        "polybound: --timeout must be a positive number of seconds, got 0"
+    );
 }
 
 /// A wrench set: by default the nominal wrench (here the centroid (0, 3/2, 0) of the two
@@ -227,16 +297,33 @@ fn timeout_ends_work_with_exit_2() {
 fn wrench_sets_choose_what_to_bound() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
     let path = dir.join("wrench-set.json");
-    std::fs::write(&path, format!(r#"{{"contacts": {TWO}, "wrenches": [[0, 1, 0], [0, 2, 0]]}}"#)).unwrap();
+    std::fs::write(
+        &path,
+        format!(r#"{{"contacts": {TWO}, "wrenches": [[0, 1, 0], [0, 2, 0]]}}"#),
+    )
+    .unwrap();
     let run = |extra: &[&str]| {
-        let o = Command::new(env!("CARGO_BIN_EXE_polybound")).arg("bound").arg(&path).arg("--json").args(extra).output().unwrap();
-        (o.status.code(), serde_json::from_slice::<serde_json::Value>(&o.stdout).ok(), stderr(&o))
+        let o = Command::new(env!("CARGO_BIN_EXE_polybound"))
+            .arg("bound")
+            .arg(&path)
+            .arg("--json")
+            .args(extra)
+            .output()
+            .unwrap();
+        (
+            o.status.code(),
+            serde_json::from_slice::<serde_json::Value>(&o.stdout).ok(),
+            stderr(&o),
+        )
     };
     let (code, r, _) = run(&[]);
     assert_eq!(code, Some(0));
     let r = r.unwrap();
     assert_eq!(r["wrenches"], serde_json::json!([["0", "3/2", "0"]]));
-    assert!(r["wrench_choice"].as_str().unwrap().starts_with("the centroid of the wrench set's 2 vertices"));
+    assert!(r["wrench_choice"]
+        .as_str()
+        .unwrap()
+        .starts_with("the centroid of the wrench set's 2 vertices"));
     let (code, r, _) = run(&["--wrench-vertex", "2"]);
     assert_eq!(code, Some(0));
     assert_eq!(r.unwrap()["wrenches"], serde_json::json!([["0", "2", "0"]]));
@@ -246,7 +333,15 @@ fn wrench_sets_choose_what_to_bound() {
     assert_eq!(r["wrenches"].as_array().unwrap().len(), 2);
     // The union over a segment of wrenches is one dimension more than each P̄_w.
     let (_, single, _) = run(&["--wrench-vertex", "1"]);
-    let dim = |v: &serde_json::Value| v["pieces"].as_array().unwrap().iter().map(|p| p["dimension"].as_u64().unwrap()).max().unwrap();
+    let dim = |v: &serde_json::Value| {
+        v["pieces"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p["dimension"].as_u64().unwrap())
+            .max()
+            .unwrap()
+    };
     assert_eq!(dim(&r), dim(&single.unwrap()) + 1);
     let (code, _, err) = run(&["--whole-set", "--wrench-vertex", "1"]);
     assert_eq!(code, Some(2));

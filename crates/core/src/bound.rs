@@ -43,7 +43,10 @@ pub fn chosen_wrenches(
 ) -> Result<(Vec<Wrench<Quadratic>>, String), CoreError> {
     let vs = g.wrench.vertices();
     if whole_set && vertex.is_some() {
-        return Err(CoreError::at("wrench", "--whole-set and --wrench-vertex exclude each other"));
+        return Err(CoreError::at(
+            "wrench",
+            "--whole-set and --wrench-vertex exclude each other",
+        ));
     }
     match (vertex, &g.wrench) {
         (Some(i), _) if i >= 1 && i <= vs.len() => {
@@ -121,17 +124,31 @@ fn exact_in<F: OrderedField>(
         .iter()
         .map(|v| v.iter().map(|x| approx_decimal(x, 6)).collect())
         .collect();
-    let show = |w: &Wrench<Quadratic>| format!("({})", w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", "));
+    let show = |w: &Wrench<Quadratic>| {
+        format!(
+            "({})",
+            w.iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    };
     Ok(ExactBound {
         report: BoundReport {
-            wrenches: ws.iter().map(|w| w.iter().map(|x| x.exact_string()).collect()).collect(),
+            wrenches: ws
+                .iter()
+                .map(|w| w.iter().map(|x| x.exact_string()).collect())
+                .collect(),
             wrench_choice: choice.to_string(),
             ..exact_report(&b, gf.contacts.len(), &g.field_name())
         },
         vertex_decimals,
         wrench: match ws {
             [w] => format!("wrench {}", show(w)),
-            _ => format!("wrench set conv{{{}}}", ws.iter().map(show).collect::<Vec<_>>().join(", ")),
+            _ => format!(
+                "wrench set conv{{{}}}",
+                ws.iter().map(show).collect::<Vec<_>>().join(", ")
+            ),
         },
     })
 }

@@ -38,7 +38,8 @@ impl Mask {
 
     /// Nonzero signs of `self` agree with tope `x` (which has no zeros).
     fn conforms_to(&self, x: &Mask) -> bool {
-        self.pos.iter().zip(&x.neg).all(|(p, n)| p & n == 0) && self.neg.iter().zip(&x.pos).all(|(n, p)| n & p == 0)
+        self.pos.iter().zip(&x.neg).all(|(p, n)| p & n == 0)
+            && self.neg.iter().zip(&x.pos).all(|(n, p)| n & p == 0)
     }
 
     fn support(&self) -> Vec<u64> {
@@ -50,15 +51,24 @@ fn bit(m: &[u64], j: usize) -> bool {
     m[j / 64] >> (j % 64) & 1 == 1
 }
 
-pub(crate) fn tope_pieces<F: OrderedField>(g: &GraspMatrix<F>, w: &[F; 3], topes: &[SignVector]) -> Vec<(SignVector, TopePiece<F>)> {
+pub(crate) fn tope_pieces<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    w: &[F; 3],
+    topes: &[SignVector],
+) -> Vec<(SignVector, TopePiece<F>)> {
     let vertices = distinct_points(&basic_solutions(g, w));
-    let masks: Vec<Mask> = vertices.iter().map(|v| Mask::of(&SignVector::of(v))).collect();
+    let masks: Vec<Mask> = vertices
+        .iter()
+        .map(|v| Mask::of(&SignVector::of(v)))
+        .collect();
     let supports: Vec<Vec<u64>> = masks.iter().map(Mask::support).collect();
     let n = g.dim();
     let mut out = Vec::new();
     for x in topes {
         let xm = Mask::of(x);
-        let members: Vec<usize> = (0..vertices.len()).filter(|&i| masks[i].conforms_to(&xm)).collect();
+        let members: Vec<usize> = (0..vertices.len())
+            .filter(|&i| masks[i].conforms_to(&xm))
+            .collect();
         if members.is_empty() {
             continue; // U misses K̄_X: a nonempty bounded polytope has a vertex
         }
@@ -69,7 +79,11 @@ pub(crate) fn tope_pieces<F: OrderedField>(g: &GraspMatrix<F>, w: &[F; 3], topes
                 *u |= s;
             }
         }
-        let relint = SignVector((0..n).map(|j| if bit(&union, j) { x.0[j] } else { 0 }).collect());
+        let relint = SignVector(
+            (0..n)
+                .map(|j| if bit(&union, j) { x.0[j] } else { 0 })
+                .collect(),
+        );
         let dimension = affine_hull_dimension(g, &relint);
         let facets = if dimension == 0 {
             Vec::new()
@@ -89,13 +103,22 @@ pub(crate) fn tope_pieces<F: OrderedField>(g: &GraspMatrix<F>, w: &[F; 3], topes
                         }
                     }
                     any && {
-                        let face = SignVector((0..n).map(|c| if bit(&face_union, c) { 1 } else { 0 }).collect());
+                        let face = SignVector(
+                            (0..n)
+                                .map(|c| if bit(&face_union, c) { 1 } else { 0 })
+                                .collect(),
+                        );
                         affine_hull_dimension(g, &face) + 1 == dimension
                     }
                 })
                 .collect()
         };
-        let piece = TopePiece { signs: relint, dimension, facets, vertices: members.iter().map(|&i| vertices[i].clone()).collect() };
+        let piece = TopePiece {
+            signs: relint,
+            dimension,
+            facets,
+            vertices: members.iter().map(|&i| vertices[i].clone()).collect(),
+        };
         out.push((x.clone(), piece));
     }
     out

@@ -12,7 +12,8 @@ use polybound_geometry::{bound, Algorithm, GraspMatrix, SignVector};
 use proptest::prelude::*;
 
 fn contact() -> impl Strategy<Value = (i64, i64, i64, i64)> {
-    (-4i64..=4, -4i64..=4, -3i64..=3, -3i64..=3).prop_filter("nonzero normal", |c| c.2 != 0 || c.3 != 0)
+    (-4i64..=4, -4i64..=4, -3i64..=3, -3i64..=3)
+        .prop_filter("nonzero normal", |c| c.2 != 0 || c.3 != 0)
 }
 
 fn grasp(kmin: usize, kmax: usize) -> impl Strategy<Value = GraspMatrix<Rational>> {
@@ -27,7 +28,13 @@ fn wrench() -> impl Strategy<Value = [Rational; 3]> {
 fn brute_force_topes(g: &GraspMatrix<Rational>) -> Vec<SignVector> {
     let n = g.dim();
     let mut out: Vec<SignVector> = (0u32..1 << n)
-        .map(|bits| SignVector((0..n).map(|j| if bits >> j & 1 == 1 { 1 } else { -1 }).collect()))
+        .map(|bits| {
+            SignVector(
+                (0..n)
+                    .map(|j| if bits >> j & 1 == 1 { 1 } else { -1 })
+                    .collect(),
+            )
+        })
         .filter(|x| interior_point(g, x).is_some())
         .collect();
     out.sort();
@@ -72,20 +79,35 @@ fn routes_agree(g: &GraspMatrix<Rational>, w: &[Rational; 3]) -> Result<(), Test
             prop_assert!(b.pieces.len() <= b.topes.len());
             for v in &b.vertices {
                 let back = g.apply(v);
-                prop_assert!(back.iter().zip(&w).all(|(x, y)| (x.clone() + y).is_zero()), "vertex not in U");
+                prop_assert!(
+                    back.iter().zip(&w).all(|(x, y)| (x.clone() + y).is_zero()),
+                    "vertex not in U"
+                );
             }
             // Dimensions and facets against plain affine ranks of the vertex sets (MATH.md fact 5).
             for p in &b.pieces {
                 let vs: Vec<&Vec<Rational>> = p.vertices.iter().collect();
                 prop_assert_eq!(affine_dimension(&vs), Some(p.dimension));
                 for j in 0..g.dim() {
-                    let face: Vec<&Vec<Rational>> = vs.iter().copied().filter(|v| v[j].is_zero()).collect();
-                    let is_facet = p.signs.0[j] != 0 && p.dimension > 0 && affine_dimension(&face).map(|d| d + 1) == Some(p.dimension);
-                    prop_assert_eq!(is_facet, p.facets.contains(&j), "facet {} of {}", j, p.signs);
+                    let face: Vec<&Vec<Rational>> =
+                        vs.iter().copied().filter(|v| v[j].is_zero()).collect();
+                    let is_facet = p.signs.0[j] != 0
+                        && p.dimension > 0
+                        && affine_dimension(&face).map(|d| d + 1) == Some(p.dimension);
+                    prop_assert_eq!(
+                        is_facet,
+                        p.facets.contains(&j),
+                        "facet {} of {}",
+                        j,
+                        p.signs
+                    );
                 }
             }
             // Lemma 3.3
-            prop_assert!(b.pieces.iter().any(|p| in_hull(&b.min_norm_solution, &p.vertices)));
+            prop_assert!(b
+                .pieces
+                .iter()
+                .any(|p| in_hull(&b.min_norm_solution, &p.vertices)));
         }
     }
     Ok(())
