@@ -12,10 +12,13 @@ pub mod basic;
 pub mod bound;
 mod by_basis;
 mod by_simplex;
+pub mod fast;
 pub mod grasp;
 pub mod linalg;
 pub mod response;
 pub mod signs;
+pub mod stiffness;
+pub mod sweep;
 pub mod topes;
 pub mod wrench_set;
 

@@ -11,8 +11,10 @@
 //! construction works with u that line. No 2^(2k) search and no special cases for several
 //! planes through one line, parallel planes or repeated columns.
 //!
-//! Cost: C(2k, 2) pairs × 16 candidates × 2k dot products = O(k³) field operations, plus
-//! hashing; at most 2 + 2k(2k − 1) distinct topes (Lemma 3.5).
+//! That construction ([`topes_generic`]) costs C(2k, 2) pairs × 16 candidates × 2k dot
+//! products = O(k³) field operations and is kept as the reference; [`topes`] uses the
+//! great-circle sweep of [`crate::sweep`] instead (O(k² log k) predicates). At most
+//! 2 + 2k(2k − 1) distinct topes (Lemma 3.5).
 
 use crate::grasp::GraspMatrix;
 use crate::linalg::{cross, dot3, scale3};
@@ -21,7 +23,34 @@ use polybound_exact::OrderedField;
 use std::collections::BTreeSet;
 
 /// The sorted tope sign vectors (no zeros: every ḡ_j ≠ 0 since normals are nonzero).
+///
+/// By the great-circle sweep ([`crate::sweep`]): O(k² log k) predicates, then Θ(k) per tope
+/// written out.
 pub fn topes<F: OrderedField>(g: &GraspMatrix<F>) -> Vec<SignVector> {
+    crate::sweep::sweep_of(g)
+        .topes()
+        .into_iter()
+        .map(SignVector)
+        .collect()
+}
+
+/// The number of topes, `topes(g).len()`, in O(k² log k) without writing any out.
+pub fn tope_count<F: OrderedField>(g: &GraspMatrix<F>) -> usize {
+    crate::sweep::sweep_of(g).tope_count()
+}
+
+/// The first tope of `topes(g)` that `signs` conforms to, without writing the topes out.
+pub fn first_conforming_tope<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    signs: &SignVector,
+) -> Option<SignVector> {
+    crate::sweep::sweep_of(g)
+        .first_conforming(&signs.0)
+        .map(SignVector)
+}
+
+/// [`topes`] by lexicographic signs in the field (any entries).
+pub fn topes_generic<F: OrderedField>(g: &GraspMatrix<F>) -> Vec<SignVector> {
     let cols = &g.columns;
     let n = cols.len();
     let mut found = BTreeSet::new();
@@ -74,7 +103,65 @@ pub fn lexicographic_sign<F: OrderedField>(
 
 /// A point p strictly inside the cell of tope `x` (sign(Ḡᵀp) = x), found by an LP:
 /// maximise t subject to x_j ḡ_j·p ≥ t, −1 ≤ p_i ≤ 1. `None` if `x` is not a tope.
+///
+/// The answer is always [`interior_point_lp`]'s (the reports print σ computed from p, so p
+/// must not depend on the route). First the LP's dual, which has 4 rows instead of 2k + 6,
+/// is solved: minimise h·y subject to Mᵀy = (0, 0, 0, 1), y ≥ 0, where the primal reads
+/// M(p, t) ≤ h. If its optimal basis B has every y_B > 0, complementary slackness forces the
+/// four constraints of B to be tight at *every* primal optimum, and their rows are
+/// independent, so the primal optimum is unique: the solution of M_B (p, t) = h_B, which is
+/// therefore what the primal simplex returns too. Otherwise (a degenerate dual: the primal
+/// optimum may be a face) the primal LP itself is solved.
 pub fn interior_point<F: OrderedField>(g: &GraspMatrix<F>, x: &SignVector) -> Option<[F; 3]> {
+    match interior_point_by_dual(g, x) {
+        Some(unique) => unique,
+        None => interior_point_lp(g, x),
+    }
+}
+
+/// `Some(answer)` when the dual certifies a unique primal optimum, `None` to fall back.
+fn interior_point_by_dual<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    x: &SignVector,
+) -> Option<Option<[F; 3]>> {
+    use polybound_simplex::{minimize_standard, Outcome};
+    let n = g.columns.len();
+    // Primal rows M(p, t) ≤ h: −x_j ḡ_j·p + t ≤ 0 (j < n); p_i ≤ 1; −p_i ≤ 1.
+    let mut rows: Vec<[F; 4]> = Vec::with_capacity(n + 6);
+    for (c, s) in g.columns.iter().zip(&x.0) {
+        let s = F::from_i64(-(*s as i64));
+        rows.push([s.clone() * &c[0], s.clone() * &c[1], s * &c[2], F::one()]);
+    }
+    let mut h = vec![F::zero(); n];
+    for i in 0..3 {
+        for sign in [F::one(), -F::one()] {
+            let mut r = [F::zero(), F::zero(), F::zero(), F::zero()];
+            r[i] = sign;
+            rows.push(r);
+            h.push(F::one());
+        }
+    }
+    let a: Vec<Vec<F>> = (0..4)
+        .map(|i| rows.iter().map(|r| r[i].clone()).collect())
+        .collect();
+    let c = [F::zero(), F::zero(), F::zero(), F::one()];
+    let Outcome::Optimal(sol) = minimize_standard(&a, &c, &h) else {
+        return None; // cannot happen (the primal is feasible and bounded); fall back
+    };
+    if !sol.value.is_positive() {
+        return Some(None); // the optimum t* = h·y* ≤ 0: not a tope, as the primal says
+    }
+    if sol.basis.len() != 4 || sol.basis.iter().any(|&j| !sol.x[j].is_positive()) {
+        return None;
+    }
+    let m: Vec<Vec<F>> = sol.basis.iter().map(|&j| rows[j].to_vec()).collect();
+    let rhs: Vec<F> = sol.basis.iter().map(|&j| h[j].clone()).collect();
+    let z = crate::linalg::solve_square(&m, &rhs)?;
+    Some(Some([z[0].clone(), z[1].clone(), z[2].clone()]))
+}
+
+/// [`interior_point`] by the primal LP in the general form (2k + 6 rows).
+pub fn interior_point_lp<F: OrderedField>(g: &GraspMatrix<F>, x: &SignVector) -> Option<[F; 3]> {
     use polybound_simplex::{Outcome, Problem, Relation, Sense};
     // variables p0 p1 p2 (free), t (free); constraint x_j ḡ_j·p − t ≥ 0.
     let mut lp = Problem::new(4);

@@ -13,6 +13,8 @@
 //!   rule (18) (Lemma 5.1);
 //! - [`witness`]: for a violating vertex, an explicit stiffness Σ whose eq.-(25) response is
 //!   within 1 % of it, so a failure is a physical possibility and not an artefact of the hull;
+//! - [`stiffness`]: the same decisions over the bound sharpened by stiffness intervals
+//!   (Corollary 3.2), by exact LPs per tope;
 //! - [`synthesis`]: an optimal equilibrium preload (f0 ∈ ker Ḡ) by the exact simplex, or why
 //!   none exists.
 //!
@@ -20,6 +22,8 @@
 //! |n_i|, so |f_t| ≤ μ f_n ⇔ |α_t| ≤ μ α_n whatever the length of the given normal.
 
 pub mod cones;
+pub mod fast;
+pub mod stiffness;
 pub mod synthesis;
 pub mod vertices;
 pub mod witness;

@@ -13,8 +13,9 @@
 //! Q(√d) file) are rounded to 15 significant digits, which the 1 % test then covers.
 
 use polybound_exact::{approx_decimal, parse_number, OrderedField, Rational};
+use polybound_geometry::linalg::solve_square;
 use polybound_geometry::response::response;
-use polybound_geometry::topes::{interior_point, topes};
+use polybound_geometry::topes::{first_conforming_tope, interior_point, interior_point_lp, topes};
 use polybound_geometry::{GraspMatrix, SignVector};
 
 /// How small ε may get (10^−MAX_EPSILON_EXPONENT).
@@ -65,7 +66,91 @@ fn max_abs<F: OrderedField>(v: impl Iterator<Item = F>) -> F {
 }
 
 /// Finds Σ whose response to `w` is within 1 % of `y` (a point of P̄(w), e.g. a vertex).
+///
+/// Output-sensitive: the tope is found by the sweep without writing the topes out, the
+/// interior point by the LP's 4-row dual when that certifies the answer (else the primal LP:
+/// the same point either way), and eq. (25) per ε from Ḡ diag(σ) Ḡᵀ = Σ_supp σ_j ḡ_jḡ_jᵀ +
+/// ε (ḠḠᵀ − Σ_supp ḡ_jḡ_jᵀ), O(1) per ε after one O(k) pass. The result equals
+/// [`stiffness_witness_reference`]'s.
 pub fn stiffness_witness<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    y: &[F],
+    w: &[F; 3],
+) -> StiffnessWitness<F> {
+    let size = max_abs(y.iter().cloned());
+    let hundred = F::from_i64(100);
+    let tolerance = if size.is_zero() {
+        F::one() / &hundred
+    } else {
+        size.clone() / &hundred
+    };
+    let mut out = StiffnessWitness {
+        tope: None,
+        stiffness: None,
+        epsilon_exponent: None,
+        response: None,
+        distance: None,
+        tolerance,
+    };
+    let signs = SignVector::of(y);
+    // The first conforming tope of the sorted list, found without writing the list out.
+    let Some(x) = first_conforming_tope(g, &signs) else {
+        return out;
+    };
+    out.tope = Some(x.clone());
+    let Some(p) = interior_point(g, &x.negated()) else {
+        return out;
+    };
+    let gp: Vec<F> = g
+        .columns
+        .iter()
+        .map(|c| c[0].clone() * &p[0] + c[1].clone() * &p[1] + c[2].clone() * &p[2])
+        .collect();
+    // σ on the support of y (positive: sign y_j = X_j = −sign ḡ_j·p).
+    let support: Vec<Option<Rational>> = y
+        .iter()
+        .zip(&gp)
+        .map(|(yj, gj)| (!yj.is_zero()).then(|| to_rational(&(-yj.clone() / gj))))
+        .collect();
+    let smallest = support
+        .iter()
+        .flatten()
+        .min()
+        .cloned()
+        .unwrap_or_else(|| Rational::from_i64(1));
+    let ten = Rational::from_i64(10);
+    let sigma_support: Vec<Option<F>> = support
+        .iter()
+        .map(|s| s.as_ref().map(F::from_rational))
+        .collect();
+    let gram = SplitGram::new(g, &sigma_support);
+    let mut eps = smallest;
+    for e in 1..=MAX_EPSILON_EXPONENT {
+        eps /= &ten;
+        let sigma: Vec<Rational> = support
+            .iter()
+            .map(|s| s.clone().unwrap_or_else(|| eps.clone()))
+            .collect();
+        let sigma_f: Vec<F> = sigma.iter().map(F::from_rational).collect();
+        let eps_f = F::from_rational(&eps);
+        // The response only when it is within the tolerance (first coordinate out of it
+        // ends this ε early): the same answer as computing it whole and then testing.
+        let Some(resp) = gram.response_within(g, &sigma_f, &eps_f, w, y, &out.tolerance) else {
+            continue;
+        };
+        let dist = max_abs(resp.iter().zip(y).map(|(a, b)| a.clone() - b));
+        out.stiffness = Some(sigma);
+        out.epsilon_exponent = Some(e);
+        out.response = Some(resp);
+        out.distance = Some(dist);
+        return out;
+    }
+    out
+}
+
+/// [`stiffness_witness`] the direct way (all topes written out, the primal LP for the
+/// interior point, eq. (25) from scratch per ε): the reference it is tested against.
+pub fn stiffness_witness_reference<F: OrderedField>(
     g: &GraspMatrix<F>,
     y: &[F],
     w: &[F; 3],
@@ -90,7 +175,7 @@ pub fn stiffness_witness<F: OrderedField>(
         return out;
     };
     out.tope = Some(x.clone());
-    let Some(p) = interior_point(g, &x.negated()) else {
+    let Some(p) = interior_point_lp(g, &x.negated()) else {
         return out;
     };
     let gp: Vec<F> = g
@@ -132,4 +217,75 @@ pub fn stiffness_witness<F: OrderedField>(
         }
     }
     out
+}
+
+/// Ḡ diag(σ) Ḡᵀ for σ_j fixed on a support and σ_j = ε elsewhere, split as
+/// `support + ε · rest` so that each ε costs O(1) field operations.
+struct SplitGram<F> {
+    support: [[F; 3]; 3],
+    rest: [[F; 3]; 3],
+}
+
+impl<F: OrderedField> SplitGram<F> {
+    fn new(g: &GraspMatrix<F>, sigma: &[Option<F>]) -> Self {
+        let z = || {
+            [
+                [F::zero(), F::zero(), F::zero()],
+                [F::zero(), F::zero(), F::zero()],
+                [F::zero(), F::zero(), F::zero()],
+            ]
+        };
+        let (mut support, mut rest) = (z(), z());
+        for (c, s) in g.columns.iter().zip(sigma) {
+            for a in 0..3 {
+                for b in 0..3 {
+                    let p = c[a].clone() * &c[b];
+                    match s {
+                        Some(s) => support[a][b] = support[a][b].clone() + &(p * s),
+                        None => rest[a][b] = rest[a][b].clone() + &p,
+                    }
+                }
+            }
+        }
+        SplitGram { support, rest }
+    }
+
+    /// The eq.-(25) response if it exists and is within `tol` of `y` in the max norm.
+    fn response_within(
+        &self,
+        g: &GraspMatrix<F>,
+        sigma: &[F],
+        eps: &F,
+        w: &[F; 3],
+        y: &[F],
+        tol: &F,
+    ) -> Option<Vec<F>> {
+        let Some(q) = self.solve(eps, w) else {
+            let resp = response(g, sigma, w)?;
+            let dist = max_abs(resp.iter().zip(y).map(|(a, b)| a.clone() - b));
+            return (dist <= *tol).then_some(resp);
+        };
+        let mut resp = Vec::with_capacity(y.len());
+        for ((c, s), yj) in g.columns.iter().zip(sigma).zip(y) {
+            let r = -(s.clone()
+                * &(c[0].clone() * &q[0] + c[1].clone() * &q[1] + c[2].clone() * &q[2]));
+            if (r.clone() - yj).abs() > *tol {
+                return None;
+            }
+            resp.push(r);
+        }
+        Some(resp)
+    }
+
+    /// q with Ḡ diag(σ) Ḡᵀ q = w, if that matrix is nonsingular.
+    fn solve(&self, eps: &F, w: &[F; 3]) -> Option<Vec<F>> {
+        let k: Vec<Vec<F>> = (0..3)
+            .map(|a| {
+                (0..3)
+                    .map(|b| self.support[a][b].clone() + &(self.rest[a][b].clone() * eps))
+                    .collect()
+            })
+            .collect();
+        solve_square(&k, w)
+    }
 }

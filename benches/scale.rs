@@ -1,0 +1,147 @@
+//! Scale benchmarks (docs/scale.md): the streaming integer `check` path for one wrench, the
+//! integer tope enumeration with its fitted growth exponent, and the paper's algorithm
+//! (`Algorithm::Simplex`) against the default (`Algorithm::Basis`).
+//!
+//! `cargo bench --bench scale` — criterion for k = 10 and 50 (check summary, with positions,
+//! and the full failing report with its stiffness witness); single timed iterations for
+//! k = 200 (check) and the tope sweep over k = 10…400 (the count alone, O(k² log k), and
+//! every tope written out), printed as markdown tables with t ∝ k^p fitted by least squares
+//! on log–log; the paper's algorithm against the default for k = 2…4 (5 with
+//! `POLYBOUND_BENCH_PAPER5=1`: minutes per run).
+
+use criterion::Criterion;
+use polybound_crosscheck::cases::benchmark_grasp;
+use polybound_crosscheck::exact::Rational;
+use polybound_crosscheck::geometry::topes::{tope_count, topes};
+use polybound_crosscheck::geometry::{bound, Algorithm, GraspMatrix};
+use polybound_signoff::fast::{fast_sign_off_with, FastOptions};
+use polybound_signoff::Setup;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+fn setup(k: usize) -> Setup<Rational> {
+    let case = benchmark_grasp(k);
+    let (g, w): (GraspMatrix<Rational>, [Rational; 3]) = case.exact().expect("rational");
+    let half = Rational::new(1.into(), 2.into());
+    Setup {
+        grasp: g,
+        friction: vec![half; k],
+        preload: None,
+        wrench_vertices: vec![w],
+    }
+}
+
+const SUMMARY: FastOptions = FastOptions {
+    witness: false,
+    positions: false,
+};
+const POSITIONS: FastOptions = FastOptions {
+    witness: false,
+    positions: true,
+};
+
+fn once<T>(f: impl FnOnce() -> T) -> f64 {
+    let t = Instant::now();
+    black_box(f());
+    t.elapsed().as_secs_f64()
+}
+
+fn fit(points: &[(usize, f64)]) -> f64 {
+    let xs: Vec<f64> = points.iter().map(|p| (p.0 as f64).ln()).collect();
+    let ys: Vec<f64> = points.iter().map(|p| p.1.ln()).collect();
+    let n = xs.len() as f64;
+    let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
+    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
+    sxy / sxx
+}
+
+fn main() {
+    let mut c = Criterion::default()
+        .configure_from_args()
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(3));
+    for k in [10usize, 50] {
+        let s = setup(k);
+        c.bench_function(&format!("check/summary/{k}"), |b| {
+            b.iter(|| {
+                fast_sign_off_with(black_box(&s), SUMMARY)
+                    .unwrap()
+                    .vertex_count
+            })
+        });
+        c.bench_function(&format!("check/positions/{k}"), |b| {
+            b.iter(|| {
+                fast_sign_off_with(black_box(&s), POSITIONS)
+                    .unwrap()
+                    .vertex_count
+            })
+        });
+    }
+    println!("\n| k | check summary (s) | check with positions (s) |\n|---|---|---|");
+    let mut pts = Vec::new();
+    for k in [10usize, 25, 50, 100, 200] {
+        let s = setup(k);
+        let a = once(|| fast_sign_off_with(&s, SUMMARY).unwrap().vertex_count);
+        let b = once(|| fast_sign_off_with(&s, POSITIONS).unwrap().vertex_count);
+        println!("| {k} | {a:.4} | {b:.4} |");
+        pts.push((k, a));
+    }
+    println!("check (summary) growth exponent: {:.2}", fit(&pts));
+    let full = FastOptions::default();
+    for k in [10usize, 50] {
+        let s = setup(k);
+        c.bench_function(&format!("check/full/{k}"), |b| {
+            b.iter(|| {
+                fast_sign_off_with(black_box(&s), full)
+                    .unwrap()
+                    .vertex_count
+            })
+        });
+    }
+    println!("\n| k | check, full report with witness (s) |\n|---|---|");
+    for k in [50usize, 100, 200] {
+        let s = setup(k);
+        let a = once(|| fast_sign_off_with(&s, full).unwrap().vertex_count);
+        println!("| {k} | {a:.4} |");
+    }
+    println!("\n| k | topes | count only (s) | all written out (s) |\n|---|---|---|---|");
+    let (mut pc, mut pw) = (Vec::new(), Vec::new());
+    for k in [10usize, 20, 40, 80, 160, 200, 400] {
+        let s = setup(k);
+        let mut count = 0;
+        let mut listed = 0;
+        // the best of three: the machine is shared
+        let tc = (0..3)
+            .map(|_| once(|| count = tope_count(&s.grasp)))
+            .fold(f64::MAX, f64::min);
+        let tw = once(|| listed = topes(&s.grasp).len());
+        assert_eq!(count, listed);
+        println!("| {k} | {count} | {tc:.5} | {tw:.4} |");
+        pc.push((k, tc));
+        pw.push((k, tw));
+    }
+    println!(
+        "tope count growth exponent: {:.2}; all topes written out: {:.2}",
+        fit(&pc),
+        fit(&pw)
+    );
+    println!("\n| k | basis (s) | paper/simplex (s) | ratio |\n|---|---|---|---|");
+    let mut ks = vec![2usize, 3, 4];
+    if std::env::var_os("POLYBOUND_BENCH_PAPER5").is_some() {
+        ks.push(5);
+    }
+    for k in ks {
+        let s = setup(k);
+        let w = &s.wrench_vertices[0];
+        let a = once(|| bound(&s.grasp, w, Algorithm::Basis).unwrap().vertices.len());
+        let b = once(|| {
+            bound(&s.grasp, w, Algorithm::Simplex)
+                .unwrap()
+                .vertices
+                .len()
+        });
+        println!("| {k} | {a:.4} | {b:.4} | {:.1} |", b / a);
+    }
+    c.final_summary();
+}

@@ -1,0 +1,333 @@
+//! The streaming integer fast path of `check` (rational files, no `--certificate`) against
+//! the generic route (`--certificate` forces it): the same report, byte for byte, on random
+//! grasps — general position, a degenerate grid (parallel and repeated columns, degenerate
+//! basic solutions), wrench boxes (several wrench vertices) and equilibrium preloads — and
+//! the batch mode's lines and exit codes.
+
+use polybound_exact::{OrderedField, Rational};
+use polybound_geometry::{GraspMatrix, PointContact};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const BIN: &str = env!("CARGO_BIN_EXE_polybound");
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn range(&mut self, lo: i64, hi: i64) -> i64 {
+        lo + (self.next() % (hi - lo + 1) as u64) as i64
+    }
+}
+
+fn q(v: &Rational) -> String {
+    v.exact_string()
+}
+
+/// A random grasp file: `grid` uses integer positions in [−2, 2]² and 8 directions.
+fn grasp(rng: &mut Rng, k: usize, grid: bool, boxed: bool, preload: bool) -> String {
+    let mut contacts = Vec::new();
+    let mut pcs = Vec::new();
+    for _ in 0..k {
+        let (p, n) = if grid {
+            const D: [(i64, i64); 8] = [
+                (1, 0),
+                (1, 1),
+                (0, 1),
+                (-1, 1),
+                (-1, 0),
+                (-1, -1),
+                (0, -1),
+                (1, -1),
+            ];
+            let d = D[rng.range(0, 7) as usize];
+            ([rng.range(-2, 2), 1, rng.range(-2, 2), 1], d)
+        } else {
+            let n = loop {
+                let n = (rng.range(-5, 5), rng.range(-5, 5));
+                if n != (0, 0) {
+                    break n;
+                }
+            };
+            (
+                [
+                    rng.range(-20, 20),
+                    rng.range(1, 4),
+                    rng.range(-20, 20),
+                    rng.range(1, 3),
+                ],
+                n,
+            )
+        };
+        let px = Rational::from_i64(p[0]) / Rational::from_i64(p[1]);
+        let py = Rational::from_i64(p[2]) / Rational::from_i64(p[3]);
+        contacts.push(format!(
+            r#"{{"position": ["{}", "{}"], "normal": ["{}", "{}"]}}"#,
+            q(&px),
+            q(&py),
+            n.0,
+            n.1
+        ));
+        pcs.push(PointContact {
+            position: [px, py],
+            normal: [Rational::from_i64(n.0), Rational::from_i64(n.1)],
+        });
+    }
+    let mut s = format!(
+        r#"{{"name": "random k={k}", "contacts": [{}], "friction": "{}/{}""#,
+        contacts.join(", "),
+        rng.range(1, 5),
+        rng.range(1, 5)
+    );
+    if boxed {
+        s += &format!(
+            r#", "wrench_box": {{"center": ["{}", "{}", "{}"], "half_width": ["1", "1/2", "{}"]}}"#,
+            rng.range(-3, 3),
+            rng.range(-3, 3),
+            rng.range(-3, 3),
+            rng.range(0, 2)
+        );
+    } else {
+        s += &format!(
+            r#", "wrench": ["{}", "{}", "{}"]"#,
+            rng.range(-3, 3),
+            rng.range(-3, 3),
+            rng.range(-3, 3)
+        );
+    }
+    if preload {
+        // f0 in ker Ḡ: an integer combination of a kernel basis, scaled up.
+        let g = GraspMatrix::new(&pcs);
+        let mut f0 = vec![Rational::from_i64(0); 2 * k];
+        for e in g.kernel_basis() {
+            let c = Rational::from_i64(rng.range(-3, 6));
+            for (f, x) in f0.iter_mut().zip(&e) {
+                *f = f.clone() + c.clone() * x;
+            }
+        }
+        let items: Vec<String> = (0..k)
+            .map(|i| {
+                format!(
+                    r#"{{"tangential": "{}", "normal": "{}"}}"#,
+                    q(&f0[2 * i]),
+                    q(&f0[2 * i + 1])
+                )
+            })
+            .collect();
+        s += &format!(r#", "preload": [{}]"#, items.join(", "));
+    }
+    s + "}\n"
+}
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("polybound-scale-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> (String, i32) {
+    let o = Command::new(BIN).args(args).output().unwrap();
+    (
+        String::from_utf8(o.stdout).unwrap(),
+        o.status.code().unwrap(),
+    )
+}
+
+fn same_report(path: &Path, cert: &Path) {
+    let p = path.to_str().unwrap();
+    for extra in [&["--json"][..], &[][..]] {
+        let mut fast = vec!["check", p];
+        fast.extend_from_slice(extra);
+        let mut slow = fast.clone();
+        slow.extend_from_slice(&["--certificate", cert.to_str().unwrap()]);
+        let (a, ca) = run(&fast);
+        let (b, cb) = run(&slow);
+        assert_eq!(ca, cb, "{p}: exit codes differ");
+        assert_eq!(
+            a,
+            b,
+            "{p}: fast and generic reports differ\n{}",
+            std::fs::read_to_string(p).unwrap()
+        );
+    }
+}
+
+#[test]
+fn fast_path_reports_equal_the_generic_route() {
+    let d = dir("equal");
+    let cert = d.join("cert.json");
+    let mut rng = Rng(7);
+    let mut n = 0;
+    for k in 2..=6 {
+        for case in 0..8 {
+            let (grid, boxed, preload) = (case % 2 == 1, case % 4 >= 2, case >= 4);
+            let text = grasp(&mut rng, k, grid, boxed, preload);
+            let path = d.join(format!("k{k}-{case}.json"));
+            std::fs::write(&path, &text).unwrap();
+            // Files the model rejects (an unbalanced wrench, …) are skipped.
+            let (_, code) = run(&["check", path.to_str().unwrap(), "--json"]);
+            if code == 2 {
+                continue;
+            }
+            same_report(&path, &cert);
+            n += 1;
+        }
+    }
+    assert!(n >= 25, "only {n} usable random grasps");
+}
+
+#[test]
+fn summary_agrees_with_the_full_report() {
+    let d = dir("summary");
+    let mut rng = Rng(11);
+    for k in [3, 5, 8] {
+        let path = d.join(format!("k{k}.json"));
+        std::fs::write(&path, grasp(&mut rng, k, false, true, true)).unwrap();
+        let p = path.to_str().unwrap();
+        let (full, c1) = run(&["check", p, "--json"]);
+        let (sum, c2) = run(&["check", p, "--json", "--summary"]);
+        if c1 == 2 {
+            continue;
+        }
+        assert_eq!(c1, c2);
+        let full: serde_json::Value = serde_json::from_str(&full).unwrap();
+        let sum: serde_json::Value = serde_json::from_str(&sum).unwrap();
+        for key in [
+            "verdict",
+            "vertex_count",
+            "violations",
+            "min_preload_scale",
+            "max_preload_scale",
+        ] {
+            assert_eq!(full[key], sum[key], "{key}");
+        }
+        for (c, e) in full["contacts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(sum["extremes"].as_array().unwrap())
+        {
+            assert_eq!(c["min_normal_change"], e["min_normal_change"]);
+            assert_eq!(c["max_tangential_change"], e["max_tangential_change"]);
+        }
+    }
+}
+
+#[test]
+fn batch_writes_one_line_per_grasp_and_exit_codes() {
+    let d = dir("batch");
+    let mut rng = Rng(3);
+    let mut expected = Vec::new();
+    for i in 0..6 {
+        let path = d.join(format!("g{i}.json"));
+        std::fs::write(&path, grasp(&mut rng, 4, false, false, i % 2 == 0)).unwrap();
+        let (out, code) = run(&["check", path.to_str().unwrap(), "--json"]);
+        let v: serde_json::Value = if code == 2 {
+            serde_json::Value::Null
+        } else {
+            serde_json::from_str(&out).unwrap()
+        };
+        expected.push((path, code, v));
+    }
+    let (out, code) = run(&["check", "--batch", d.to_str().unwrap()]);
+    let lines: Vec<serde_json::Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), expected.len());
+    for (line, (path, c, v)) in lines.iter().zip(&expected) {
+        assert_eq!(line["name"], path.display().to_string());
+        assert!(line["seconds"].as_f64().is_some());
+        match c {
+            2 => assert_eq!(line["verdict"], "error"),
+            _ => {
+                assert_eq!(line["verdict"], v["verdict"]);
+                assert_eq!(line["min_preload_scale"], v["min_preload_scale"]);
+            }
+        }
+    }
+    let worst = expected.iter().map(|e| e.1).max().unwrap();
+    assert_eq!(code, worst);
+    // JSON Lines input, with one unreadable line: exit 2 and an error line.
+    let jsonl = d.join("sweep.jsonl");
+    let mut text = String::new();
+    for (p, _, _) in &expected {
+        let g: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
+        text += &serde_json::to_string(&g).unwrap();
+        text.push('\n');
+    }
+    text += "{\"contacts\": []}\n";
+    std::fs::write(&jsonl, text).unwrap();
+    let (out, code) = run(&["check", "--batch", jsonl.to_str().unwrap()]);
+    let lines: Vec<serde_json::Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), expected.len() + 1);
+    assert_eq!(lines.last().unwrap()["verdict"], "error");
+    assert_eq!(lines[0]["name"], format!("{}:1", jsonl.display()));
+    assert_eq!(code, 2);
+}
+
+/// The output-sensitive stiffness witness (sweep for the tope, the LP's dual for the
+/// interior point, eq. (25) with the Gram matrix split by ε) against the direct one (all
+/// topes written out, the primal LP, eq. (25) from scratch): equal on every vertex of P̄(w)
+/// — each basic solution — of random and degenerate grasps, failing or not.
+#[test]
+fn witness_equals_the_reference_witness() {
+    use polybound_geometry::basic_solutions;
+    use polybound_signoff::witness::{stiffness_witness, stiffness_witness_reference};
+    let mut rng = Rng(23);
+    let mut compared = 0;
+    for k in 2..=5 {
+        for case in 0..6 {
+            let grid = case % 2 == 1;
+            let pcs: Vec<PointContact<Rational>> = (0..k)
+                .map(|_| {
+                    let (px, py, n) = if grid {
+                        const D: [(i64, i64); 4] = [(1, 0), (1, 1), (0, 1), (-1, 1)];
+                        let d = D[rng.range(0, 3) as usize];
+                        (rng.range(-2, 2), rng.range(-2, 2), d)
+                    } else {
+                        let n = loop {
+                            let n = (rng.range(-5, 5), rng.range(-5, 5));
+                            if n != (0, 0) {
+                                break n;
+                            }
+                        };
+                        (rng.range(-20, 20), rng.range(-20, 20), n)
+                    };
+                    PointContact {
+                        position: [
+                            Rational::from_i64(px),
+                            Rational::from_i64(py) / Rational::from_i64(3),
+                        ],
+                        normal: [Rational::from_i64(n.0), Rational::from_i64(n.1)],
+                    }
+                })
+                .collect();
+            let g = GraspMatrix::new(&pcs);
+            let w = [0, 1, 2].map(|_| Rational::from_i64(rng.range(-3, 3)));
+            if !g.balances(&w) {
+                continue;
+            }
+            for b in basic_solutions(&g, &w).into_iter().take(40) {
+                let y = b.y.clone();
+                assert_eq!(
+                    stiffness_witness(&g, &y, &w),
+                    stiffness_witness_reference(&g, &y, &w),
+                    "k = {k}, case {case}"
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 200, "only {compared} vertices compared");
+}
