@@ -43,6 +43,20 @@ enum Command {
     Verify(cmd::verify::VerifyArgs),
     /// Pictures: the grasp, the per-contact force envelopes, and P in kernel coordinates.
     Plot(cmd::plot::PlotArgs),
+    /// The unique force change for a known stiffness Σ (eq. 25), exact, checked against P̄.
+    ///
+    /// A quasi-rigid body held by k contacts with a known diagonal stiffness Σ has one
+    /// answer: the wrench w moves it by q̇ with Ḡ Σ Ḡᵀ q̇ = w, and the contact forces change
+    /// by y = −Σ Ḡᵀ q̇ (paper, eq. 25). Without Σ the change can be anywhere in the
+    /// polyhedral bound P̄ (`polybound bound`); this command shows where one particular Σ
+    /// puts it, and checks by an independent exact LP that the point lies in P̄ — and in the
+    /// sharpened bound P̄_S when the file gives stiffness knowledge (docs/stiffness.md).
+    ///
+    /// Stiffness is physical (force per unit displacement along the unit tangent and
+    /// normal), one value per coordinate in the order t1 n1 t2 n2 …; only ratios matter
+    /// (Σ's overall scale cancels). Without --sigma the file's `stiffness` must give single
+    /// values ([s, s] everywhere) or `"stiffness_ratio": 1`.
+    Response(cmd::response::ResponseArgs),
 }
 
 fn main() -> ExitCode {
@@ -96,6 +110,7 @@ impl Command {
             Command::Preload(a) => &a.common.file,
             Command::Verify(a) => &a.common.file,
             Command::Plot(a) => &a.common.file,
+            Command::Response(a) => &a.file,
         };
         path.display().to_string()
     }
@@ -108,5 +123,6 @@ fn run(cli: Cli) -> Result<u8, String> {
         Command::Preload(a) => cmd::preload::run(a),
         Command::Verify(a) => cmd::verify::run(a),
         Command::Plot(a) => cmd::plot::run(a),
+        Command::Response(a) => cmd::response::run(a),
     }
 }

@@ -8,7 +8,7 @@ use std::fmt::Write;
 pub fn bound_json(out: &BoundOutput) -> String {
     let mut s = match out {
         BoundOutput::Exact(e) => serde_json::to_string_pretty(&e.report),
-        BoundOutput::Float(r) => serde_json::to_string_pretty(r),
+        BoundOutput::Float(r) => return crate::cmd::report_json(r),
     }
     .expect("reports serialize");
     s.push('\n');

@@ -495,14 +495,12 @@ fn errors_name_the_file_and_field() {
     );
     assert!(bad(&["check", &f]).starts_with(&format!("polybound: {f}: wrench_box: corner 1 of the box: the contacts cannot balance the wrench (0, -1, -1)")));
 
-    let e = bad(&["check", EX6, "--engine", "float"]);
+    // `--engine float` signs off (tests/float_signoff_cli.rs) but writes no certificate.
+    let cert = tempdir("inputs").join("float-cert.json");
+    let e = bad(&["check", EX6, "--engine", "float", "--certificate", cert.to_str().unwrap()]);
     assert!(
-        e.contains("check --engine float is not available yet"),
+        e.contains(&format!("{EX6}: --certificate needs --engine exact")),
         "{e}"
     );
-    let e = bad(&["preload", EX6, "--engine", "float"]);
-    assert!(
-        e.contains("preload --engine float is not available yet"),
-        "{e}"
-    );
+    assert!(!cert.exists());
 }

@@ -32,10 +32,20 @@ pub struct BoundArgs {
     /// centroid of the vertices) is used.
     #[arg(long, conflicts_with = "wrench_vertex")]
     pub whole_set: bool,
+    /// Counts and extremes only (topes, vertices, least and greatest value of every
+    /// coordinate over P̄): no pieces or vertex list, so it runs in O(k) memory.
+    #[arg(long, conflicts_with = "whole_set")]
+    pub summary: bool,
 }
 
 pub fn run(a: BoundArgs) -> Result<u8, String> {
     let g = load(&a.common.file)?;
+    if a.summary {
+        return summary::run(&a, &g);
+    }
+    if a.common.engine.engine() == polybound_core::Engine::Exact && !a.whole_set {
+        summary::size_guard(&a, &g)?;
+    }
     let opts = BoundOptions {
         engine: a.common.engine.engine(),
         algorithm: match a.algorithm {
@@ -47,10 +57,247 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
     };
     let out = polybound_core::bound_report(&g, &opts).map_err(core_err(&a.common.file))?;
     let text = if a.common.json {
-        render::bound_json(&out)
+        polybound_core::stiffness::annotate_json(render::bound_json(&out), &g)
     } else {
-        render::bound_text(&g, &out)
+        let mut t = render::bound_text(&g, &out);
+        if let Some(l) = polybound_core::stiffness::knowledge_line(&g) {
+            t.push_str(&l);
+            t.push('\n');
+        }
+        t
     };
     crate::cmd::emit(&text);
     Ok(0)
+}
+
+/// `bound --summary` (counts and extremes, O(k) memory) and the size guard of the full
+/// report.
+mod summary {
+    use super::BoundArgs;
+    use crate::cmd::core_err;
+    use polybound_core::bound::chosen_wrenches;
+    use polybound_core::{grasp_matrix, Engine};
+    use polybound_exact::{OrderedField, Quadratic, Rational};
+    use polybound_geometry::topes::tope_count;
+    use polybound_geometry::{basic_solutions, GraspMatrix};
+    use polybound_model::{coordinate_labels, Grasp};
+    use std::collections::BTreeSet;
+
+    /// Counts and per-coordinate extremes of P̄(w), exact strings.
+    struct Summary {
+        field: String,
+        contacts: usize,
+        rank: usize,
+        kernel_dimension: usize,
+        topes: usize,
+        vertex_count: usize,
+        min: Vec<String>,
+        max: Vec<String>,
+        min_norm_solution: Vec<String>,
+        wrench: Vec<String>,
+        wrench_choice: String,
+    }
+
+    /// The one wrench the summary is for, in the file's field; errors name their field.
+    fn wrench(a: &BoundArgs, g: &Grasp<Quadratic>) -> Result<([Quadratic; 3], String), String> {
+        let file = &a.common.file;
+        if a.common.engine.engine() == Engine::Float {
+            return Err(format!(
+                "{}: --summary is exact: drop --engine float",
+                file.display()
+            ));
+        }
+        if polybound_core::stiffness::is_known(g) {
+            return Err(format!(
+                "{}: stiffness: --summary covers the unrestricted bound P̄; drop --summary for the stiffness-sharpened bound, or drop the file's stiffness knowledge",
+                file.display()
+            ));
+        }
+        let (ws, choice) = chosen_wrenches(g, a.wrench_vertex, false).map_err(core_err(file))?;
+        Ok((ws[0].clone(), choice))
+    }
+
+    fn in_field<F: OrderedField>(
+        g: &Grasp<Quadratic>,
+        w: &[Quadratic; 3],
+    ) -> (GraspMatrix<F>, [F; 3]) {
+        let gf: Grasp<F> = g.convert().expect("values lie in the file's field");
+        let wf = std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field"));
+        (grasp_matrix(&gf), wf)
+    }
+
+    /// The summary in any field from the basic solutions themselves: the route for files
+    /// the integer path does not take (√d, rank 2, large entries), and the cross-check of it.
+    fn generic<F: OrderedField>(gm: &GraspMatrix<F>, w: &[F; 3]) -> (usize, Vec<F>, Vec<F>) {
+        let distinct: BTreeSet<Vec<F>> = basic_solutions(gm, w).into_iter().map(|b| b.y).collect();
+        let n = gm.dim();
+        let mut min = vec![None::<F>; n];
+        let mut max = vec![None::<F>; n];
+        for v in &distinct {
+            for j in 0..n {
+                if min[j].as_ref().map_or(true, |m| v[j] < *m) {
+                    min[j] = Some(v[j].clone());
+                }
+                if max[j].as_ref().map_or(true, |m| v[j] > *m) {
+                    max[j] = Some(v[j].clone());
+                }
+            }
+        }
+        let un = |v: Vec<Option<F>>| v.into_iter().map(|x| x.unwrap_or_else(F::zero)).collect();
+        (distinct.len(), un(min), un(max))
+    }
+
+    fn build<F: OrderedField>(
+        g: &Grasp<Quadratic>,
+        w: &[Quadratic; 3],
+        choice: String,
+        fast: impl Fn(&GraspMatrix<F>, &[F; 3]) -> Option<(usize, Vec<F>, Vec<F>)>,
+    ) -> Result<Summary, String> {
+        let (gm, wf) = in_field::<F>(g, w);
+        let Some(mn) = gm.min_norm_solution(&wf) else {
+            return Err(
+                "wrench: the contacts cannot balance this wrench (it is not in the range of Ḡ)"
+                    .into(),
+            );
+        };
+        let (vertex_count, min, max) = fast(&gm, &wf).unwrap_or_else(|| generic(&gm, &wf));
+        let s = |v: &[F]| v.iter().map(|x| x.exact_string()).collect::<Vec<_>>();
+        Ok(Summary {
+            field: g.field_name(),
+            contacts: g.contacts.len(),
+            rank: gm.rank(),
+            kernel_dimension: gm.dim() - gm.rank(),
+            topes: tope_count(&gm),
+            vertex_count,
+            min: s(&min),
+            max: s(&max),
+            min_norm_solution: s(&mn),
+            wrench: w.iter().map(|x| x.exact_string()).collect(),
+            wrench_choice: choice,
+        })
+    }
+
+    fn fast_rational(
+        gm: &GraspMatrix<Rational>,
+        w: &[Rational; 3],
+    ) -> Option<(usize, Vec<Rational>, Vec<Rational>)> {
+        polybound_signoff::fast::bound_summary(gm, w).map(|s| (s.vertex_count, s.min, s.max))
+    }
+
+    pub fn run(a: &BoundArgs, g: &Grasp<Quadratic>) -> Result<u8, String> {
+        let file = &a.common.file;
+        let (w, choice) = wrench(a, g)?;
+        let s = match g.radicand {
+            None => build::<Rational>(g, &w, choice, fast_rational),
+            Some(_) => build::<Quadratic>(g, &w, choice, |_, _| None),
+        }
+        .map_err(|e| format!("{}: {e}", file.display()))?;
+        let labels = coordinate_labels(s.contacts);
+        let text = if a.common.json {
+            let v = serde_json::json!({
+                "summary": true,
+                "contacts": s.contacts,
+                "field": s.field,
+                "coordinates": labels,
+                "kernel_dimension": s.kernel_dimension,
+                "topes": s.topes,
+                "vertex_count": s.vertex_count,
+                "min": s.min,
+                "max": s.max,
+                "engine": "exact",
+                "rank": s.rank,
+                "min_norm_solution": s.min_norm_solution,
+                "wrenches": [s.wrench],
+                "wrench_choice": s.wrench_choice,
+            });
+            let mut t = serde_json::to_string_pretty(&v).expect("summaries serialize");
+            t.push('\n');
+            t
+        } else {
+            let mut t = String::new();
+            if let Some(n) = &g.name {
+                t += &format!("{n}\n");
+            }
+            t += &format!(
+                "polyhedral bound P̄ (exact, in {}), summary, wrench ({})\n",
+                s.field,
+                s.wrench.join(", ")
+            );
+            if s.wrench_choice != "the file's wrench" {
+                t += &format!("  computed for {}\n", s.wrench_choice);
+            }
+            t += &format!(
+                "  contacts {}, rank of Ḡ {}, kernel dimension m = {}\n",
+                s.contacts, s.rank, s.kernel_dimension
+            );
+            t += &format!("  topes (orthants occupied by V): {}\n", s.topes);
+            t += &format!("  vertices of P̄: {}\n", s.vertex_count);
+            t += &format!("  -Ḡ†w = ({})\n", s.min_norm_solution.join(", "));
+            t += "\n  coordinate  least over P̄  greatest over P̄\n";
+            for ((l, lo), hi) in labels.iter().zip(&s.min).zip(&s.max) {
+                t += &format!("  {l}  {lo}  {hi}\n");
+            }
+            t
+        };
+        crate::cmd::emit(&text);
+        Ok(0)
+    }
+
+    /// Bytes the full report holds per vertex coordinate, at the least: the exact value
+    /// (`Rational`: two `BigInt`s) in the bound, and three `String`s (the vertex list, its
+    /// piece's list, the decimal rendering) in the report, each with at least one byte of
+    /// text on the heap.
+    pub const BYTES_PER_COORDINATE: u64 =
+        (std::mem::size_of::<Rational>() + 3 * (std::mem::size_of::<String>() + 1)) as u64;
+
+    /// Available memory: `MemAvailable` of /proc/meminfo, or 4 GiB where there is none.
+    fn available() -> u64 {
+        std::fs::read_to_string("/proc/meminfo")
+            .ok()
+            .and_then(|t| {
+                t.lines()
+                    .find(|l| l.starts_with("MemAvailable:"))
+                    .and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
+            })
+            .map_or(4 << 30, |kb| kb * 1024)
+    }
+
+    /// Refuses (exit 2) a full report that would not fit in memory, before building it:
+    /// V vertices × 2k coordinates × [`BYTES_PER_COORDINATE`] is a lower bound on what the
+    /// report holds, with V counted exactly by the streaming path (or bounded by C(2k, 3),
+    /// the number of bases, where that path does not apply). The guard fires above half
+    /// of the available memory.
+    pub fn size_guard(a: &BoundArgs, g: &Grasp<Quadratic>) -> Result<(), String> {
+        let n = 2 * g.contacts.len() as u64;
+        let bases = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
+        let limit = available() / 2;
+        let need = |v: u64| v.saturating_mul(n).saturating_mul(BYTES_PER_COORDINATE);
+        if need(bases) <= limit || polybound_core::stiffness::is_known(g) {
+            return Ok(());
+        }
+        let Ok((w, _)) = wrench(a, g) else {
+            return Ok(()); // the full route reports the error itself
+        };
+        let (count, exact) = match g.radicand {
+            None => {
+                let (gm, wf) = in_field::<Rational>(g, &w);
+                match polybound_signoff::fast::bound_summary(&gm, &wf) {
+                    Some(s) => (s.vertex_count as u64, true),
+                    None => (bases, false),
+                }
+            }
+            Some(_) => (bases, false),
+        };
+        if need(count) <= limit {
+            return Ok(());
+        }
+        let mib = |b: u64| b >> 20;
+        Err(format!(
+            "{}: contacts: the full report would list {}{count} vertices of P̄ with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {BYTES_PER_COORDINATE} bytes), more than half of the {} MiB available; pass --summary for counts and extremes",
+            a.common.file.display(),
+            if exact { "" } else { "up to " },
+            mib(need(count)),
+            mib(available()),
+        ))
+    }
 }

@@ -1,10 +1,18 @@
 //! `polybound check FILE`: fixture sign-off over the file's wrench set. Exit 0 pass, 1 fail.
+//!
+//! Rational files without `--certificate` take the streaming integer fast path
+//! (`polybound_signoff::fast`, same report byte for byte); others the generic route.
+//! `--batch DIR_OR_JSONL` checks many grasps on all cores, one JSON line each (docs/scale.md).
 
 use super::{core_err, load, Common};
-use polybound_core::{check_report, CheckOptions};
+use polybound_core::float_signoff::{check_report_strings, float_check};
+use polybound_core::{check_report, CheckOptions, Engine};
+use polybound_exact::Rational;
 use polybound_exact::{approx_decimal, parse_number};
 use polybound_model::report::{CheckReport, ContactCheck};
 use polybound_model::Grasp;
+use polybound_signoff::fast::{fast_sign_off_with, FastOptions};
+use polybound_signoff::Setup;
 use std::fmt::Write;
 use std::path::PathBuf;
 
@@ -16,14 +24,99 @@ pub struct CheckArgs {
     /// `polybound verify` re-checks independently.
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
+    /// Print counts and extremes only (verdict, vertex and violation counts, m and M per
+    /// contact, the preload scales).
+    #[arg(long, conflicts_with = "certificate")]
+    pub summary: bool,
+    /// FILE is a directory of grasp files (`*.json`) or a JSON Lines file (one grasp per
+    /// line): check each on all cores and write one JSON line per grasp (name, verdict,
+    /// least preload scale, seconds). Exit 0 if all pass, 1 if any fails, 2 if any cannot
+    /// be read or checked.
+    #[arg(long, conflicts_with_all = ["certificate", "summary"])]
+    pub batch: bool,
+}
+
+/// The sign-off report by the fast path when it applies (rational field, rank 3, entries of
+/// moderate size), else `None`. `full` also computes the stiffness witness and the vertex
+/// positions the full report prints.
+pub fn fast_report(
+    g: &Grasp<polybound_exact::Quadratic>,
+    full: bool,
+) -> Option<CheckReport<String>> {
+    if g.radicand.is_some() || polybound_core::stiffness::is_known(g) {
+        return None;
+    }
+    let s: Setup<Rational> = polybound_core::check::setup(g, "check").ok()?;
+    let opts = FastOptions {
+        witness: full,
+        positions: full,
+    };
+    let fs = fast_sign_off_with(&s, opts)?;
+    if !full {
+        // Only the verdict and the scales are read (and the extremes' values).
+        let mut r = polybound_core::check::report(g, &s, &with_witness_placeholder(&s, fs.signoff));
+        r.vertex_count = fs.vertex_count;
+        r.witness = None;
+        return Some(r);
+    }
+    let mut r = polybound_core::check::report(g, &s, &fs.signoff);
+    let pos = |i: usize| fs.index[i] + 1;
+    for (c, e) in r.contacts.iter_mut().zip(&fs.signoff.extremes) {
+        c.min_normal_change_at.vertex = pos(e.min_normal_at);
+        c.max_tangential_change_at.vertex = pos(e.max_tangential_at);
+    }
+    if let (Some(w), Some(v)) = (r.witness.as_mut(), fs.signoff.evaluation.worst.as_ref()) {
+        w.vertex = pos(v.vertex);
+    }
+    r.vertex_count = fs.vertex_count;
+    Some(r)
+}
+
+/// The report builder expects a witness for a failure; the summary does not print it, so an
+/// empty one (no stiffness found) stands in.
+fn with_witness_placeholder(
+    s: &Setup<Rational>,
+    mut r: polybound_signoff::Signoff<Rational>,
+) -> polybound_signoff::Signoff<Rational> {
+    if r.evaluation.worst.is_some() && r.stiffness_witness.is_none() {
+        let _ = s;
+        r.stiffness_witness = Some(polybound_signoff::StiffnessWitness {
+            tope: None,
+            stiffness: None,
+            epsilon_exponent: None,
+            response: None,
+            distance: None,
+            tolerance: <Rational as polybound_exact::OrderedField>::zero(),
+        });
+    }
+    r
 }
 
 pub fn run(a: CheckArgs) -> Result<u8, String> {
+    if a.batch {
+        return batch::run(&a.common.file, a.common.engine.engine());
+    }
     let file = &a.common.file;
     let g = load(file)?;
-    let opts = CheckOptions {
-        engine: a.common.engine.engine(),
-    };
+    let engine = a.common.engine.engine();
+    if a.certificate.is_some() && polybound_core::stiffness::is_known(&g) {
+        return Err(format!("{}: stiffness: --certificate covers the unrestricted bound only (a certificate lists basic solutions, which the stiffness-sharpened bound does not have): drop --certificate, or drop the file's stiffness knowledge", file.display()));
+    }
+    if engine == Engine::Float && a.certificate.is_some() {
+        return Err(format!("{}: --certificate needs --engine exact: a certificate is an exact proof, and f64 arithmetic certifies nothing (drop --engine float)", file.display()));
+    }
+    if engine == Engine::Float {
+        // Values print as shortest round-trip decimals, as strings in JSON (cmd::report_json).
+        let fc = float_check(&g).map_err(core_err(file))?;
+        let readable = check_report_strings(&fc.report);
+        return Ok(finish(&a, &g, &fc.report, &readable));
+    }
+    if a.certificate.is_none() {
+        if let Some(r) = fast_report(&g, !a.summary) {
+            return Ok(finish(&a, &g, &r, &r));
+        }
+    }
+    let opts = CheckOptions { engine };
     let out = check_report(&g, &opts).map_err(core_err(file))?;
     if let Some(path) = &a.certificate {
         let text = std::fs::read_to_string(file)
@@ -44,18 +137,122 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
         std::fs::write(path, json)
             .map_err(|e| format!("{}: cannot write the certificate: {e}", path.display()))?;
     }
-    if a.common.json {
-        let mut s = serde_json::to_string_pretty(&out.report).expect("reports serialize");
-        s.push('\n');
-        crate::cmd::emit(&s);
-    } else {
-        crate::cmd::emit(&text(&g, &out.report));
-    }
-    Ok(if out.report.verdict == "pass" { 0 } else { 1 })
+    Ok(finish(&a, &g, &out.report, &out.report))
 }
 
-/// `exact ≈ decimal` for an exact value in the input grammar.
+/// Writes the report (full or summary, text or JSON); the exit code of its verdict. `r` is
+/// the machine report (exact strings, or the float engine's numbers), `readable` the same
+/// report with every value as a string in the input grammar, for the text.
+fn finish<V: serde::Serialize>(
+    a: &CheckArgs,
+    g: &Grasp<polybound_exact::Quadratic>,
+    r: &CheckReport<V>,
+    readable: &CheckReport<String>,
+) -> u8 {
+    match (a.summary, a.common.json) {
+        (false, true) => {
+            let s = crate::cmd::report_json(r);
+            let s = polybound_core::stiffness::annotate_json(s, g);
+            crate::cmd::emit(&s);
+        }
+        (false, false) => {
+            crate::cmd::emit(&text(g, readable));
+            if let Some(l) = polybound_core::stiffness::knowledge_line(g) {
+                crate::cmd::emitln(&l);
+            }
+        }
+        (true, true) => {
+            crate::cmd::emit(&crate::cmd::report_json(&summary_json(r)));
+        }
+        (true, false) => crate::cmd::emit(&summary_text(g, readable)),
+    }
+    if r.verdict == "pass" {
+        0
+    } else {
+        1
+    }
+}
+
+/// The `--summary --json` object: counts and extremes only.
+pub fn summary_json<V: serde::Serialize>(r: &CheckReport<V>) -> serde_json::Value {
+    serde_json::json!({
+        "verdict": r.verdict,
+        "field": r.field,
+        "contacts": r.contacts.len(),
+        "wrench_vertices": r.wrench_vertices.len(),
+        "vertex_count": r.vertex_count,
+        "violations": r.violations,
+        "min_preload_scale": r.min_preload_scale,
+        "max_preload_scale": r.max_preload_scale,
+        "extremes": r.contacts.iter().map(|c| serde_json::json!({
+            "contact": c.contact,
+            "verdict": c.verdict,
+            "min_normal_change": c.min_normal_change,
+            "max_tangential_change": c.max_tangential_change,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// The `--summary` text: counts and extremes only.
+pub fn summary_text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> String {
+    let mut s = String::new();
+    if let Some(n) = &g.name {
+        let _ = writeln!(s, "{n}");
+    }
+    let _ = writeln!(
+        s,
+        "sign-off ({}, in {}): {}",
+        r.engine,
+        r.field,
+        r.verdict.to_uppercase()
+    );
+    if r.engine == "float" {
+        let _ = writeln!(s, "  {FLOAT_NOTICE}");
+    }
+    let _ = writeln!(
+        s,
+        "  {} contacts; {} wrench vertex(es); {} vertices checked; {} failing vertex/contact/inequality triples",
+        r.contacts.len(),
+        r.wrench_vertices.len(),
+        r.vertex_count,
+        r.violations
+    );
+    let _ = writeln!(s, "  contact  verdict  m = min Δα_n  M = max |Δα_t|");
+    for c in &r.contacts {
+        let _ = writeln!(
+            s,
+            "  {:>7}  {:<7}  {}  {}",
+            c.contact,
+            c.verdict,
+            approx(&c.min_normal_change),
+            approx(&c.max_tangential_change)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "least preload scale: {}{}",
+        r.min_preload_scale
+            .as_deref()
+            .map(approx)
+            .unwrap_or_else(|| "none".into()),
+        r.max_preload_scale
+            .as_deref()
+            .map(|u| format!(" (up to {})", approx(u)))
+            .unwrap_or_default()
+    );
+    s
+}
+
+/// The line a float report opens with: what the verdict is worth (docs/signoff.md, "Float
+/// engine").
+const FLOAT_NOTICE: &str = "not certified: f64 arithmetic; a slack counts as violated only below -1e-9*(1+mu)*F/|n| (F the largest force in the report; docs/signoff.md, \"Float engine\"); use --engine exact for a certified verdict";
+
+/// `exact ≈ decimal` for an exact value in the input grammar; a float report's decimal
+/// (exact values never print with `.` or `e`) as it is.
 pub(crate) fn approx(v: &str) -> String {
+    if v.contains(['.', 'e']) {
+        return v.to_string();
+    }
     match parse_number(v) {
         Ok(p) if p.value.as_rational().is_some_and(|r| r.is_integer()) => v.to_string(),
         Ok(p) => format!("{v} ≈ {}", approx_decimal(&p.value, 6)),
@@ -117,16 +314,21 @@ fn contact_block(s: &mut String, c: &ContactCheck<String>, preload_given: bool) 
 
 /// The readable report.
 pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> String {
+    let float = r.engine == "float";
     let mut s = String::new();
     if let Some(n) = &g.name {
         let _ = writeln!(s, "{n}");
     }
     let _ = writeln!(
         s,
-        "sign-off (exact, in {}): {}",
+        "sign-off ({}, in {}): {}",
+        r.engine,
         r.field,
         r.verdict.to_uppercase()
     );
+    if float {
+        let _ = writeln!(s, "  {FLOAT_NOTICE}");
+    }
     let _ = writeln!(
         s,
         "  {} contacts; wrench set with {} vertex(es); {} vertices y_B(w_r) of P̄ checked (their hull is conv P̄)",
@@ -238,4 +440,143 @@ pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> S
         }
     }
     s
+}
+
+/// `check --batch`: many grasps on all cores, one JSON line each.
+pub mod batch {
+    use super::fast_report;
+    use polybound_core::float_signoff::float_check;
+    use polybound_core::{check_report, CheckOptions, Engine};
+    use rayon::prelude::*;
+    use std::io::{IsTerminal, Write};
+    use std::path::{Path, PathBuf};
+    use std::time::Instant;
+
+    /// One grasp of a batch: its name in the output and where its text comes from.
+    enum Item {
+        File(PathBuf),
+        Line { name: String, text: String },
+    }
+
+    /// The items of a directory (its `*.json` files, sorted by name) or of a JSON Lines file
+    /// (its nonblank lines, named `FILE:LINE`).
+    fn items(path: &Path) -> Result<Vec<Item>, String> {
+        if path.is_dir() {
+            let mut v: Vec<PathBuf> = std::fs::read_dir(path)
+                .map_err(|e| format!("{}: cannot read the directory: {e}", path.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "json") && p.is_file())
+                .collect();
+            v.sort();
+            return Ok(v.into_iter().map(Item::File).collect());
+        }
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        Ok(text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+            .map(|(i, l)| Item::Line {
+                name: format!("{}:{}", path.display(), i + 1),
+                text: l.to_string(),
+            })
+            .collect())
+    }
+
+    /// 0 pass, 1 fail, 2 error; and the JSON line.
+    fn one(item: &Item, engine: Engine) -> (u8, serde_json::Value) {
+        let start = Instant::now();
+        let (name, loaded) = match item {
+            Item::File(p) => (p.display().to_string(), super::load(p)),
+            Item::Line { name, text } => (
+                name.clone(),
+                polybound_model::parse_grasp(text).map_err(|e| format!("{name}: {e}")),
+            ),
+        };
+        // (verdict, least preload scale as JSON: an exact string or a float number, count)
+        let result = loaded.and_then(|g| {
+            let line =
+                |verdict: String, scale: serde_json::Value, count: usize| (verdict, scale, count);
+            if engine == Engine::Float {
+                return float_check(&g)
+                    .map(|c| {
+                        let r = c.report;
+                        let mut scale = serde_json::Value::from(r.min_preload_scale);
+                        polybound_model::report::float_values_as_text(&mut scale);
+                        line(r.verdict, scale, r.vertex_count)
+                    })
+                    .map_err(|e| format!("{name}: {e}"));
+            }
+            let r = match fast_report(&g, false) {
+                Some(r) => r,
+                None => check_report(&g, &CheckOptions { engine })
+                    .map(|o| o.report)
+                    .map_err(|e| format!("{name}: {e}"))?,
+            };
+            Ok(line(r.verdict, r.min_preload_scale.into(), r.vertex_count))
+        });
+        let seconds = start.elapsed().as_secs_f64();
+        match result {
+            Ok((verdict, scale, count)) => (
+                if verdict == "pass" { 0 } else { 1 },
+                serde_json::json!({
+                    "name": name,
+                    "verdict": verdict,
+                    "min_preload_scale": scale,
+                    "vertex_count": count,
+                    "seconds": seconds,
+                }),
+            ),
+            Err(e) => (
+                2,
+                serde_json::json!({
+                    "name": name,
+                    "verdict": "error",
+                    "error": e,
+                    "seconds": seconds,
+                }),
+            ),
+        }
+    }
+
+    pub fn run(path: &Path, engine: Engine) -> Result<u8, String> {
+        let items = items(path)?;
+        let bar = if std::io::stderr().is_terminal() {
+            let b = indicatif::ProgressBar::new(items.len() as u64);
+            b.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{elapsed_precise} [{bar:40}] {pos}/{len} ({per_sec}, eta {eta})",
+                )
+                .expect("a valid template")
+                .progress_chars("=> "),
+            );
+            b
+        } else {
+            indicatif::ProgressBar::hidden()
+        };
+        // Results are small; they are collected and written in input order.
+        let results: Vec<(u8, serde_json::Value)> = items
+            .par_iter()
+            .map(|it| {
+                let r = one(it, engine);
+                bar.inc(1);
+                r
+            })
+            .collect();
+        bar.finish_and_clear();
+        let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+        let mut code = 0u8;
+        for (c, line) in &results {
+            code = code.max(*c);
+            let text = serde_json::to_string(line).expect("lines serialize");
+            if let Err(e) = writeln!(out, "{text}") {
+                if e.kind() == std::io::ErrorKind::BrokenPipe {
+                    return Ok(code);
+                }
+                return Err(format!("cannot write the batch report: {e}"));
+            }
+        }
+        let _ = out.flush();
+        Ok(code)
+    }
 }

@@ -4,7 +4,9 @@
 use super::check::{approx, tuple};
 use super::{core_err, load, Common};
 use clap::ValueEnum;
-use polybound_core::{preload_report, Objective, PreloadOptions, PreloadOutput};
+use polybound_core::float_signoff::{float_preload, preload_report_strings};
+use polybound_core::{preload_report, Engine, Objective, PreloadOptions};
+use polybound_model::report::PreloadReport;
 use polybound_model::Grasp;
 use std::fmt::Write;
 
@@ -36,34 +38,61 @@ pub fn run(a: PreloadArgs) -> Result<u8, String> {
             ObjectiveArg::Sum => Objective::Sum,
         },
     };
+    if opts.engine == Engine::Float {
+        // Values print as shortest round-trip decimals, as strings in JSON (cmd::report_json).
+        let p = float_preload(&g, opts.objective).map_err(core_err(file))?;
+        let readable = preload_report_strings(&p.report);
+        return finish(&a, &g, &p.report, &readable, p.optimal_passes);
+    }
     let out = preload_report(&g, &opts).map_err(core_err(file))?;
-    if out.optimal_passes == Some(false) {
+    finish(&a, &g, &out.report, &out.report, out.optimal_passes)
+}
+
+/// Writes the report: `r` as JSON (exact strings or float numbers), or `readable` (every
+/// value a string in the input grammar) as text.
+fn finish<V: serde::Serialize>(
+    a: &PreloadArgs,
+    g: &Grasp<polybound_exact::Quadratic>,
+    r: &PreloadReport<V>,
+    readable: &PreloadReport<String>,
+    optimal_passes: Option<bool>,
+) -> Result<u8, String> {
+    if optimal_passes == Some(false) {
         return Err(format!(
             "{}: internal: the synthesised preload fails the sign-off; please report this file",
-            file.display()
+            a.common.file.display()
         ));
     }
     if a.common.json {
-        let mut s = serde_json::to_string_pretty(&out.report).expect("reports serialize");
-        s.push('\n');
+        let s = crate::cmd::report_json(r);
+        let s = polybound_core::stiffness::annotate_json(s, g);
         crate::cmd::emit(&s);
     } else {
-        crate::cmd::emit(&text(&g, &out));
+        crate::cmd::emit(&text(g, readable));
+        if let Some(l) = polybound_core::stiffness::knowledge_line(g) {
+            crate::cmd::emitln(&l);
+        }
     }
     Ok(0)
 }
 
-fn text(g: &Grasp<polybound_exact::Quadratic>, out: &PreloadOutput) -> String {
-    let r = &out.report;
+fn text(g: &Grasp<polybound_exact::Quadratic>, r: &PreloadReport<String>) -> String {
+    let float = r.engine == "float";
     let mut s = String::new();
     if let Some(n) = &g.name {
         let _ = writeln!(s, "{n}");
     }
     let _ = writeln!(
         s,
-        "preload synthesis (exact, in {}), closed friction cones, whole wrench set",
-        r.field
+        "preload synthesis ({}, in {}), closed friction cones, whole wrench set",
+        r.engine, r.field
     );
+    if float {
+        let _ = writeln!(
+            s,
+            "  not certified: f64 arithmetic and the f64 simplex; tolerances in docs/signoff.md, \"Float engine\" (use --engine exact for exact values)"
+        );
+    }
     match (&r.given_preload, &r.min_preload_scale) {
         (None, _) => {
             let _ = writeln!(s, "  the file gives no preload");
@@ -122,7 +151,8 @@ fn text(g: &Grasp<polybound_exact::Quadratic>, out: &PreloadOutput) -> String {
         }
         let _ = writeln!(
             s,
-            "  it passes `check` exactly, on the cones' boundary where it binds: add a margin in practice"
+            "  it passes `check` {}, on the cones' boundary where it binds: add a margin in practice",
+            if float { "--engine float (within its tolerance)" } else { "exactly" }
         );
     } else {
         let _ = writeln!(

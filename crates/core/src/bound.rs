@@ -80,6 +80,9 @@ pub fn chosen_wrenches(
 
 pub fn bound_report(g: &Grasp<Quadratic>, opts: &BoundOptions) -> Result<BoundOutput, CoreError> {
     let (ws, choice) = chosen_wrenches(g, opts.wrench_vertex, opts.whole_set)?;
+    if opts.engine == Engine::Float {
+        crate::stiffness::refuse_float(g, "bound")?;
+    }
     match opts.engine {
         Engine::Exact => match g.radicand {
             None => exact_in::<Rational>(g, &ws, &choice, opts.algorithm),
@@ -113,12 +116,45 @@ fn exact_in<F: OrderedField>(
         .map(|w| std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field")))
         .collect();
     let gm = grasp_matrix(&gf);
-    let b = match wf.as_slice() {
-        [w] => bound(&gm, w, algorithm),
+    let b = match (crate::stiffness::intervals(&gf), wf.as_slice()) {
+        (None, [w]) => bound(&gm, w, algorithm),
         // P̄(W) over the set (Prop. 3.2); its pieces come from one route only.
-        _ => bound_over_set(&gm, &wf),
+        (None, _) => bound_over_set(&gm, &wf),
+        // The sharpened bound (Corollary 3.2, MATH.md fact 6): one route (vertices of the
+        // projections of the lifted pieces), whatever `algorithm` asks for.
+        (Some(iv), [w]) => {
+            return sharpened(g, &gm, w, &iv).map(|b| finish(g, &gf, ws, choice, b));
+        }
+        (Some(_), _) => {
+            return Err(CoreError::at(
+                if g.stiffness_ratio.is_some() { "stiffness_ratio" } else { "stiffness" },
+                "the pieces of the sharpened bound over a whole wrench set are not available: drop --whole-set (bound for one wrench: --wrench-vertex I or the nominal wrench), or use `check`, which honours the stiffness over the whole set",
+            ))
+        }
     }
     .map_err(|e| CoreError::at("wrench", e.to_string()))?;
+    Ok(finish(g, &gf, ws, choice, b))
+}
+
+/// P̄_S for one wrench, as a [`Bound`].
+fn sharpened<F: OrderedField>(
+    g: &Grasp<Quadratic>,
+    gm: &polybound_geometry::GraspMatrix<F>,
+    w: &[F; 3],
+    iv: &polybound_geometry::stiffness::Intervals<F>,
+) -> Result<Bound<F>, CoreError> {
+    polybound_geometry::stiffness::sharpened_bound(gm, w, iv)
+        .map(|s| s.bound)
+        .map_err(|e| crate::stiffness::error(g, &e))
+}
+
+fn finish<F: OrderedField>(
+    g: &Grasp<Quadratic>,
+    gf: &Grasp<F>,
+    ws: &[Wrench<Quadratic>],
+    choice: &str,
+    b: Bound<F>,
+) -> ExactBound {
     let vertex_decimals = b
         .vertices
         .iter()
@@ -133,7 +169,7 @@ fn exact_in<F: OrderedField>(
                 .join(", ")
         )
     };
-    Ok(ExactBound {
+    ExactBound {
         report: BoundReport {
             wrenches: ws
                 .iter()
@@ -150,7 +186,7 @@ fn exact_in<F: OrderedField>(
                 ws.iter().map(show).collect::<Vec<_>>().join(", ")
             ),
         },
-    })
+    }
 }
 
 /// The SPEC report of an exact bound.

@@ -24,18 +24,13 @@ pub struct CheckOutput {
     pub certificate: Certificate,
 }
 
-/// The message for `--engine float` on the sign-off commands.
-pub fn float_unavailable(command: &str) -> CoreError {
-    CoreError::at(
-        "",
-        format!("{command} --engine float is not available yet: sign-off is exact only (drop --engine float, or use --engine exact)"),
-    )
-}
-
 /// Signs the file's grasp off over its wrench set.
 pub fn check_report(g: &Grasp<Quadratic>, opts: &CheckOptions) -> Result<CheckOutput, CoreError> {
     if opts.engine == Engine::Float {
-        return Err(float_unavailable("check"));
+        crate::stiffness::refuse_float(g, "check")?;
+    }
+    if opts.engine == Engine::Float {
+        return crate::float_signoff::check_output(g);
     }
     match g.radicand {
         None => check_in::<Rational>(g),
@@ -97,7 +92,16 @@ fn strings<F: OrderedField>(v: &[F]) -> Vec<String> {
 
 fn check_in<F: OrderedField>(g: &Grasp<Quadratic>) -> Result<CheckOutput, CoreError> {
     let s: Setup<F> = setup(g, "check")?;
-    let r = sign_off(&s).map_err(|e| unbalanced_error(g, &e))?;
+    let r = match crate::stiffness::intervals(&g.convert::<F>().expect("same field")) {
+        None => sign_off(&s).map_err(|e| unbalanced_error(g, &e))?,
+        // Over P̄_S(W) (Corollary 3.2): the listed "vertices" are the LP optima that decide
+        // (polybound_signoff::stiffness), not basic solutions.
+        Some(iv) => {
+            polybound_signoff::stiffness::sign_off_sharpened(&s, &iv)
+                .map_err(|e| crate::stiffness::error(g, &e))?
+                .0
+        }
+    };
     Ok(CheckOutput {
         report: report(g, &s, &r),
         certificate: certificate(g, &s, &r),

@@ -7,8 +7,10 @@
 pub mod bound;
 pub mod check;
 pub mod error;
+pub mod float_signoff;
 pub mod floats;
 pub mod preload;
+pub mod stiffness;
 
 pub use bound::{bound_report, BoundOptions, BoundOutput, ExactBound};
 pub use check::{check_report, CheckOptions, CheckOutput};

@@ -1,7 +1,7 @@
 //! `polybound preload`: preload synthesis — the least scale of the file's preload and an
 //! optimal equilibrium preload (`polybound-signoff::synthesis`), as a report.
 
-use crate::check::{float_unavailable, setup, unbalanced_error};
+use crate::check::{setup, unbalanced_error};
 use crate::{CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::report::{OptimalPreload, PreloadEntry, PreloadReport, PreloadRequirement};
@@ -29,7 +29,10 @@ pub fn preload_report(
     opts: &PreloadOptions,
 ) -> Result<PreloadOutput, CoreError> {
     if opts.engine == Engine::Float {
-        return Err(float_unavailable("preload"));
+        crate::stiffness::refuse_float(g, "preload")?;
+    }
+    if opts.engine == Engine::Float {
+        return crate::float_signoff::preload_output(g, opts.objective);
     }
     match g.radicand {
         None => preload_in::<Rational>(g, opts.objective),
@@ -58,7 +61,16 @@ fn preload_in<F: OrderedField>(
     let gf: Grasp<F> = g
         .convert()
         .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
-    let vs = vertices(&s.grasp, &s.wrench_vertices).map_err(|e| unbalanced_error(g, &e))?;
+    let vs = match crate::stiffness::intervals(&gf) {
+        None => vertices(&s.grasp, &s.wrench_vertices).map_err(|e| unbalanced_error(g, &e))?,
+        // Over P̄_S(W): the LP optima of every decision form (polybound_signoff::stiffness)
+        // give the same requirements as the whole sharpened bound.
+        Some(iv) => polybound_signoff::stiffness::attainers(&s, &iv)
+            .map_err(|e| crate::stiffness::error(g, &e))?
+            .into_iter()
+            .map(|a| a.vertex)
+            .collect(),
+    };
     let k = s.contacts();
     let scale = s
         .preload

@@ -44,7 +44,10 @@
 //!   every coordinate. After this snap, every sign, conformity and support decision is
 //!   exact on the snapped values;
 //! - the simplex method uses ε for pivots and reduced costs, ε · max(1, |b|₁) for
-//!   feasibility (see [`simplex`]).
+//!   feasibility (see [`simplex`]);
+//! - sign-off (friction-cone slacks, preload scales, rule (18)): ε relative to the
+//!   sign-off's physical force scale, defined in [`signoff`]'s module doc ("Tolerances"),
+//!   explained for users in docs/signoff.md ("Float engine").
 //!
 //! Output never holds NaN, infinities or −0: non-finite input, zero normals and
 //! overflowing data are [`FloatError`]s, and no function panics.
@@ -52,6 +55,7 @@
 mod basis;
 mod pieces;
 mod prepare;
+pub mod signoff;
 pub mod simplex;
 mod svd;
 mod topes;

@@ -1,0 +1,963 @@
+//! `check --engine float` and `preload --engine float`: the sign-off of
+//! `polybound_float::signoff` (the f64 mirror of `polybound-signoff`) as the same reports the
+//! exact engine writes, with `engine: "float"` and `field: "f64"`.
+//!
+//! - The file's exact values are rounded to the nearest f64 here, at the float engine's door
+//!   ([`crate::floats`]); a value outside f64's range is an error naming its field. Files that
+//!   restrict stiffnesses (`stiffness`, `stiffness_ratio`) are refused: the float sign-off is
+//!   over every stiffness, and silently ignoring a restriction would change the question.
+//! - Verdict rules and tolerances are those of `polybound_float::signoff` (its module doc:
+//!   a slack counts as a violation only below −ε(1 + μ_i)F/|n_i|, F the data's physical force
+//!   scale, ε = 1e-9).
+//! - [`float_check`] / [`float_preload`] give `CheckReport<f64>` / `PreloadReport<f64>`:
+//!   the binary prints every value with `--json` as a string, the double's shortest
+//!   round-trip decimal (`polybound_model::report::float_values_as_text`), as SPEC prints
+//!   values and as `bound --engine float` does; `"engine": "float"` marks them as the
+//!   mirror's. Every value is checked finite here ([`ensure_finite`]), so the JSON never
+//!   holds `null` for a NaN.
+//! - Through the engine-agnostic entry points (`check_report`, `preload_report`, whose
+//!   reports are `String`-valued) each double is its shortest round-trip decimal
+//!   ([`decimal`]): a value in the input grammar that reads back as the same double, bit
+//!   for bit. The binary's text reports use these strings.
+//! - There is no float certificate: `CheckOutput::certificate` of a float check is a
+//!   placeholder whose `format` is [`NO_CERTIFICATE`] (and which `verify` rejects); the
+//!   binary refuses `check --engine float --certificate`.
+
+use crate::check::{unbalanced_error, CheckOutput};
+use crate::preload::PreloadOutput;
+use crate::{floats, CoreError, Objective};
+use polybound_exact::Quadratic;
+use polybound_float::signoff::{
+    self as fs, FloatSetup, FloatSignoff, FloatSynthesisFailure, SignoffError, SynthesisObjective,
+};
+use polybound_float::{FloatError, FloatGrasp, Tolerances};
+use polybound_model::report::{
+    AttainedAt, Certificate, CheckReport, CheckWitness, ContactCheck, OptimalPreload, PreloadEntry,
+    PreloadReport, PreloadRequirement, StiffnessReport,
+};
+use polybound_model::{coordinate_labels, Grasp, WrenchSet};
+
+/// The `format` of the placeholder certificate of a float check (never written).
+pub const NO_CERTIFICATE: &str = "none: the float engine writes no certificate";
+
+/// The float sign-off and its report.
+#[derive(Clone, Debug)]
+pub struct FloatCheck {
+    pub report: CheckReport<f64>,
+    pub signoff: FloatSignoff,
+    pub setup: FloatSetup,
+}
+
+/// A double as the shortest decimal that reads back as the same double (Rust's round-trip
+/// form), in scientific notation outside [1e-5, 1e16): a value in the input grammar, and
+/// short enough for people. −0 prints as `0`.
+pub fn decimal(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 {
+        "0".into()
+    } else if (1e-5..1e16).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+fn convert(v: &Quadratic, field: impl Fn() -> String) -> Result<f64, CoreError> {
+    let x = floats::to_f64(v);
+    if x.is_finite() {
+        Ok(x + 0.0)
+    } else {
+        Err(CoreError::at(
+            field(),
+            // a short decimal: the exact value may have hundreds of digits
+            format!(
+                "{} is outside the range of f64: the float engine cannot take it (use --engine exact)",
+                polybound_exact::approx_decimal(v, 6)
+            ),
+        ))
+    }
+}
+
+fn convert2(v: &[Quadratic; 2], field: impl Fn() -> String) -> Result<[f64; 2], CoreError> {
+    Ok([convert(&v[0], &field)?, convert(&v[1], &field)?])
+}
+
+/// The field a wrench vertex comes from (as `check::unbalanced_error` names it).
+fn wrench_field(g: &Grasp<Quadratic>, r: usize, w: &[Quadratic; 3]) -> String {
+    match &g.wrench {
+        WrenchSet::Single(_) => "wrench".into(),
+        WrenchSet::Hull(list) => format!(
+            "wrenches[{}]",
+            list.iter().position(|x| x == w).unwrap_or(r)
+        ),
+        WrenchSet::Box { .. } => "wrench_box".into(),
+    }
+}
+
+/// The f64 sign-off setup: μ per contact (required, as in the exact `setup`), the preload,
+/// the wrench vertices, every value rounded to the nearest double.
+pub fn float_setup(g: &Grasp<Quadratic>, command: &str) -> Result<FloatSetup, CoreError> {
+    if g.stiffness.is_some() || g.stiffness_ratio.is_some() {
+        let field = if g.stiffness.is_some() {
+            "stiffness"
+        } else {
+            "stiffness_ratio"
+        };
+        return Err(CoreError::at(
+            field,
+            format!("`{command} --engine float` signs off over every stiffness and cannot take stiffness restrictions: use --engine exact"),
+        ));
+    }
+    let mut positions = Vec::new();
+    let mut normals = Vec::new();
+    let mut friction = Vec::new();
+    for (i, c) in g.contacts.iter().enumerate() {
+        positions.push(convert2(&c.position, || format!("contacts[{i}].position"))?);
+        normals.push(convert2(&c.normal, || format!("contacts[{i}].normal"))?);
+        let mu = c.friction.as_ref().ok_or_else(|| {
+            CoreError::at(
+                format!("contacts[{i}].friction"),
+                format!("`{command}` needs a friction coefficient for every contact: give `friction` for this contact or for the whole file"),
+            )
+        })?;
+        friction.push(convert(mu, || format!("contacts[{i}].friction"))?);
+    }
+    let preload = match &g.preload {
+        None => None,
+        Some(p) => Some(
+            p.iter()
+                .enumerate()
+                .map(|(i, c)| convert2(c, || format!("preload[{i}]")))
+                .collect::<Result<Vec<_>, _>>()?,
+        ),
+    };
+    let wrench_vertices = g
+        .wrench
+        .vertices()
+        .iter()
+        .enumerate()
+        .map(|(r, w)| {
+            let field = || wrench_field(g, r, w);
+            Ok([
+                convert(&w[0], field)?,
+                convert(&w[1], field)?,
+                convert(&w[2], field)?,
+            ])
+        })
+        .collect::<Result<Vec<_>, CoreError>>()?;
+    Ok(FloatSetup {
+        grasp: FloatGrasp { positions, normals },
+        friction,
+        preload,
+        wrench_vertices,
+    })
+}
+
+/// A float sign-off error as a core error naming its field.
+fn signoff_error(g: &Grasp<Quadratic>, e: SignoffError) -> CoreError {
+    match e {
+        SignoffError::Unbalanced {
+            wrench_vertex,
+            rank,
+        } => unbalanced_error(
+            g,
+            &polybound_signoff::Unbalanced {
+                wrench_vertex,
+                rank,
+            },
+        ),
+        SignoffError::Invalid(FloatError::ZeroNormal(i)) => CoreError::at(
+            format!("contacts[{i}].normal"),
+            "the normal rounds to (0, 0) in f64: use --engine exact",
+        ),
+        other => CoreError::at(
+            "",
+            format!("the float engine cannot sign this file off: {other} (use --engine exact)"),
+        ),
+    }
+}
+
+fn tolerances() -> Tolerances {
+    Tolerances::default()
+}
+
+fn verdict(pass: bool) -> String {
+    if pass { "pass" } else { "fail" }.to_string()
+}
+
+/// The f64 sign-off of the file, as `CheckReport<f64>`.
+pub fn float_check(g: &Grasp<Quadratic>) -> Result<FloatCheck, CoreError> {
+    let s = float_setup(g, "check")?;
+    let r = fs::sign_off(&s, &tolerances()).map_err(|e| signoff_error(g, e))?;
+    let report = report(&s, &r);
+    ensure_finite(&report)?;
+    Ok(FloatCheck {
+        report,
+        signoff: r,
+        setup: s,
+    })
+}
+
+fn attained(r: &FloatSignoff, idx: usize) -> AttainedAt<f64> {
+    let v = &r.vertices[idx];
+    AttainedAt {
+        vertex: idx + 1,
+        wrench_vertex: v.wrench_vertex + 1,
+        force_change: v.y.clone(),
+    }
+}
+
+/// The SPEC report of a float sign-off (the exact `check::report`, value for value).
+pub fn report(s: &FloatSetup, r: &FloatSignoff) -> CheckReport<f64> {
+    let k = s.contacts();
+    let f0 = s.preload_or_zero();
+    let contacts = (0..k)
+        .map(|i| {
+            let e = &r.extremes[i];
+            let l = &r.lemma_5_1[i];
+            ContactCheck {
+                contact: i + 1,
+                min_normal_change: e.min_normal,
+                max_tangential_change: e.max_tangential,
+                lemma_5_1_preload: l.printed,
+                verdict: verdict(r.evaluation.per_contact[i].is_none()),
+                friction: s.friction[i],
+                preload: f0[i].to_vec(),
+                min_normal_change_at: attained(r, e.min_normal_at),
+                max_tangential_change_at: attained(r, e.max_tangential_at),
+                lemma_5_1_s: l.s,
+                lemma_5_1_preload_as_proved: l.as_proved,
+            }
+        })
+        .collect();
+    let witness = r.evaluation.worst.as_ref().map(|v| {
+        let vx = &r.vertices[v.vertex];
+        let i = v.contact;
+        let none = fs::FloatStiffnessWitness {
+            tope: None,
+            stiffness: None,
+            epsilon_exponent: None,
+            response: None,
+            distance: None,
+            tolerance: 0.01,
+        };
+        let sw = r.stiffness_witness.as_ref().unwrap_or(&none);
+        let response_violates = sw.response.as_ref().map(|y| {
+            let ft = f0[i][0] + y[2 * i];
+            let fnn = f0[i][1] + y[2 * i + 1];
+            v.inequality.slack(s.friction[i], ft, fnn) < -r.tolerances.slack[i]
+        });
+        CheckWitness {
+            wrench_vertex: vx.wrench_vertex + 1,
+            wrench: s.wrench_vertices[vx.wrench_vertex].to_vec(),
+            force_change: vx.y.clone(),
+            vertex: v.vertex + 1,
+            contact: i + 1,
+            inequality: v.inequality.text().to_string(),
+            meaning: v.inequality.meaning().to_string(),
+            value: v.slack,
+            force: v.force.to_vec(),
+            friction: s.friction[i],
+            stiffness: StiffnessReport {
+                found: sw.found(),
+                tope: sw.tope.clone(),
+                sigma: sw.stiffness.clone(),
+                epsilon: sw.epsilon_exponent.map(|e| format!("1e-{e}")),
+                response: sw.response.clone(),
+                distance: sw.distance,
+                tolerance: sw.tolerance,
+                response_violates,
+            },
+        }
+    });
+    CheckReport {
+        verdict: verdict(r.passes()),
+        contacts,
+        min_preload_scale: r.preload_scale.as_ref().map(|p| p.least),
+        witness,
+        engine: "float".into(),
+        field: "f64".into(),
+        coordinates: coordinate_labels(k),
+        preload_given: s.preload.is_some(),
+        max_preload_scale: r.preload_scale.as_ref().and_then(|p| p.greatest),
+        wrench_vertices: s.wrench_vertices.iter().map(|w| w.to_vec()).collect(),
+        vertex_count: r.vertices.len(),
+        violations: r.evaluation.violations,
+    }
+}
+
+/// Every value of a check report through `f`.
+pub fn map_check_report<V, W>(r: &CheckReport<V>, f: &impl Fn(&V) -> W) -> CheckReport<W> {
+    let all = |v: &[V]| v.iter().map(f).collect::<Vec<W>>();
+    let at = |a: &AttainedAt<V>| AttainedAt {
+        vertex: a.vertex,
+        wrench_vertex: a.wrench_vertex,
+        force_change: all(&a.force_change),
+    };
+    CheckReport {
+        verdict: r.verdict.clone(),
+        contacts: r
+            .contacts
+            .iter()
+            .map(|c| ContactCheck {
+                contact: c.contact,
+                min_normal_change: f(&c.min_normal_change),
+                max_tangential_change: f(&c.max_tangential_change),
+                lemma_5_1_preload: c.lemma_5_1_preload.as_ref().map(f),
+                verdict: c.verdict.clone(),
+                friction: f(&c.friction),
+                preload: all(&c.preload),
+                min_normal_change_at: at(&c.min_normal_change_at),
+                max_tangential_change_at: at(&c.max_tangential_change_at),
+                lemma_5_1_s: c.lemma_5_1_s.as_ref().map(f),
+                lemma_5_1_preload_as_proved: c.lemma_5_1_preload_as_proved.as_ref().map(f),
+            })
+            .collect(),
+        min_preload_scale: r.min_preload_scale.as_ref().map(f),
+        witness: r.witness.as_ref().map(|w| CheckWitness {
+            wrench_vertex: w.wrench_vertex,
+            wrench: all(&w.wrench),
+            force_change: all(&w.force_change),
+            vertex: w.vertex,
+            contact: w.contact,
+            inequality: w.inequality.clone(),
+            meaning: w.meaning.clone(),
+            value: f(&w.value),
+            force: all(&w.force),
+            friction: f(&w.friction),
+            stiffness: StiffnessReport {
+                found: w.stiffness.found,
+                tope: w.stiffness.tope.clone(),
+                sigma: w.stiffness.sigma.as_deref().map(all),
+                epsilon: w.stiffness.epsilon.clone(),
+                response: w.stiffness.response.as_deref().map(all),
+                distance: w.stiffness.distance.as_ref().map(f),
+                tolerance: f(&w.stiffness.tolerance),
+                response_violates: w.stiffness.response_violates,
+            },
+        }),
+        engine: r.engine.clone(),
+        field: r.field.clone(),
+        coordinates: r.coordinates.clone(),
+        preload_given: r.preload_given,
+        max_preload_scale: r.max_preload_scale.as_ref().map(f),
+        wrench_vertices: r.wrench_vertices.iter().map(|w| all(w)).collect(),
+        vertex_count: r.vertex_count,
+        violations: r.violations,
+    }
+}
+
+/// Every value of a preload report through `f`.
+pub fn map_preload_report<V, W>(r: &PreloadReport<V>, f: &impl Fn(&V) -> W) -> PreloadReport<W> {
+    let all = |v: &[V]| v.iter().map(f).collect::<Vec<W>>();
+    let rows = |v: &[Vec<V>]| v.iter().map(|x| all(x)).collect::<Vec<Vec<W>>>();
+    let o = &r.optimal;
+    PreloadReport {
+        engine: r.engine.clone(),
+        field: r.field.clone(),
+        coordinates: r.coordinates.clone(),
+        objective: r.objective.clone(),
+        given_preload: r.given_preload.as_deref().map(rows),
+        min_preload_scale: r.min_preload_scale.as_ref().map(f),
+        scaled_preload: r.scaled_preload.as_deref().map(rows),
+        requirements: r
+            .requirements
+            .iter()
+            .map(|q| PreloadRequirement {
+                contact: q.contact,
+                friction: f(&q.friction),
+                normal: f(&q.normal),
+                slip_positive: f(&q.slip_positive),
+                slip_negative: f(&q.slip_negative),
+            })
+            .collect(),
+        optimal: OptimalPreload {
+            feasible: o.feasible,
+            value: o.value.as_ref().map(f),
+            preload: o.preload.as_ref().map(|p| {
+                p.iter()
+                    .map(|e| PreloadEntry {
+                        contact: e.contact,
+                        tangential: f(&e.tangential),
+                        normal: f(&e.normal),
+                        force: all(&e.force),
+                    })
+                    .collect()
+            }),
+            reason: o.reason.clone(),
+            conflicting_contacts: o.conflicting_contacts.clone(),
+            interior_margin: o.interior_margin.as_ref().map(f),
+        },
+    }
+}
+
+/// Whether every value `visit` hands to its callback is finite.
+fn all_finite(visit: impl FnOnce(&dyn Fn(&f64))) -> bool {
+    let ok = std::cell::Cell::new(true);
+    visit(&|x: &f64| {
+        if !x.is_finite() {
+            ok.set(false);
+        }
+    });
+    ok.get()
+}
+
+fn non_finite() -> CoreError {
+    CoreError::at(
+        "",
+        "internal: the float engine produced a non-finite value; please report this file (use --engine exact)",
+    )
+}
+
+/// The guard behind "never NaN": an error, not a report, if any value is NaN or infinite
+/// (`serde_json` would print it as `null`). The float engine promises finite outputs; this
+/// makes a broken promise an exit 2 instead of a silent `null`.
+pub fn ensure_finite(r: &CheckReport<f64>) -> Result<(), CoreError> {
+    if all_finite(|f| {
+        map_check_report(r, &|x| f(x));
+    }) {
+        Ok(())
+    } else {
+        Err(non_finite())
+    }
+}
+
+/// [`ensure_finite`] for a preload report.
+pub fn ensure_finite_preload(r: &PreloadReport<f64>) -> Result<(), CoreError> {
+    if all_finite(|f| {
+        map_preload_report(r, &|x| f(x));
+    }) {
+        Ok(())
+    } else {
+        Err(non_finite())
+    }
+}
+
+/// The report with every double as its [`decimal`] string.
+pub fn check_report_strings(r: &CheckReport<f64>) -> CheckReport<String> {
+    map_check_report(r, &|x| decimal(*x))
+}
+
+/// The report with every double as its [`decimal`] string.
+pub fn preload_report_strings(r: &PreloadReport<f64>) -> PreloadReport<String> {
+    map_preload_report(r, &|x| decimal(*x))
+}
+
+/// The placeholder certificate of a float check (see the module doc).
+fn no_certificate(k: usize) -> Certificate {
+    Certificate {
+        format: NO_CERTIFICATE.into(),
+        version: 0,
+        input: serde_json::Value::Null,
+        field: "f64".into(),
+        coordinates: coordinate_labels(k),
+        rank: 0,
+        wrench_vertices: Vec::new(),
+        friction: Vec::new(),
+        preload: Vec::new(),
+        vertices: Vec::new(),
+        contacts: Vec::new(),
+        verdict: "none".into(),
+        witness: None,
+        min_preload_scale: None,
+    }
+}
+
+/// `check --engine float` through `check_report`: the report with [`decimal`] strings and a
+/// placeholder certificate.
+pub fn check_output(g: &Grasp<Quadratic>) -> Result<CheckOutput, CoreError> {
+    let c = float_check(g)?;
+    Ok(CheckOutput {
+        report: check_report_strings(&c.report),
+        certificate: no_certificate(c.setup.contacts()),
+    })
+}
+
+/// The float preload report, and whether the optimal preload passes the float sign-off
+/// (with its own tolerances).
+#[derive(Clone, Debug)]
+pub struct FloatPreload {
+    pub report: PreloadReport<f64>,
+    pub optimal_passes: Option<bool>,
+}
+
+fn objective(o: Objective) -> SynthesisObjective {
+    match o {
+        Objective::Max => SynthesisObjective::Max,
+        Objective::Sum => SynthesisObjective::Sum,
+    }
+}
+
+/// (α_t, α_n) as the world force α_t t + α_n n, t = (n_y, −n_x).
+fn world_force(n: [f64; 2], p: [f64; 2]) -> Vec<f64> {
+    vec![
+        p[0] * n[1] + p[1] * n[0] + 0.0,
+        -p[0] * n[0] + p[1] * n[1] + 0.0,
+    ]
+}
+
+/// `preload --engine float` as `PreloadReport<f64>` (the exact `preload_report`, value for
+/// value).
+pub fn float_preload(g: &Grasp<Quadratic>, obj: Objective) -> Result<FloatPreload, CoreError> {
+    let s = float_setup(g, "preload")?;
+    let tol = tolerances();
+    let err = |e| signoff_error(g, e);
+    fs::validate(&s, &tol).map_err(err)?;
+    let vs = fs::vertices(&s.grasp, &s.wrench_vertices, &tol).map_err(err)?;
+    let k = s.contacts();
+    let scale = match &s.preload {
+        None => None,
+        Some(p) => {
+            let st = fs::SlackTolerances::new(tol.rel, &s.grasp, &s.friction, &vs, p);
+            fs::preload_scale(&vs, &s.friction, p, &st)
+                .map_err(err)?
+                .map(|x| x.least)
+        }
+    };
+    let scaled = match (&s.preload, scale) {
+        (Some(p), Some(l)) => Some(
+            p.iter()
+                .map(|c| vec![l * c[0] + 0.0, l * c[1] + 0.0])
+                .collect(),
+        ),
+        _ => None,
+    };
+    let result = fs::synthesize(&s.grasp, &vs, &s.friction, objective(obj), &tol).map_err(err)?;
+    let req = match &result {
+        Ok(x) => x.requirements.clone(),
+        Err(f) => f.requirements.clone(),
+    };
+    let requirements = req
+        .iter()
+        .enumerate()
+        .map(|(i, r)| PreloadRequirement {
+            contact: i + 1,
+            friction: s.friction[i],
+            normal: r[0],
+            slip_positive: r[1],
+            slip_negative: r[2],
+        })
+        .collect();
+    let (optimal, optimal_passes) = match result {
+        Ok(x) => {
+            let st = fs::SlackTolerances::new(tol.rel, &s.grasp, &s.friction, &vs, &x.preload);
+            let passes = fs::evaluate(&vs, &s.friction, &x.preload, &st)
+                .worst
+                .is_none();
+            if !passes {
+                // The f64 simplex accepts points within its feasibility tolerance; on a
+                // problem at the edge of feasibility (largest common slack ~0) that point
+                // can fail the sign-off's stricter slack test. Say so instead of printing
+                // a preload that does not pass.
+                return Err(CoreError::at(
+                    "",
+                    "the f64 simplex found an optimal preload that fails the f64 sign-off: the preload problem is at the edge of feasibility for f64 (use --engine exact)",
+                ));
+            }
+            let entries = x
+                .preload
+                .iter()
+                .enumerate()
+                .map(|(i, p)| PreloadEntry {
+                    contact: i + 1,
+                    tangential: p[0],
+                    normal: p[1],
+                    force: world_force(s.grasp.normals[i], *p),
+                })
+                .collect();
+            (
+                OptimalPreload {
+                    feasible: true,
+                    value: Some(x.value),
+                    preload: Some(entries),
+                    reason: None,
+                    conflicting_contacts: None,
+                    interior_margin: None,
+                },
+                Some(passes),
+            )
+        }
+        Err(f) => (infeasible(&f), None),
+    };
+    let report = PreloadReport {
+        engine: "float".into(),
+        field: "f64".into(),
+        coordinates: coordinate_labels(k),
+        objective: obj.name().into(),
+        given_preload: s
+            .preload
+            .as_ref()
+            .map(|p| p.iter().map(|c| c.to_vec()).collect()),
+        min_preload_scale: scale,
+        scaled_preload: scaled,
+        requirements,
+        optimal,
+    };
+    ensure_finite_preload(&report)?;
+    Ok(FloatPreload {
+        report,
+        optimal_passes,
+    })
+}
+
+fn infeasible(f: &FloatSynthesisFailure) -> OptimalPreload<f64> {
+    let list = f
+        .conflicting_contacts
+        .iter()
+        .map(|i| (i + 1).to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let reason = format!(
+        "no equilibrium preload keeps every contact in its friction cone for the whole wrench set: \
+         no preload in the kernel of the grasp matrix lies strictly inside every cone \
+         (largest common slack {}; Lemma 5.1 needs a force-closure preload), so the friction \
+         is too small for this geometry; the cone constraints of contacts {{{list}}} already \
+         conflict (a larger friction coefficient there, or a different contact layout, is needed)",
+        decimal(f.interior_margin)
+    );
+    OptimalPreload {
+        feasible: false,
+        value: None,
+        preload: None,
+        reason: Some(reason),
+        conflicting_contacts: Some(f.conflicting_contacts.iter().map(|i| i + 1).collect()),
+        interior_margin: Some(f.interior_margin),
+    }
+}
+
+/// `preload --engine float` through `preload_report`: the report with [`decimal`] strings.
+pub fn preload_output(g: &Grasp<Quadratic>, obj: Objective) -> Result<PreloadOutput, CoreError> {
+    let p = float_preload(g, obj)?;
+    Ok(PreloadOutput {
+        report: preload_report_strings(&p.report),
+        optimal_passes: p.optimal_passes,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    //! The float sign-off against the exact one: on random rational grasps (proptest) and on
+    //! the exact value grammar of printed doubles.
+    use super::*;
+    use crate::check::{check_report, setup, CheckOptions};
+    use crate::preload::{preload_report, PreloadOptions};
+    use crate::Engine;
+    use polybound_exact::{parse_number, OrderedField, Rational};
+    use polybound_model::parse_grasp;
+    use polybound_signoff::{vertices, Inequality};
+    use proptest::prelude::*;
+
+    fn to_f64(s: &str) -> f64 {
+        floats::to_f64(&parse_number(s).unwrap().value)
+    }
+
+    #[test]
+    fn decimals_are_in_the_input_grammar_and_read_back_bit_for_bit() {
+        for x in [
+            0.1,
+            -0.0,
+            1.0 / 3.0,
+            2f64.sqrt() / 2.0,
+            -1e-300,
+            5e-324,
+            1e300,
+            f64::MAX,
+            -123456.789,
+            1e-5,
+            9.999e15,
+            1e16,
+        ] {
+            let s = decimal(x);
+            let back = parse_number(&s).map(|p| floats::to_f64(&p.value));
+            match back {
+                Ok(b) => assert_eq!(b.to_bits(), (x + 0.0).to_bits(), "{s}"),
+                // Beyond the input grammar's exponent limit only.
+                Err(_) => assert!(
+                    x.abs() > 1e100 || x.abs() < 1e-100,
+                    "{x} does not read back"
+                ),
+            }
+        }
+        // by hand: Rust's shortest round-trip forms
+        assert_eq!(decimal(0.1), "0.1");
+        assert_eq!(decimal(-0.0), "0");
+        assert_eq!(decimal(-2.5), "-2.5");
+        assert_eq!(decimal(1e-7), "1e-7");
+        assert_eq!(decimal(1.5e20), "1.5e20");
+    }
+
+    fn json_number(r: &Rational) -> String {
+        format!("\"{}\"", r.exact_string())
+    }
+
+    /// A grasp file from integer data, with a random kernel preload if asked.
+    fn grasp_file(
+        contacts: &[(i64, i64, i64, i64)],
+        wrenches: &[(i64, i64, i64)],
+        mus: &[&str],
+        coefs: Option<&[i64]>,
+    ) -> String {
+        use polybound_geometry::{GraspMatrix, PointContact};
+        let r = Rational::from_i64;
+        let cs: Vec<String> = contacts
+            .iter()
+            .zip(mus)
+            .map(|(&(px, py, nx, ny), mu)| {
+                format!(
+                    r#"{{"position": ["{px}", "{py}"], "normal": ["{nx}", "{ny}"], "friction": "{mu}"}}"#
+                )
+            })
+            .collect();
+        let ws: Vec<String> = wrenches
+            .iter()
+            .map(|(x, y, t)| format!(r#"["{x}", "{y}", "{t}"]"#))
+            .collect();
+        let mut text = format!(
+            r#"{{"contacts": [{}], "wrenches": [{}]"#,
+            cs.join(", "),
+            ws.join(", ")
+        );
+        if let Some(coefs) = coefs {
+            let g = GraspMatrix::new(
+                &contacts
+                    .iter()
+                    .map(|&(px, py, nx, ny)| PointContact {
+                        position: [r(px), r(py)],
+                        normal: [r(nx), r(ny)],
+                    })
+                    .collect::<Vec<_>>(),
+            );
+            let mut f = vec![r(0); g.dim()];
+            for (v, c) in g.kernel_basis().iter().zip(coefs) {
+                for (fj, vj) in f.iter_mut().zip(v) {
+                    *fj = fj.clone() + vj.clone() * r(*c);
+                }
+            }
+            let p: Vec<String> = f
+                .chunks(2)
+                .map(|c| {
+                    format!(
+                        r#"{{"tangential": {}, "normal": {}}}"#,
+                        json_number(&c[0]),
+                        json_number(&c[1])
+                    )
+                })
+                .collect();
+            text.push_str(&format!(r#", "preload": [{}]"#, p.join(", ")));
+        }
+        text.push('}');
+        text
+    }
+
+    /// min over (vertex, contact, inequality) of the exact slack divided by the float
+    /// engine's τ_i (+∞ when every τ is 0 and nothing fails).
+    fn exact_min_normalised_slack(g: &Grasp<Quadratic>, tau: &[f64]) -> f64 {
+        let s = setup::<Rational>(g, "check").unwrap();
+        let vs = vertices(&s.grasp, &s.wrench_vertices).unwrap();
+        let f0 = s.preload_or_zero();
+        let mut worst = f64::INFINITY;
+        for v in &vs {
+            for (i, mu) in s.friction.iter().enumerate() {
+                let ft = f0[i][0].clone() + &v.y[2 * i];
+                let fnn = f0[i][1].clone() + &v.y[2 * i + 1];
+                for q in Inequality::ALL {
+                    let slack = q.slack(mu, &ft, &fnn);
+                    let x = floats::to_f64(&slack.to_quadratic());
+                    let n = if tau[i] > 0.0 {
+                        x / tau[i]
+                    } else if slack.is_negative() {
+                        f64::NEG_INFINITY
+                    } else if slack.is_zero() {
+                        0.0
+                    } else {
+                        f64::INFINITY
+                    };
+                    worst = worst.min(n);
+                }
+            }
+        }
+        worst
+    }
+
+    /// |float − exact| ≤ 1e-9 · max(|exact|, scale).
+    fn close(exact: &str, float: f64, scale: f64) -> bool {
+        let e = to_f64(exact);
+        (e - float).abs() <= 1e-9 * e.abs().max(scale)
+    }
+
+    fn compare(text: &str) -> Result<(), TestCaseError> {
+        let g = parse_grasp(text).unwrap();
+        let exact = check_report(
+            &g,
+            &CheckOptions {
+                engine: Engine::Exact,
+            },
+        );
+        let float = float_check(&g);
+        let (exact, float) = match (exact, float) {
+            (Ok(e), Ok(f)) => (e.report, f),
+            (Err(e), Err(f)) => {
+                prop_assert_eq!(e, f, "both refuse, with the same message");
+                return Ok(());
+            }
+            (e, f) => {
+                return Err(TestCaseError::fail(format!(
+                    "one engine refused: exact {:?}, float {:?}",
+                    e.err(),
+                    f.err()
+                )))
+            }
+        };
+        let r = &float.report;
+        let tol = &float.signoff.tolerances;
+        let scale = tol.load_scale.max(tol.preload_scale);
+        let m = exact_min_normalised_slack(&g, &tol.slack);
+        if exact.verdict != r.verdict {
+            prop_assert!(
+                m.abs() <= 2.0,
+                "verdicts differ (exact {}, float {}) although the exact minimum slack is {m} τ",
+                exact.verdict,
+                r.verdict
+            );
+            return Ok(());
+        }
+        // Same verdict; it is the exact one's sign rule applied with the tolerance.
+        prop_assert_eq!(exact.verdict == "pass", m >= -1.0);
+        prop_assert_eq!(exact.vertex_count, r.vertex_count);
+        for (e, f) in exact.contacts.iter().zip(&r.contacts) {
+            prop_assert!(close(&e.min_normal_change, f.min_normal_change, scale));
+            prop_assert!(close(
+                &e.max_tangential_change,
+                f.max_tangential_change,
+                scale
+            ));
+            prop_assert_eq!(&e.verdict, &f.verdict);
+            for (a, b) in [
+                (&e.lemma_5_1_preload, f.lemma_5_1_preload),
+                (
+                    &e.lemma_5_1_preload_as_proved,
+                    f.lemma_5_1_preload_as_proved,
+                ),
+                (&e.lemma_5_1_s, f.lemma_5_1_s),
+            ] {
+                match (a, b) {
+                    (None, None) => {}
+                    (Some(a), Some(b)) => prop_assert!(close(a, b, 1e-12), "{a} vs {b}"),
+                    _ => prop_assert!(false, "rule (18): {a:?} vs {b:?}"),
+                }
+            }
+        }
+        for (a, b) in [
+            (&exact.min_preload_scale, r.min_preload_scale),
+            (&exact.max_preload_scale, r.max_preload_scale),
+        ] {
+            match (a, b) {
+                (None, None) => {}
+                (Some(a), Some(b)) => prop_assert!(close(a, b, 1e-12), "scale {a} vs {b}"),
+                _ => prop_assert!(false, "preload scale: {a:?} vs {b:?}"),
+            }
+        }
+        if let (Some(e), Some(f)) = (&exact.witness, &r.witness) {
+            prop_assert!(close(&e.value, f.value, scale));
+            prop_assert_eq!(e.inequality == "f_n >= 0", f.inequality == "f_n >= 0");
+            prop_assert_eq!(e.stiffness.found, f.stiffness.found);
+        }
+        // Every value finite; the JSON report holds numbers only where values are.
+        prop_assert!(ensure_finite(r).is_ok());
+        let json = serde_json::to_value(r).unwrap();
+        for c in json["contacts"].as_array().unwrap() {
+            prop_assert!(c["min_normal_change"].is_f64() && c["max_tangential_change"].is_f64());
+        }
+        Ok(())
+    }
+
+    fn compare_preload(text: &str) -> Result<(), TestCaseError> {
+        let g = parse_grasp(text).unwrap();
+        for obj in [Objective::Max, Objective::Sum] {
+            let opts = PreloadOptions {
+                engine: Engine::Exact,
+                objective: obj,
+            };
+            let (Ok(e), Ok(f)) = (preload_report(&g, &opts), float_preload(&g, obj)) else {
+                continue;
+            };
+            let (e, f) = (e.report, f);
+            prop_assert_eq!(e.optimal.feasible, f.report.optimal.feasible);
+            if let (Some(a), Some(b)) = (&e.optimal.value, f.report.optimal.value) {
+                prop_assert!(close(a, b, 1e-9 * to_f64(a).abs().max(1.0)), "{a} vs {b}");
+                prop_assert_eq!(f.optimal_passes, Some(true));
+            }
+            for (a, b) in e.requirements.iter().zip(&f.report.requirements) {
+                prop_assert!(close(&a.normal, b.normal, 1e-12));
+                prop_assert!(close(&a.slip_positive, b.slip_positive, 1e-12));
+            }
+        }
+        Ok(())
+    }
+
+    /// The file with the exact engine's optimal preload (max objective) times `factor`
+    /// (negative: divided by |factor|), or `None` when there is none.
+    fn with_exact_optimum(text: &str, factor: i64) -> Option<String> {
+        let g = parse_grasp(text).ok()?;
+        let out = preload_report(&g, &PreloadOptions::default()).ok()?;
+        let p = out.report.optimal.preload?;
+        let f = if factor > 0 {
+            Rational::from_i64(factor)
+        } else {
+            Rational::from_i64(1) / Rational::from_i64(-factor)
+        };
+        let scaled = |v: &str| {
+            let x = parse_number(v)
+                .unwrap()
+                .value
+                .as_rational()
+                .unwrap()
+                .clone()
+                * &f;
+            json_number(&x)
+        };
+        let entries: Vec<String> = p
+            .iter()
+            .map(|e| {
+                format!(
+                    r#"{{"tangential": {}, "normal": {}}}"#,
+                    scaled(&e.tangential),
+                    scaled(&e.normal)
+                )
+            })
+            .collect();
+        let body = text.trim_end().strip_suffix('}')?;
+        Some(format!(r#"{body}, "preload": [{}]}}"#, entries.join(", ")))
+    }
+
+    fn contact() -> impl Strategy<Value = (i64, i64, i64, i64)> {
+        (-3i64..=3, -3i64..=3, -3i64..=3, -3i64..=3)
+            .prop_filter("nonzero normal", |&(_, _, nx, ny)| nx != 0 || ny != 0)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+
+        #[test]
+        fn float_and_exact_sign_offs_agree_on_random_rational_grasps(
+            contacts in prop::collection::vec(contact(), 2..=5),
+            wrenches in prop::collection::vec((-3i64..=3, -3i64..=3, -3i64..=3), 1..=3),
+            mus in prop::collection::vec(prop::sample::select(vec!["0", "3/10", "1/2", "1", "2", "3"]), 5),
+            coefs in prop::collection::vec(-3i64..=3, 10),
+            with_preload in any::<bool>(),
+        ) {
+            let text = grasp_file(&contacts, &wrenches, &mus, with_preload.then_some(&coefs[..]));
+            compare(&text)?;
+            compare_preload(&text)?;
+            // The exact optimal preload sits on the cones' boundary where it binds: the
+            // closed cones pass it with minimum slack exactly 0, twice it passes, half of it
+            // fails — boundary, pass and fail cases for the float engine.
+            let bare = grasp_file(&contacts, &wrenches, &mus, None);
+            for factor in [1, 2, -2] {
+                if let Some(t) = with_exact_optimum(&bare, factor) {
+                    compare(&t)?;
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,149 @@
+//! The file's stiffness knowledge (SPEC `stiffness`, or the shorthand `stiffness_ratio`) in
+//! the engine's α coordinates, and how reports say which knowledge they used.
+//!
+//! Physical stiffness s is force per unit displacement along the *unit* tangent or normal;
+//! with the normal n_i as given, the α coordinates see s/|n_i|² (|t_i| = |n_i|), exact.
+//!
+//! `"stiffness_ratio": R` means: every one of the 2k physical stiffnesses (tangential and
+//! normal, all contacts) is within a factor R of every other, max σ ≤ R·min σ. Since eq. (25)
+//! does not see Σ's overall scale, that set of Σ gives exactly the responses of the box
+//! s_j ∈ [1, R] (divide Σ by its least entry), which is how it is encoded: α intervals
+//! [1/|n_i|², R/|n_i|²] per coordinate. R = 1 is a single Σ up to scale.
+
+use crate::CoreError;
+use polybound_exact::{OrderedField, Quadratic};
+use polybound_geometry::stiffness::Intervals;
+use polybound_model::Grasp;
+use serde_json::{json, Value};
+
+/// True when the file says something about the stiffness.
+pub fn is_known<F>(g: &Grasp<F>) -> bool {
+    g.stiffness.is_some() || g.stiffness_ratio.is_some()
+}
+
+/// The file's knowledge as α intervals per coordinate (t1, n1, t2, n2, …); `None` when the
+/// file says nothing (the unrestricted bound).
+pub fn intervals<F: OrderedField>(g: &Grasp<F>) -> Option<Intervals<F>> {
+    let scale: Vec<F> = g
+        .contacts
+        .iter()
+        .flat_map(|c| {
+            let s = F::one() / &c.normal_norm2();
+            [s.clone(), s]
+        })
+        .collect();
+    if let Some(r) = &g.stiffness_ratio {
+        return Some(Intervals::ratio(&scale, r));
+    }
+    let list = g.stiffness.as_ref()?;
+    let mut lo = Vec::with_capacity(scale.len());
+    let mut hi = Vec::with_capacity(scale.len());
+    for (i, s) in list.iter().enumerate() {
+        for (j, (a, b)) in [(2 * i, &s.tangential), (2 * i + 1, &s.normal)] {
+            lo.push(a.clone() * &scale[j]);
+            hi.push(b.clone().map(|h| h * &scale[j]));
+        }
+    }
+    Some(Intervals { lo, hi })
+}
+
+/// What a report says about the stiffness it used (`None`: the file says nothing and the
+/// report is the unrestricted one, without this field).
+pub fn knowledge_json(g: &Grasp<Quadratic>) -> Option<Value> {
+    let iv = intervals(g)?;
+    let alpha: Vec<Value> = (0..iv.len())
+        .map(|j| {
+            json!([
+                iv.lo[j].exact_string(),
+                iv.hi[j]
+                    .as_ref()
+                    .map_or("inf".to_string(), |h| h.exact_string())
+            ])
+        })
+        .collect();
+    let (kind, meaning) = match &g.stiffness_ratio {
+        Some(r) => (
+            "ratio",
+            format!(
+                "every contact stiffness (tangential and normal) within a factor {} of every other; encoded as physical intervals [1, {}] (the scale of the stiffness cancels)",
+                r.exact_string(),
+                r.exact_string()
+            ),
+        ),
+        None if iv.is_unrestricted() => (
+            "intervals",
+            "every interval is [0, inf]: the unrestricted bound".to_string(),
+        ),
+        None => ("intervals", "per-contact stiffness intervals".to_string()),
+    };
+    let mut v = json!({
+        "kind": kind,
+        "meaning": meaning,
+        "alpha_intervals": alpha,
+    });
+    if let Some(r) = &g.stiffness_ratio {
+        v["ratio"] = json!(r.exact_string());
+    }
+    Some(v)
+}
+
+/// Adds `"stiffness_knowledge"` to a pretty-printed JSON report object (text in, text out;
+/// unchanged when the file says nothing about the stiffness).
+pub fn annotate_json(report: String, g: &Grasp<Quadratic>) -> String {
+    let Some(k) = knowledge_json(g) else {
+        return report;
+    };
+    match serde_json::from_str::<Value>(&report) {
+        Ok(Value::Object(mut m)) => {
+            m.insert("stiffness_knowledge".into(), k);
+            let mut s = serde_json::to_string_pretty(&Value::Object(m)).expect("reports serialize");
+            s.push('\n');
+            s
+        }
+        _ => report,
+    }
+}
+
+/// One line for readable reports, or `None`.
+pub fn knowledge_line(g: &Grasp<Quadratic>) -> Option<String> {
+    match (&g.stiffness_ratio, &g.stiffness) {
+        (Some(r), _) => Some(format!(
+            "stiffness knowledge: every stiffness within a factor {r} of every other (Corollary 3.2: the sharpened bound)"
+        )),
+        (None, Some(_)) => Some(
+            "stiffness knowledge: the file's per-contact intervals (Corollary 3.2: the sharpened bound)"
+                .to_string(),
+        ),
+        _ => None,
+    }
+}
+
+/// The float mirror has no sharpened bound: refuse rather than ignore the knowledge.
+pub fn refuse_float(g: &Grasp<Quadratic>, command: &str) -> Result<(), CoreError> {
+    if !is_known(g) {
+        return Ok(());
+    }
+    let field = if g.stiffness_ratio.is_some() {
+        "stiffness_ratio"
+    } else {
+        "stiffness"
+    };
+    Err(CoreError::at(
+        field,
+        format!("`{command} --engine float` cannot honour stiffness knowledge (the float mirror computes the unrestricted bound only, and ignoring the knowledge would be a wrong answer): use --engine exact"),
+    ))
+}
+
+/// The core error of a [`polybound_geometry::stiffness::StiffnessError`].
+pub fn error(g: &Grasp<Quadratic>, e: &polybound_geometry::stiffness::StiffnessError) -> CoreError {
+    use polybound_geometry::stiffness::StiffnessError as E;
+    let field = if g.stiffness_ratio.is_some() {
+        "stiffness_ratio"
+    } else {
+        "stiffness"
+    };
+    match e {
+        E::Unbalanced { .. } => CoreError::at("wrench", e.to_string()),
+        _ => CoreError::at(field, e.to_string()),
+    }
+}
