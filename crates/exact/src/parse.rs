@@ -155,11 +155,18 @@ impl Parser<'_> {
         }
         Ok(v)
     }
-    fn rest_char(&self) -> char {
-        std::str::from_utf8(&self.s[self.i..])
+    /// The next character, for a message: escaped when it is a control character, so that
+    /// the message stays on one line.
+    fn rest_char(&self) -> String {
+        let c = std::str::from_utf8(&self.s[self.i..])
             .ok()
             .and_then(|r| r.chars().next())
-            .unwrap_or('?')
+            .unwrap_or('?');
+        if c.is_control() {
+            c.escape_debug().collect()
+        } else {
+            c.to_string()
+        }
     }
     fn skip_ws(&mut self) {
         while self.i < self.s.len() && self.s[self.i] == b' ' {
@@ -437,6 +444,7 @@ mod tests {
         assert_eq!(e("(1"), "expected `)`");
         assert_eq!(e("inf"), "unexpected `i`");
         assert_eq!(e("NaN"), "unexpected `N`");
+        assert_eq!(e("1\n2"), "unexpected `\\n`");
     }
 
     #[test]

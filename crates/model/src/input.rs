@@ -5,13 +5,18 @@
 //! runs in. Every error is an [`InputError`] naming the field (`contacts[2].normal`) or, for
 //! JSON syntax, the line and column.
 
-use crate::json::{number_text, parse_json, SyntaxError};
+use crate::json::{number_text, parse_json, quoted, SyntaxError};
 use polybound_exact::{parse_number, OrderedField, Quadratic};
 use serde_json::{Map, Value};
 use std::fmt;
 
-/// Most contacts a file may have.
-pub const MAX_CONTACTS: usize = 2000;
+/// Most contacts a file may have. The limit bounds what a file can ask for, not the work:
+/// grasps with hundreds of contacts are a use case (issue 7: topes to k = 400, `check` at
+/// k = 200), while the exact work of `check` and `bound` grows much faster than k. That work
+/// is bounded by the global `--timeout` (exit 2 with a message), and the size of `bound`'s
+/// report by its own guard (`size_guard` in `src/cmd/bound.rs`: `--summary` past half the
+/// available memory), not by refusing files here.
+pub const MAX_CONTACTS: usize = 1000;
 /// Most vertices a wrench set may have (a `wrench_box` has 8).
 pub const MAX_WRENCH_VERTICES: usize = 4096;
 /// Largest input file, in bytes.
@@ -272,6 +277,8 @@ fn check_keys(m: &Map<String, Value>, allowed: &[&str], path: &str) -> Result<()
             let hint = closest(k, allowed)
                 .map(|s| format!(" (did you mean `{s}`?)"))
                 .unwrap_or_default();
+            // the key as the file spells it, but on one line and at most 40 characters
+            let k = quoted(k);
             let field = if path.is_empty() {
                 k.clone()
             } else {
@@ -313,15 +320,6 @@ fn edit_distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-/// At most 40 characters of `text`, for quoting it in a message.
-fn shorten(text: &str) -> String {
-    if text.chars().count() <= 40 {
-        text.to_string()
-    } else {
-        format!("{}…", text.chars().take(40).collect::<String>())
-    }
-}
-
 fn join(path: &str, key: &str) -> String {
     if path.is_empty() {
         key.to_string()
@@ -342,8 +340,12 @@ impl Reader {
                 ))
             }
         };
-        let p = parse_number(text.trim())
-            .map_err(|e| InputError::at(path, format!("`{}` is not an exact number: {e}", shorten(&text))))?;
+        let p = parse_number(text.trim()).map_err(|e| {
+            InputError::at(
+                path,
+                format!("`{}` is not an exact number: {e}", quoted(&text)),
+            )
+        })?;
         if let Some(d) = p.radicand {
             match &self.radicand {
                 Some((d0, first)) if *d0 != d => {

@@ -32,12 +32,11 @@ pub fn parse_json(text: &str) -> Result<Value, SyntaxError> {
     };
     // First pass: reject duplicate keys (serde_json's Value would keep the last silently).
     let mut de = serde_json::Deserializer::from_str(text);
-    let depth_ok = max_depth(text) <= 64;
-    if !depth_ok {
+    if let Some((line, column)) = too_deep(text, MAX_DEPTH) {
         return Err(SyntaxError {
-            line: 1,
-            column: 1,
-            message: "JSON nested deeper than 64 levels".into(),
+            line,
+            column,
+            message: format!("JSON nested deeper than {MAX_DEPTH} levels"),
         });
     }
     NoDuplicates::deserialize(&mut de).map_err(to_err)?;
@@ -45,10 +44,20 @@ pub fn parse_json(text: &str) -> Result<Value, SyntaxError> {
     serde_json::from_str(text).map_err(to_err)
 }
 
-/// Nesting depth of brackets outside strings (a cheap guard before recursive descent).
-fn max_depth(text: &str) -> usize {
-    let (mut depth, mut max, mut in_str, mut esc) = (0usize, 0usize, false, false);
+/// Deepest nesting of arrays and objects a file may have.
+pub const MAX_DEPTH: usize = 64;
+
+/// Line and column (1-based, like serde_json's) of the first bracket outside strings that
+/// opens level `limit + 1`, if any: a cheap guard before recursive descent.
+fn too_deep(text: &str, limit: usize) -> Option<(usize, usize)> {
+    let (mut depth, mut in_str, mut esc) = (0usize, false, false);
+    let (mut line, mut column) = (1usize, 0usize);
     for c in text.bytes() {
+        if c == b'\n' {
+            (line, column) = (line + 1, 0);
+        } else if c & 0xC0 != 0x80 {
+            column += 1; // count characters, not UTF-8 continuation bytes
+        }
         if in_str {
             match (esc, c) {
                 (true, _) => esc = false,
@@ -62,13 +71,15 @@ fn max_depth(text: &str) -> usize {
             b'"' => in_str = true,
             b'[' | b'{' => {
                 depth += 1;
-                max = max.max(depth);
+                if depth > limit {
+                    return Some((line, column));
+                }
             }
             b']' | b'}' => depth = depth.saturating_sub(1),
             _ => {}
         }
     }
-    max
+    None
 }
 
 struct NoDuplicates;
@@ -112,7 +123,10 @@ impl<'de> Visitor<'de> for NoDupVisitor {
         let mut seen = HashSet::new();
         while let Some(key) = map.next_key::<String>()? {
             if !seen.insert(key.clone()) {
-                return Err(de::Error::custom(format!("duplicate key `{key}`")));
+                return Err(de::Error::custom(format!(
+                    "duplicate key `{}`",
+                    quoted(&key)
+                )));
             }
             // serde_json presents an arbitrary-precision number as a one-entry map whose value
             // is the number's text; it has no duplicates to find.
@@ -120,6 +134,24 @@ impl<'de> Visitor<'de> for NoDupVisitor {
         }
         Ok(NoDuplicates)
     }
+}
+
+/// Text from the file for quoting in a one-line message: control characters escaped
+/// (`\n`, `\u{7}`), at most 40 characters (then `…`).
+pub fn quoted(text: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in text.chars().enumerate() {
+        if i == 40 {
+            out.push('…');
+            break;
+        }
+        if c.is_control() {
+            out.extend(c.escape_debug());
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// The text of a JSON number exactly as written in the file.
@@ -151,6 +183,14 @@ mod tests {
     }
 
     #[test]
+    fn quoted_text_is_one_short_line() {
+        assert_eq!(quoted("a\nb\u{7}"), "a\\nb\\u{7}");
+        assert_eq!(quoted(&"x".repeat(41)), format!("{}…", "x".repeat(40)));
+        let e = parse_json("{\"a\\nb\": 1, \"a\\nb\": 2}").unwrap_err();
+        assert_eq!(e.message, "duplicate key `a\\nb`");
+    }
+
+    #[test]
     fn syntax_error_has_line_and_column() {
         let e = parse_json("{\n  \"a\": [1, 2,\n}").unwrap_err();
         assert_eq!((e.line, e.column), (3, 1));
@@ -163,5 +203,16 @@ mod tests {
             .unwrap_err()
             .message
             .contains("deeper than 64"));
+    }
+
+    #[test]
+    fn deep_nesting_is_reported_where_it_goes_too_deep() {
+        let ok = "[".repeat(MAX_DEPTH) + &"]".repeat(MAX_DEPTH);
+        assert!(parse_json(&ok).is_ok());
+        let t = format!("{{\n  \"a\": \"[[[\",\n  \"b\": {}", "[".repeat(MAX_DEPTH));
+        let e = parse_json(&t).unwrap_err();
+        // `{` is level 1, so the 64th `[` of line 3 opens level 65 (column 8 + 63)
+        assert_eq!((e.line, e.column), (3, 8 + 63));
+        assert_eq!(e.message, "JSON nested deeper than 64 levels");
     }
 }

@@ -4,7 +4,7 @@
 
 use crate::linalg::{cramer2, cramer3, rank};
 use crate::{Unreadable, Verdict};
-use polybound_exact::{parse_number, OrderedField, Quadratic, Rational};
+use polybound_exact::{parse_value, OrderedField, Quadratic, Rational};
 use polybound_model::report::Certificate;
 use polybound_model::{coordinate_labels, parse_grasp, Grasp, WrenchSet};
 use std::collections::{BTreeMap, BTreeSet};
@@ -51,12 +51,18 @@ pub fn certificate(c: &Certificate) -> Result<Verdict, Unreadable> {
     }
 }
 
-/// A value of the certificate, in the field `F`.
+/// A value of the certificate, in the field `F`. Computed values may be longer than any
+/// input number, so they are read with the limits of printed values (`parse_value`); the
+/// text is quoted on one line (`polybound_model::json::quoted`).
 fn num<F: OrderedField>(s: &str, field: &str) -> Result<F, Problem> {
-    let p = parse_number(s.trim())
-        .map_err(|e| Problem::Unreadable(format!("{field}: `{s}` is not an exact number: {e}")))?;
+    let shown = polybound_model::json::quoted(s);
+    let p = parse_value(s.trim()).map_err(|e| {
+        Problem::Unreadable(format!("{field}: `{shown}` is not an exact number: {e}"))
+    })?;
     F::from_quadratic(&p.value).ok_or_else(|| {
-        Problem::Invalid(format!("{field}: `{s}` is not in the certificate's field"))
+        Problem::Invalid(format!(
+            "{field}: `{shown}` is not in the certificate's field"
+        ))
     })
 }
 
