@@ -2,7 +2,7 @@
 //! engine on every fixture with friction: same verdicts and exit codes, extremes and scales
 //! within a relative 1e-9 (the float engine's ε is 1e-9 of the data's force scale, and these
 //! fixtures are well conditioned: docs/signoff.md, "Float engine"), the same JSON shape with
-//! values as shortest round-trip decimal strings (never NaN, never null), cone-boundary cases, the
+//! values as the doubles' exact p/q strings (never NaN, never null), cone-boundary cases, the
 //! refusals: `--certificate`, `plot` and `verify` with `--engine float`, bad input (exit 2,
 //! one line naming file and field).
 
@@ -149,8 +149,8 @@ fn assert_no_nan(text: &str) {
 
 /// The float report has the exact report's shape: the same keys everywhere, arrays of the
 /// same lengths, the same labels, verdicts and counts; where the exact report has an exact
-/// value (a string in the number grammar), the float report has a value string (a double's
-/// shortest round-trip decimal, `polybound_model::report::float_text`). Keys in
+/// value (a string in the number grammar), the float report has a value string (the
+/// double's exact p/q, `polybound_core::floats::float_text`). Keys in
 /// `differ` (engine, field, prose) may hold different strings.
 fn assert_same_shape(exact: &Value, float: &Value, at: &str, differ: &[&str]) {
     let key = at.rsplit('.').next().unwrap_or("");
@@ -170,11 +170,15 @@ fn assert_same_shape(exact: &Value, float: &Value, at: &str, differ: &[&str]) {
             }
         }
         (Value::String(e), Value::String(f)) if parse_value(e).is_ok() => {
-            // a value: the float report prints its double as the shortest decimal that
-            // reads back to it, which is in the input grammar too
-            assert!(parse_value(f).is_ok(), "{at}: float {f:?} is not a value");
-            let x: f64 = f.parse().unwrap_or_else(|_| panic!("{at}: {f:?} is not a double"));
-            assert!(x.is_finite() && f.parse::<f64>().unwrap().to_string().len() <= f.len() + 8);
+            // a value: the float report prints its double exactly, as an integer or p/q
+            // with a power-of-two denominator, in the input grammar
+            let v = parse_value(f).unwrap_or_else(|e| panic!("{at}: float {f:?}: {e:?}"));
+            assert!(to_f64(&v.value).is_finite(), "{at}: {f}");
+            let den = f.split_once('/').map_or("1", |(_, d)| d);
+            let den: polybound_exact::BigInt = den.parse().unwrap();
+            let twos = den.trailing_zeros().unwrap_or(0);
+            let power = polybound_exact::BigInt::from(1) << twos;
+            assert_eq!(den, power, "{at}: {f}: the denominator is a power of two");
         }
         (Value::String(e), Value::String(f)) => {
             if !differ.contains(&key) {
@@ -604,7 +608,7 @@ fn plot_and_verify_refuse_the_float_engine() {
 }
 
 /// `check --summary --engine float` and `check --batch --engine float` take the float path:
-/// the same verdicts and exit codes as exact, scales as JSON numbers close to the exact ones.
+/// the same verdicts and exit codes as exact, scales as value strings close to the exact ones.
 #[test]
 fn float_summary_and_batch_take_the_float_path() {
     let dir = tempdir("batch");
@@ -624,7 +628,7 @@ fn float_summary_and_batch_take_the_float_path() {
             .iter()
             .zip(r["extremes"].as_array().unwrap())
         {
-            assert!(b["min_normal_change"].is_number(), "{f}");
+            assert!(b["min_normal_change"].is_string(), "{f}");
             assert_eq!(a["verdict"], b["verdict"], "{f}");
         }
         let o = run(&["check", f, "--summary", "--engine", "float"]);
@@ -654,7 +658,7 @@ fn float_summary_and_batch_take_the_float_path() {
         assert_eq!(a["name"], b["name"]);
         assert_eq!(a["verdict"], b["verdict"], "{}", a["name"]);
         assert_eq!(a["vertex_count"], b["vertex_count"], "{}", a["name"]);
-        assert!(b["min_preload_scale"].is_number() || b["min_preload_scale"].is_null());
+        assert!(b["min_preload_scale"].is_string() || b["min_preload_scale"].is_null());
         assert!(
             close(&a["min_preload_scale"], &b["min_preload_scale"], 1.0),
             "{}",

@@ -106,7 +106,7 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
         return Err(format!("{}: --certificate needs --engine exact: a certificate is an exact proof, and f64 arithmetic certifies nothing (drop --engine float)", file.display()));
     }
     if engine == Engine::Float {
-        // Values print as shortest round-trip decimals, as strings in JSON (cmd::report_json).
+        // JSON: each value a string, the double as p/q (cmd::report_json); text: short decimals.
         let fc = float_check(&g).map_err(core_err(file))?;
         let readable = check_report_strings(&fc.report);
         return Ok(finish(&a, &g, &fc.report, &readable));
@@ -502,7 +502,7 @@ pub mod batch {
                     .map(|c| {
                         let r = c.report;
                         let mut scale = serde_json::Value::from(r.min_preload_scale);
-                        polybound_model::report::float_values_as_text(&mut scale);
+                        polybound_core::floats::float_values_as_text(&mut scale);
                         line(r.verdict, scale, r.vertex_count)
                     })
                     .map_err(|e| format!("{name}: {e}"));

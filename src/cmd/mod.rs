@@ -73,13 +73,13 @@ pub fn core_err(path: &Path) -> impl Fn(CoreError) -> String + '_ {
 /// Writes a report to stdout. A closed pipe (`polybound … | head`) ends the output quietly
 /// instead of panicking.
 /// A report as pretty JSON with a final newline. A float-engine report's values (its
-/// `f64`s) become strings, the shortest decimal that reads back to the same double
-/// (`polybound_model::report::float_text`): SPEC prints every value as a string in the input
+/// `f64`s) become strings, each double's exact value as an integer or `p/q`
+/// (`polybound_core::floats::float_text`): SPEC prints every value as a string in the input
 /// grammar, and scripts read float and exact reports alike. Exact reports hold no `f64`, so
 /// this changes nothing for them.
 pub fn report_json<T: serde::Serialize>(report: &T) -> String {
     let mut v = serde_json::to_value(report).expect("reports serialize");
-    polybound_model::report::float_values_as_text(&mut v);
+    polybound_core::floats::float_values_as_text(&mut v);
     let mut s = serde_json::to_string_pretty(&v).expect("reports serialize");
     s.push('\n');
     s

@@ -39,7 +39,7 @@ pub fn run(a: PreloadArgs) -> Result<u8, String> {
         },
     };
     if opts.engine == Engine::Float {
-        // Values print as shortest round-trip decimals, as strings in JSON (cmd::report_json).
+        // JSON: each value a string, the double as p/q (cmd::report_json); text: short decimals.
         let p = float_preload(&g, opts.objective).map_err(core_err(file))?;
         let readable = preload_report_strings(&p.report);
         return finish(&a, &g, &p.report, &readable, p.optimal_passes);

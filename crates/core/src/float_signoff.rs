@@ -10,8 +10,8 @@
 //!   a slack counts as a violation only below −ε(1 + μ_i)F/|n_i|, F the data's physical force
 //!   scale, ε = 1e-9).
 //! - [`float_check`] / [`float_preload`] give `CheckReport<f64>` / `PreloadReport<f64>`:
-//!   the binary prints every value with `--json` as a string, the double's shortest
-//!   round-trip decimal (`polybound_model::report::float_values_as_text`), as SPEC prints
+//!   the binary prints every value with `--json` as a string, the double's exact value as
+//!   an integer or `p/q` ([`crate::floats::float_values_as_text`]), as SPEC prints
 //!   values and as `bound --engine float` does; `"engine": "float"` marks them as the
 //!   mirror's. Every value is checked finite here ([`ensure_finite`]), so the JSON never
 //!   holds `null` for a NaN.

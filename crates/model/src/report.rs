@@ -1,6 +1,7 @@
 //! The JSON reports of SPEC.md as serde types. Values are generic: exact values print as
 //! strings in the input grammar; the float engine fills the same types with `f64`, which the
-//! binary prints as strings too ([`float_values_as_text`]), so both keep SPEC's contract.
+//! binary prints as strings too (`polybound_core::floats::float_values_as_text`), so both
+//! keep SPEC's contract.
 
 use serde::Serialize;
 
@@ -262,67 +263,3 @@ pub struct CertificateWitness {
     pub value: String,
 }
 
-/// A float-engine value as report text: the shortest decimal that reads back to the same
-/// `f64` (Rust's round-trip formatting), in scientific notation outside [1e-5, 1e16) so it
-/// stays short. SPEC prints every value as a string in the input grammar; an `f64` is a
-/// rational, and this text names it uniquely, so float reports keep the same contract as
-/// exact ones. −0 prints as `0`; callers never pass NaN or infinities (the float engine
-/// rejects them before any report exists), which print as `NaN`/`inf` if they slip through.
-pub fn float_text(x: f64) -> String {
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let a = x.abs();
-    if (1e-5..1e16).contains(&a) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
-
-/// Rewrites, in a float-engine report, every JSON number that is not an integer as
-/// [`float_text`]: the report types are generic over the value, the float engine fills
-/// them with `f64`, and every `f64` in a report is a value (counts and indices are
-/// integers and stay numbers).
-pub fn float_values_as_text(v: &mut serde_json::Value) {
-    match v {
-        serde_json::Value::Number(n) if !(n.is_i64() || n.is_u64()) => {
-            if let Some(x) = n.as_f64() {
-                *v = serde_json::Value::String(float_text(x));
-            }
-        }
-        serde_json::Value::Array(items) => items.iter_mut().for_each(float_values_as_text),
-        serde_json::Value::Object(m) => m.values_mut().for_each(float_values_as_text),
-        _ => {}
-    }
-}
-
-#[cfg(test)]
-mod float_text_tests {
-    use super::*;
-
-    #[test]
-    fn float_text_is_short_and_reads_back_to_the_same_double() {
-        assert_eq!(float_text(-1450.0), "-1450");
-        assert_eq!(float_text(3800.0000000000005), "3800.0000000000005");
-        assert_eq!(float_text(-0.0), "0");
-        assert_eq!(float_text(1e300), "1e300");
-        assert_eq!(float_text(-1.5e-7), "-1.5e-7");
-        for x in [0.1, -0.5773502691896257, 1e-5, 9.999999999999999e15, 5e-324, f64::MAX] {
-            let t = float_text(x);
-            assert_eq!(t.parse::<f64>().unwrap(), x, "{t}");
-            // and it is in the input grammar
-            polybound_exact::parse_number(&t).unwrap_or_else(|e| panic!("{t}: {e}"));
-        }
-    }
-
-    #[test]
-    fn only_non_integers_become_text() {
-        let mut v = serde_json::json!({"contacts": 3, "vertices": [[-1.0, 0.25]], "x": {"y": 2.5e-9}});
-        float_values_as_text(&mut v);
-        assert_eq!(
-            v,
-            serde_json::json!({"contacts": 3, "vertices": [["-1", "0.25"]], "x": {"y": "2.5e-9"}})
-        );
-    }
-}
