@@ -95,7 +95,11 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
     }
     let g = load(file)?;
     if polybound_core::stiffness::is_known(&g) {
-        let field = if g.stiffness_ratio.is_some() { "stiffness_ratio" } else { "stiffness" };
+        let field = if g.stiffness_ratio.is_some() {
+            "stiffness_ratio"
+        } else {
+            "stiffness"
+        };
         return Err(err(field, "`plot` draws the unrestricted bound only and cannot honour stiffness knowledge: remove it from a copy of the file to plot P̄, or use `bound`, `check`, `preload` for the sharpened bound".into()));
     }
     let opts = PlotOptions {

@@ -133,31 +133,73 @@ pub(crate) fn basic_solutions(prep: &Prepared, rank: usize, eps: f64) -> Vec<Bas
 }
 
 /// The distinct points among the solutions: a and b are the same vertex iff they differ
-/// by at most ε · max(1, |a|∞, |b|∞) in every coordinate. Sorted by the first
-/// coordinate, a point can only equal kept points whose first coordinate is within the
-/// largest such threshold, a suffix of the kept list, so this is O(s log s + s · w) for
-/// s solutions and w points in such a window.
+/// by at most ε · max(1, |a|∞, |b|∞) in every coordinate. Points are taken in
+/// lexicographic order and a point is kept iff it equals no point kept before it, so each
+/// vertex is represented by the first of its basic solutions in that order.
+///
+/// Finding the kept points a point may equal: a key κ(y) = Σ c_j y_j (fixed weights
+/// c_j ∈ [1, 2)) moves by at most C · ζ between two equal points (C = Σ c_j, ζ their
+/// threshold), plus the rounding of the two sums, so only points whose keys lie within a
+/// radius of κ(p) are compared. (Sorting by the first coordinate alone, as before, fails
+/// here: most basic solutions are 0 there, so the window held nearly every point and the
+/// step was O(s²·2k), more than half the float `bound` at k = 20.) The radius only
+/// prunes, the full test decides, so the result is the same as comparing all pairs.
+/// O(s log s) for the two sorts, O(s · (log s + w · 2k)) for the scan, for s solutions
+/// and w points whose keys fall in one window (O(1) for generic data).
 pub(crate) fn distinct_points(solutions: &[BasicSolution], eps: f64) -> Vec<Vec<f64>> {
     let mut points: Vec<&Vec<f64>> = solutions.iter().map(|s| &s.y).collect();
     points.sort_by(|a, b| lexicographic(a, b));
-    let window = points
+    let n = points.first().map_or(0, |p| p.len());
+    // Weights 1 + frac(j · golden ratio): distinct, so generic distinct points rarely
+    // share a key, and all in [1, 2), so C ≤ 2n. O(n).
+    let weights: Vec<f64> = (0..n)
+        .map(|j| 1.0 + (j as f64 * 0.618_033_988_749_895).fract())
+        .collect();
+    let weight_sum: f64 = weights.iter().sum();
+    // Rounding bound of an n-term sum: γ_n = n·u/(1 − n·u) ≤ 2n·u, doubled for margin.
+    let gamma = 4.0 * n as f64 * f64::EPSILON;
+    // Per point, O(s · n): its key and its radius C·ζ(p) + γ·Σ|c_j p_j|; two equal
+    // points p, q have |κ(p) − κ(q)| ≤ radius(p) + radius(q) (C·max(ζp, ζq) ≤ the sum).
+    let keyed: Vec<(f64, f64)> = points
         .iter()
-        .map(|p| zero_threshold(p, eps))
-        .fold(0.0, f64::max);
+        .map(|p| {
+            let key: f64 = p.iter().zip(&weights).map(|(y, c)| y * c).sum();
+            let size: f64 = p.iter().zip(&weights).map(|(y, c)| (y * c).abs()).sum();
+            (key, weight_sum * zero_threshold(p, eps) + gamma * size)
+        })
+        .collect();
+    let max_radius = keyed.iter().map(|&(_, r)| r).fold(0.0, f64::max);
+    // Positions of the points sorted by key, for range searches. O(s log s).
+    let mut by_key: Vec<usize> = (0..points.len()).collect();
+    by_key.sort_by(|&a, &b| keyed[a].0.total_cmp(&keyed[b].0));
+    let sorted_keys: Vec<f64> = by_key.iter().map(|&i| keyed[i].0).collect();
+    let mut is_kept = vec![false; points.len()];
     let mut kept: Vec<Vec<f64>> = Vec::new();
-    for p in points {
-        let first = p.first().copied().unwrap_or(0.0);
+    for (i, p) in points.iter().enumerate() {
+        let (key, radius) = keyed[i];
+        let reach = radius + max_radius;
+        // An overflowing key (|y| near f64::MAX) prunes nothing: compare with all.
+        let (lo, hi) = if key.is_finite() && reach.is_finite() {
+            (
+                sorted_keys.partition_point(|&x| x < key - reach),
+                sorted_keys.partition_point(|&x| x <= key + reach),
+            )
+        } else {
+            (0, by_key.len())
+        };
         let zeta_p = zero_threshold(p, eps);
-        let duplicate = kept
-            .iter()
-            .rev()
-            .take_while(|q| q.first().copied().unwrap_or(0.0) >= first - window)
-            .any(|q| {
-                let zeta = zeta_p.max(zero_threshold(q, eps));
-                q.iter().zip(p).all(|(a, b)| (a - b).abs() <= zeta)
-            });
+        let duplicate = by_key[lo..hi].iter().any(|&q| {
+            is_kept[q] && {
+                let zeta = zeta_p.max(zero_threshold(points[q], eps));
+                points[q]
+                    .iter()
+                    .zip(p.iter())
+                    .all(|(a, b)| (a - b).abs() <= zeta)
+            }
+        });
         if !duplicate {
-            kept.push(p.clone());
+            is_kept[i] = true;
+            kept.push((*p).clone());
         }
     }
     kept
@@ -172,4 +214,77 @@ pub(crate) fn lexicographic(a: &[f64], b: &[f64]) -> std::cmp::Ordering {
         }
     }
     a.len().cmp(&b.len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rule of [`distinct_points`] by the plain route: lexicographic order, each point
+    /// compared with every point kept before it. O(s² · n).
+    fn distinct_points_all_pairs(solutions: &[BasicSolution], eps: f64) -> Vec<Vec<f64>> {
+        let mut points: Vec<&Vec<f64>> = solutions.iter().map(|s| &s.y).collect();
+        points.sort_by(|a, b| lexicographic(a, b));
+        let mut kept: Vec<Vec<f64>> = Vec::new();
+        for p in points {
+            let duplicate = kept.iter().any(|q| {
+                let zeta = zero_threshold(p, eps).max(zero_threshold(q, eps));
+                q.iter().zip(p).all(|(a, b)| (a - b).abs() <= zeta)
+            });
+            if !duplicate {
+                kept.push(p.clone());
+            }
+        }
+        kept
+    }
+
+    /// Sparse points (three nonzeros of n, as basic solutions are), most sharing a zero
+    /// first coordinate, with near-copies inside and just outside the tolerance, some
+    /// huge (a large threshold) and some tiny; the key-window search must keep exactly
+    /// the points the all-pairs scan keeps, bit for bit.
+    #[test]
+    fn key_window_keeps_the_same_points_as_all_pairs() {
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for &eps in &[0.0, 1e-9, 1e-3] {
+            let n = 12;
+            let mut solutions = Vec::new();
+            for _ in 0..400 {
+                let mut y = vec![0.0; n];
+                for _ in 0..3 {
+                    let j = (next() * n as f64) as usize % n;
+                    let scale = [1e-6, 1.0, 1e6][(next() * 3.0) as usize % 3];
+                    y[j] = (next() - 0.5) * scale;
+                }
+                let copies = (next() * 3.0) as usize;
+                for _ in 0..copies {
+                    let mut z = y.clone();
+                    let jitter = [0.5, 0.99, 1.01, 2.0][(next() * 4.0) as usize % 4];
+                    let j = (next() * n as f64) as usize % n;
+                    if z[j] != 0.0 {
+                        z[j] += jitter * zero_threshold(&y, eps);
+                    }
+                    solutions.push(BasicSolution {
+                        basis: vec![],
+                        y: z,
+                    });
+                }
+                solutions.push(BasicSolution { basis: vec![], y });
+            }
+            let fast = distinct_points(&solutions, eps);
+            let plain = distinct_points_all_pairs(&solutions, eps);
+            // A test that could fail: near-copies exist, so some points must merge.
+            assert!(plain.len() < solutions.len(), "eps = {eps}");
+            assert_eq!(fast.len(), plain.len(), "eps = {eps}");
+            for (a, b) in fast.iter().zip(&plain) {
+                let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(a), bits(b), "eps = {eps}");
+            }
+        }
+    }
 }

@@ -229,7 +229,11 @@ pub fn topes(g: &FloatGrasp, tol: &Tolerances) -> Result<Vec<String>, FloatError
 }
 
 /// The polyhedral bound P̄ for the wrench (see the crate doc for the method).
-/// O(k³) for topes and bases, O(topes × vertices × k) for the pieces.
+/// O(k³) for topes and bases, O(s · (log s + w · k)) to merge the s basic solutions into
+/// V vertices (`basis::distinct_points`), O(topes × V × ⌈2k/64⌉) plus the facet tests for
+/// the pieces (`pieces::build`, which refers to vertices by index), and O(Σ_X V_X · k) to
+/// write out the per-piece vertex lists the report holds (Σ_X V_X = 916 002 for
+/// V = 9 880 at k = 20).
 pub fn bound(g: &FloatGrasp, wrench: [f64; 3], tol: &Tolerances) -> Result<FloatBound, FloatError> {
     let eps = prepare::check_tolerances(tol)?;
     let (prep, rank) = prepare_balanced(g, wrench, eps)?;
@@ -243,21 +247,32 @@ pub fn bound(g: &FloatGrasp, wrench: [f64; 3], tol: &Tolerances) -> Result<Float
         .map(|v| prep.to_user_units(v))
         .collect();
     ensure_finite(user_vertices.iter().flatten())?;
+    // Pieces hold vertex indices; the report's per-piece lists are materialised only
+    // here. One lexicographic sort of the V distinct vertices, O(V log V · 2k), gives each
+    // its rank; a piece's list is then its indices sorted by rank, O(V_X log V_X), and
+    // one copy per entry, O(V_X · 2k) — the same order as sorting the copies by value
+    // (ties are bit-identical vectors).
+    let mut order: Vec<usize> = (0..user_vertices.len()).collect();
+    order.sort_by(|&a, &b| basis::lexicographic(&user_vertices[a], &user_vertices[b]));
+    let mut rank_of = vec![0usize; order.len()];
+    for (rank, &i) in order.iter().enumerate() {
+        rank_of[i] = rank;
+    }
     let pieces = piece_set
         .pieces
         .into_iter()
-        .map(|p| FloatPiece {
-            signs: p.signs,
-            dimension: p.dimension,
-            facets: p.facets,
-            vertices: sorted(
-                p.vertex_ids
-                    .iter()
-                    .map(|&i| user_vertices[i].clone())
-                    .collect(),
-            ),
+        .map(|p| {
+            let mut ids = p.vertex_ids;
+            ids.sort_unstable_by_key(|&i| rank_of[i]);
+            FloatPiece {
+                signs: p.signs,
+                dimension: p.dimension,
+                facets: p.facets,
+                vertices: ids.iter().map(|&i| user_vertices[i].clone()).collect(),
+            }
         })
         .collect();
+    let vertices = order.iter().map(|&i| user_vertices[i].clone()).collect();
     Ok(FloatBound {
         contacts: prep.k,
         rank,
@@ -265,7 +280,7 @@ pub fn bound(g: &FloatGrasp, wrench: [f64; 3], tol: &Tolerances) -> Result<Float
         topes,
         interior_quadrants: piece_set.interior_quadrants,
         pieces,
-        vertices: sorted(user_vertices),
+        vertices,
     })
 }
 
@@ -377,9 +392,4 @@ fn ensure_finite<'a>(mut values: impl Iterator<Item = &'a f64>) -> Result<(), Fl
             "a vertex overflows f64 in the caller's units".into(),
         ))
     }
-}
-
-fn sorted(mut points: Vec<Vec<f64>>) -> Vec<Vec<f64>> {
-    points.sort_by(|a, b| basis::lexicographic(a, b));
-    points
 }

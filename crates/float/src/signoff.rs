@@ -359,7 +359,10 @@ pub fn validate(s: &FloatSetup, tol: &Tolerances) -> Result<f64, SignoffError> {
             return Err(non_finite(format!("friction of contact {}", i + 1)));
         }
         if *mu < 0.0 {
-            return Err(invalid(format!("friction of contact {} is negative", i + 1)));
+            return Err(invalid(format!(
+                "friction of contact {} is negative",
+                i + 1
+            )));
         }
     }
     if let Some(p) = &s.preload {
@@ -466,7 +469,8 @@ pub fn vertices(
         // A balanced wrench always has a basic solution; an empty list means every basis
         // failed the residual test (hopeless conditioning).
         return Err(FloatError::InvalidInput(
-            "no basic solution passed the residual test: the grasp is too ill-conditioned for f64".into(),
+            "no basic solution passed the residual test: the grasp is too ill-conditioned for f64"
+                .into(),
         )
         .into());
     }
@@ -783,7 +787,11 @@ impl GeneralLp {
 
 /// A point p̂ (engine frame, |p̂_i| ≤ 1) with X_j ĝ_j·p̂ ≥ t for every column, t as large
 /// as possible (≤ 1); `None` unless t > ε. The exact `interior_point` LP, on unit columns.
-fn interior_point(prep: &Prepared, x: &[f64], tol: &Tolerances) -> Result<Option<V3>, SignoffError> {
+fn interior_point(
+    prep: &Prepared,
+    x: &[f64],
+    tol: &Tolerances,
+) -> Result<Option<V3>, SignoffError> {
     // variables p0 p1 p2 (free), t (free)
     let mut lp = GeneralLp::new(4, true);
     for (g, s) in prep.cols.iter().zip(x) {
@@ -882,7 +890,9 @@ fn response(prep: &Prepared, sigma: &[f64]) -> Option<Vec<f64>> {
             size = size.max((v * gi).abs());
         }
     }
-    let ok = res.iter().all(|r| r.abs() <= 1e-8 * size.max(f64::MIN_POSITIVE));
+    let ok = res
+        .iter()
+        .all(|r| r.abs() <= 1e-8 * size.max(f64::MIN_POSITIVE));
     (ok && y.iter().all(|v| v.is_finite())).then_some(y)
 }
 
@@ -939,7 +949,11 @@ pub fn stiffness_witness(
         .zip(&gp)
         .map(|(&yj, &gj)| (yj != 0.0).then(|| -yj / gj))
         .collect();
-    if support.iter().flatten().any(|s| !(s.is_finite() && *s > 0.0)) {
+    if support
+        .iter()
+        .flatten()
+        .any(|s| !(s.is_finite() && *s > 0.0))
+    {
         return Ok(out);
     }
     let smallest = support
@@ -1117,7 +1131,11 @@ fn preload_lp(
 
 /// The largest s ≤ 1 with some f0 ∈ ker Ḡ whose every cone slack is ≥ s (0 or 1 in exact
 /// arithmetic: the LP is homogeneous but for s ≤ 1); snapped to 0 when |s| ≤ ε.
-fn interior_margin(prep: &Prepared, friction: &[f64], tol: &Tolerances) -> Result<f64, SignoffError> {
+fn interior_margin(
+    prep: &Prepared,
+    friction: &[f64],
+    tol: &Tolerances,
+) -> Result<f64, SignoffError> {
     let n = 2 * friction.len();
     let mut lp = GeneralLp::new(n + 1, true);
     equilibrium(&mut lp, prep);
@@ -1169,7 +1187,9 @@ pub fn synthesize(
                 .collect();
             let value = value * scale + 0.0;
             if !(value.is_finite() && preload.iter().flatten().all(|v| v.is_finite())) {
-                return Err(FloatError::NonFinite("the optimal preload overflows f64".into()).into());
+                return Err(
+                    FloatError::NonFinite("the optimal preload overflows f64".into()).into(),
+                );
             }
             Ok(Ok(FloatSynthesis {
                 preload,
