@@ -739,7 +739,10 @@ fn float_reports_keep_the_contract() {
             assert!(stderr(&o).is_empty(), "{}: {}", f.display(), stderr(&o));
             let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
             assert_eq!(v["engine"], "float");
-            let p = dir.join(format!("{cmd}-{}", f.file_name().unwrap().to_str().unwrap()));
+            let p = dir.join(format!(
+                "{cmd}-{}",
+                f.file_name().unwrap().to_str().unwrap()
+            ));
             std::fs::write(&p, o.stdout).unwrap();
             let c = Command::new(&tool).arg(cmd).arg(&p).output().unwrap();
             assert!(
@@ -751,5 +754,9 @@ fn float_reports_keep_the_contract() {
             checked += 1;
         }
     }
-    assert_eq!(checked, 7 + 5, "seven sign-off fixtures and five paper fixtures");
+    assert_eq!(
+        checked,
+        7 + 5,
+        "seven sign-off fixtures and five paper fixtures"
+    );
 }

@@ -497,7 +497,14 @@ fn errors_name_the_file_and_field() {
 
     // `--engine float` signs off (tests/float_signoff_cli.rs) but writes no certificate.
     let cert = tempdir("inputs").join("float-cert.json");
-    let e = bad(&["check", EX6, "--engine", "float", "--certificate", cert.to_str().unwrap()]);
+    let e = bad(&[
+        "check",
+        EX6,
+        "--engine",
+        "float",
+        "--certificate",
+        cert.to_str().unwrap(),
+    ]);
     assert!(
         e.contains(&format!("{EX6}: --certificate needs --engine exact")),
         "{e}"

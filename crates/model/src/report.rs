@@ -262,4 +262,3 @@ pub struct CertificateWitness {
     pub inequality: String,
     pub value: String,
 }
-
