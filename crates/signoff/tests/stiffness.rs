@@ -5,7 +5,9 @@
 //! - nested intervals: nested decisions (Corollary 3.2) — m_i up, M_i and λ down;
 //! - stiffnesses drawn inside the intervals over many decades (exact rationals 10^−6…10^6):
 //!   their eq.-(25) responses at every wrench vertex respect the sharpened extremes and lie
-//!   in the lifted pieces (an LP that does not use eq. 25).
+//!   in the lifted pieces (an LP that does not use eq. 25);
+//! - finite intervals (k = 2..4): the eq.-(25) responses at the 2^(2k) corners of the box
+//!   attain m_i and M_i exactly, and no corner or interior sample beats them.
 
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::response::response;
@@ -226,6 +228,97 @@ proptest! {
                 prop_assert!(y[2 * c + 1] >= sh.extremes[c].min_normal);
                 prop_assert!(y[2 * c].abs() <= sh.extremes[c].max_tangential);
             }
+        }
+    }
+}
+
+/// Finite intervals [a_j, b_j] with 0 < a_j = n/d (n ∈ 1..=8, d ∈ 1..=4) and b_j = a_j·m
+/// (m ∈ 1..=8; m = 1 pins σ_j), one code per coordinate (cycled).
+fn finite_intervals(n: usize, codes: &[(i64, i64, i64)]) -> Intervals<Rational> {
+    let (mut lo, mut hi) = (Vec::new(), Vec::new());
+    for j in 0..n {
+        let (num, den, m) = codes[j % codes.len()];
+        let a = r(num) / r(den);
+        hi.push(Some(a.clone() * &r(m)));
+        lo.push(a);
+    }
+    Intervals::new(lo, hi).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(12))]
+
+    /// The sharpened extremes are *attained* by sampling stiffnesses at the corners of a
+    /// finite box — exactly, gap 0 — and no sample (corner or interior) beats them.
+    ///
+    /// Why the corners suffice when every 0 < a_j ≤ b_j < ∞ (and W = conv of the vertices):
+    /// - P̄_S(W) is then exactly the set of eq.-(25) responses {y(Σ, w) : Σ ∈ box, w ∈ W}: the
+    ///   map is continuous on the compact box × W (ḠΣḠᵀ is positive definite on range Ḡ
+    ///   with eigenvalues bounded below by min a_j), so its image is already closed and the
+    ///   closure in P̄_S adds nothing. So m_i and M_i are a min / max of y(Σ, w) over box × W.
+    /// - For fixed Σ, y is linear in w: the extreme over W is at a wrench vertex.
+    /// - For fixed w and all σ but σ_j = s fixed, (p, y_j) solves the square system
+    ///   Σ_{i≠j} σ_i ḡ_i ḡ_iᵀ p + ḡ_j y_j = −w, y_j − s ḡ_j·p = 0 (plus u·p = 0, Ḡᵀu = 0,
+    ///   when rank Ḡ = 2), where s occurs in one row only: by Cramer every unknown, hence
+    ///   every linear form ℓ(y), is (α + βs)/(γ + δs) with γ + δs ≠ 0 on s > 0 (the solution
+    ///   is unique) — monotone in s on [a_j, b_j]. Starting from a maximiser of ℓ(y) over
+    ///   the box (continuity, compactness), moving each σ_j in turn to its better end never
+    ///   decreases ℓ: some corner attains the max.
+    /// So min over corners × wrench vertices of Δα_n = m_i and max of |Δα_t| = M_i, exactly.
+    /// Interior points (t ∈ [0, 1] along each interval) can only be as good, never better.
+    #[test]
+    fn box_corners_attain_the_sharpened_extremes(
+        cs in prop::collection::vec(contact(), 2..=4),
+        w in wrenches(),
+        mu in 1i64..=6,
+        codes in prop::collection::vec((1i64..=8, 1i64..=4, 1i64..=8), 1..=8),
+        interior in prop::collection::vec(prop::collection::vec(0i64..=1000, 8), 16),
+    ) {
+        let s = setup(&cs, w, mu, false);
+        if sign_off(&s).is_err() { return Ok(()) }
+        let n = s.grasp.dim();
+        let k = cs.len();
+        let iv = finite_intervals(n, &codes);
+        let (sh, _) = sign_off_sharpened(&s, &iv).unwrap();
+
+        // Stiffness samples: all 2^n corners (n = 2k ≤ 8), then points lo + t(hi − lo).
+        let hi = |j: usize| iv.hi[j].clone().unwrap();
+        let mut samples: Vec<Vec<Rational>> = (0u32..1 << n)
+            .map(|bits| (0..n).map(|j| if bits >> j & 1 == 1 { hi(j) } else { iv.lo[j].clone() }).collect())
+            .collect();
+        let corners = samples.len();
+        for ts in &interior {
+            samples.push((0..n).map(|j| {
+                let t = r(ts[j]) / r(1000);
+                iv.lo[j].clone() + (hi(j) - &iv.lo[j]) * &t
+            }).collect());
+        }
+
+        // Best min Δα_n and max |Δα_t| per contact over the corners, and over everything.
+        let mut corner_min: Vec<Option<Rational>> = vec![None; k];
+        let mut corner_max: Vec<Option<Rational>> = vec![None; k];
+        for (idx, sigma) in samples.iter().enumerate() {
+            prop_assert!(iv.contains(sigma));
+            for wv in &s.wrench_vertices {
+                let y = response(&s.grasp, sigma, wv).unwrap();
+                for c in 0..k {
+                    let (t, nn) = (y[2 * c].abs(), y[2 * c + 1].clone());
+                    // (1) no sample beats the exact extremes
+                    prop_assert!(nn >= sh.extremes[c].min_normal,
+                        "contact {}: Δα_n = {} < m_i = {} at σ = {:?}", c, nn, sh.extremes[c].min_normal, sigma);
+                    prop_assert!(t <= sh.extremes[c].max_tangential,
+                        "contact {}: |Δα_t| = {} > M_i = {} at σ = {:?}", c, t, sh.extremes[c].max_tangential, sigma);
+                    if idx < corners {
+                        if corner_min[c].as_ref().map_or(true, |m| nn < *m) { corner_min[c] = Some(nn); }
+                        if corner_max[c].as_ref().map_or(true, |m| t > *m) { corner_max[c] = Some(t); }
+                    }
+                }
+            }
+        }
+        // (2) the corners attain them: relative gap 0 (see the doc comment for why).
+        for c in 0..k {
+            prop_assert_eq!(corner_min[c].as_ref(), Some(&sh.extremes[c].min_normal), "m_{} not attained at a corner", c);
+            prop_assert_eq!(corner_max[c].as_ref(), Some(&sh.extremes[c].max_tangential), "M_{} not attained at a corner", c);
         }
     }
 }
