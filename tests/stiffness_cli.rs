@@ -288,6 +288,16 @@ fn the_milling_fixture_passes_with_a_smaller_clamp_when_ratios_are_known() {
         v["stiffness_knowledge"]["alpha_intervals"][7],
         serde_json::json!(["1/2", "5"])
     );
+    // `--summary --json` says which knowledge it used too, and decides the same.
+    let summary = json(&run(&[
+        "check",
+        "fixtures/stiffness/milling-ratio-10-clamp-6kN-passes.json",
+        "--json",
+        "--summary",
+    ]));
+    assert_eq!(summary["stiffness_knowledge"], v["stiffness_knowledge"]);
+    assert_eq!(summary["verdict"], "pass");
+    assert_eq!(summary["min_preload_scale"], v["min_preload_scale"]);
     // 6 kN is the 1 kN preload times 6: the scales differ by exactly that factor.
     let l1 = exact(&json(&fail)["min_preload_scale"]);
     let l6 = exact(&v["min_preload_scale"]);

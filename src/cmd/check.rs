@@ -162,7 +162,8 @@ fn finish<V: serde::Serialize>(
             }
         }
         (true, true) => {
-            crate::cmd::emit(&crate::cmd::report_json(&summary_json(r)));
+            let s = crate::cmd::report_json(&summary_json(r));
+            crate::cmd::emit(&polybound_core::stiffness::annotate_json(s, g));
         }
         (true, false) => crate::cmd::emit(&summary_text(g, readable)),
     }
