@@ -151,6 +151,31 @@ fn file_too_large() {
     insta::assert_snapshot!("file_too_large", body);
 }
 
+/// A certificate beyond 1 GiB (`MAX_CERTIFICATE_BYTES`, 2³⁰) is refused from its size (a
+/// sparse file: nothing is written to disk).
+#[test]
+fn verify_file_too_large() {
+    let dir = case_dir("verify_file_too_large");
+    let file = dir.join("cert.json");
+    let f = std::fs::File::create(&file).unwrap();
+    f.set_len((1u64 << 30) + 1).unwrap();
+    let (o, body) = run_on(&dir, &["verify", "FILE"], &file);
+    assert_file_error(&o, "cert.json");
+    insta::assert_snapshot!("verify_file_too_large", body);
+}
+
+/// A JSON Lines batch beyond 1 GiB (`MAX_BATCH_FILE_BYTES`) is refused from its size.
+#[test]
+fn check_batch_file_too_large() {
+    let dir = case_dir("check_batch_file_too_large");
+    let file = dir.join("grasps.jsonl");
+    let f = std::fs::File::create(&file).unwrap();
+    f.set_len((1u64 << 30) + 1).unwrap();
+    let (o, body) = run_on(&dir, &["check", "--batch", "FILE"], &file);
+    assert_file_error(&o, "grasps.jsonl");
+    insta::assert_snapshot!("check_batch_file_too_large", body);
+}
+
 /// Exactly `MAX_FILE_BYTES` is read (here: a valid grasp padded with spaces).
 #[test]
 fn file_at_the_size_limit_is_read() {

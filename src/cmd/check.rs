@@ -100,7 +100,12 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
     let g = load(file)?;
     let engine = a.common.engine.engine();
     if a.certificate.is_some() && polybound_core::stiffness::is_known(&g) {
-        return Err(format!("{}: stiffness: --certificate covers the unrestricted bound only (a certificate lists basic solutions, which the stiffness-sharpened bound does not have): drop --certificate, or drop the file's stiffness knowledge", file.display()));
+        let field = if g.stiffness_ratio.is_some() {
+            "stiffness_ratio"
+        } else {
+            "stiffness"
+        };
+        return Err(format!("{}: {field}: --certificate covers the unrestricted bound only (a certificate lists basic solutions, which the stiffness-sharpened bound does not have): drop --certificate, or drop the file's stiffness knowledge", file.display(), field = field));
     }
     if engine == Engine::Float && a.certificate.is_some() {
         return Err(format!("{}: --certificate needs --engine exact: a certificate is an exact proof, and f64 arithmetic certifies nothing (drop --engine float)", file.display()));
@@ -471,6 +476,7 @@ pub mod batch {
             v.sort();
             return Ok(v.into_iter().map(Item::File).collect());
         }
+        crate::cmd::refuse_beyond(path, crate::cmd::MAX_BATCH_FILE_BYTES, "a batch file")?;
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
         Ok(text

@@ -43,6 +43,30 @@ pub struct Common {
     pub engine: EngineArg,
 }
 
+/// Largest certificate `verify` reads, in bytes. A certificate lists every vertex with its
+/// basis, so it outgrows its input file: about 2k values per vertex and C(2k, 3) vertices per
+/// wrench vertex (k = 50, one wrench: 161 700 vertices, some 150 MB). 1 GiB holds every
+/// certificate `check` can write in a sensible time; past it, the file is refused from its
+/// size before it is read.
+pub const MAX_CERTIFICATE_BYTES: u64 = 1 << 30;
+/// Largest JSON Lines file `check --batch` reads, in bytes (each of its lines is a grasp
+/// and meets `MAX_FILE_BYTES` on its own): 1 GiB, some 10⁵ layouts of 10 kB.
+pub const MAX_BATCH_FILE_BYTES: u64 = 1 << 30;
+
+/// Refuses, from its size alone and before reading it, a file beyond `limit` bytes.
+pub fn refuse_beyond(path: &Path, limit: u64, what: &str) -> Result<(), String> {
+    let meta =
+        std::fs::metadata(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    if meta.len() > limit {
+        return Err(format!(
+            "{}: file is {} bytes; the limit for {what} is {limit}",
+            path.display(),
+            meta.len()
+        ));
+    }
+    Ok(())
+}
+
 /// Reads and validates a grasp file; the error names the file.
 pub fn load(path: &Path) -> Result<Grasp<polybound_exact::Quadratic>, String> {
     let meta =

@@ -18,6 +18,7 @@ pub fn run(a: VerifyArgs) -> Result<u8, String> {
             path.display()
         ));
     }
+    super::refuse_beyond(path, super::MAX_CERTIFICATE_BYTES, "a certificate")?;
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     let verdict = verify(&text).map_err(|e| format!("{}: {e}", path.display()))?;
