@@ -597,6 +597,12 @@ command_error!(
     ["response", "FILE", "--sigma", "1,1,1,1,1,x"],
     grasp(THREE, r#""wrench": ["0", "-1", "0"]"#)
 );
+// a value with a newline is quoted on one line
+command_error!(
+    response_sigma_with_a_newline,
+    ["response", "FILE", "--sigma", "1,1,1,1,1,1\n2"],
+    grasp(THREE, r#""wrench": ["0", "-1", "0"]"#)
+);
 command_error!(
     response_sigma_not_positive,
     ["response", "FILE", "--sigma", "1,1,0,1,1,1"],

@@ -115,11 +115,13 @@ fn parse_sigma(text: &str, n: usize, radicand: Option<u64>) -> Result<Vec<Quadra
         .iter()
         .enumerate()
         .map(|(j, p)| {
+            // quoted on one line (a value may hold a newline or run long)
+            let q = polybound_model::json::quoted(p);
             let v = parse_number(p)
-                .map_err(|e| format!("value {} `{p}` is not an exact number: {e}", j + 1))?;
+                .map_err(|e| format!("value {} `{q}` is not an exact number: {e}", j + 1))?;
             if v.radicand.is_some() && v.radicand != radicand {
                 return Err(format!(
-                    "value {} `{p}` has a square root outside the file's field {}",
+                    "value {} `{q}` has a square root outside the file's field {}",
                     j + 1,
                     radicand.map_or("Q".to_string(), |d| format!("Q(sqrt({d}))"))
                 ));
