@@ -1,6 +1,6 @@
 //! `polybound bound`: the polyhedral bound P̄ for one wrench, as the SPEC report.
 
-use crate::{floats, grasp_matrix, CoreError, Engine};
+use crate::{grasp_matrix, CoreError, Engine};
 use polybound_exact::{approx_decimal, OrderedField, Quadratic, Rational};
 use polybound_geometry::{bound, bound_over_set, Algorithm, Bound};
 use polybound_model::report::{BoundReport, PieceReport};
@@ -224,20 +224,23 @@ fn float_report(
     w: &Wrench<Quadratic>,
     choice: &str,
 ) -> Result<BoundReport<f64>, CoreError> {
+    use crate::float_signoff::{convert, convert2, wrench_field};
     use polybound_float as pf;
-    let fg = pf::FloatGrasp {
-        positions: g
-            .contacts
-            .iter()
-            .map(|c| floats::vec_f64(&c.position))
-            .collect(),
-        normals: g
-            .contacts
-            .iter()
-            .map(|c| floats::vec_f64(&c.normal))
-            .collect(),
-    };
-    let wf = floats::vec_f64(w);
+    // Values beyond f64 are refused naming their field (as `check --engine float` does),
+    // rather than reaching the float engine as infinities.
+    let mut positions = Vec::new();
+    let mut normals = Vec::new();
+    for (i, c) in g.contacts.iter().enumerate() {
+        positions.push(convert2(&c.position, || format!("contacts[{i}].position"))?);
+        normals.push(convert2(&c.normal, || format!("contacts[{i}].normal"))?);
+    }
+    let fg = pf::FloatGrasp { positions, normals };
+    let field = || wrench_field(g, 0, w);
+    let wf = [
+        convert(&w[0], field)?,
+        convert(&w[1], field)?,
+        convert(&w[2], field)?,
+    ];
     let tol = pf::Tolerances::default();
     let b = pf::bound(&fg, wf, &tol).map_err(|e| CoreError::at("wrench", e.to_string()))?;
     let mns = pf::min_norm_solution(&fg, wf).map_err(|e| CoreError::at("wrench", e.to_string()))?;

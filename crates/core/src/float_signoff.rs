@@ -62,7 +62,7 @@ pub fn decimal(x: f64) -> String {
     }
 }
 
-fn convert(v: &Quadratic, field: impl Fn() -> String) -> Result<f64, CoreError> {
+pub(crate) fn convert(v: &Quadratic, field: impl Fn() -> String) -> Result<f64, CoreError> {
     let x = floats::to_f64(v);
     if x.is_finite() {
         Ok(x + 0.0)
@@ -78,12 +78,15 @@ fn convert(v: &Quadratic, field: impl Fn() -> String) -> Result<f64, CoreError> 
     }
 }
 
-fn convert2(v: &[Quadratic; 2], field: impl Fn() -> String) -> Result<[f64; 2], CoreError> {
+pub(crate) fn convert2(
+    v: &[Quadratic; 2],
+    field: impl Fn() -> String,
+) -> Result<[f64; 2], CoreError> {
     Ok([convert(&v[0], &field)?, convert(&v[1], &field)?])
 }
 
 /// The field a wrench vertex comes from (as `check::unbalanced_error` names it).
-fn wrench_field(g: &Grasp<Quadratic>, r: usize, w: &[Quadratic; 3]) -> String {
+pub(crate) fn wrench_field(g: &Grasp<Quadratic>, r: usize, w: &[Quadratic; 3]) -> String {
     match &g.wrench {
         WrenchSet::Single(_) => "wrench".into(),
         WrenchSet::Hull(list) => format!(
