@@ -785,8 +785,15 @@ fn cli_timeout_exceeded() {
 // ---------------------------------------------------------------------------------------
 // verify
 
-/// A real certificate of a small passing grasp (via `check --certificate`).
+/// A real certificate of a small passing grasp (via `check --certificate`), made once:
+/// tests run in parallel, and each making it in the same directory (which `case_dir`
+/// empties) raced — one test's `remove_dir_all` under another's read.
 fn certificate() -> serde_json::Value {
+    static CERTIFICATE: std::sync::OnceLock<serde_json::Value> = std::sync::OnceLock::new();
+    CERTIFICATE.get_or_init(make_certificate).clone()
+}
+
+fn make_certificate() -> serde_json::Value {
     let dir = case_dir("certificate-source");
     let file = dir.join("grasp.json");
     std::fs::write(

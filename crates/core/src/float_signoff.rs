@@ -100,17 +100,8 @@ pub(crate) fn wrench_field(g: &Grasp<Quadratic>, r: usize, w: &[Quadratic; 3]) -
 /// The f64 sign-off setup: μ per contact (required, as in the exact `setup`), the preload,
 /// the wrench vertices, every value rounded to the nearest double.
 pub fn float_setup(g: &Grasp<Quadratic>, command: &str) -> Result<FloatSetup, CoreError> {
-    if g.stiffness.is_some() || g.stiffness_ratio.is_some() {
-        let field = if g.stiffness.is_some() {
-            "stiffness"
-        } else {
-            "stiffness_ratio"
-        };
-        return Err(CoreError::at(
-            field,
-            format!("`{command} --engine float` signs off over every stiffness and cannot take stiffness restrictions: use --engine exact"),
-        ));
-    }
+    // one refusal, worded as for `bound` and the engine-agnostic entry points
+    crate::stiffness::refuse_float(g, command)?;
     let mut positions = Vec::new();
     let mut normals = Vec::new();
     let mut friction = Vec::new();
