@@ -445,6 +445,95 @@ fn fold_bases<A: Send>(
         .reduce(&init, &merge)
 }
 
+/// The bucket of a vertex in the list order of wrench vertex `r`: with a the first index of
+/// its support, `a` if y_a < 0, `2n − a` if y_a > 0 and `n` for y = 0. The list order
+/// compares y lexicographically, so vertices in a smaller bucket come first (y_a < 0 beats
+/// every vertex with y_a = 0; y_a > 0 loses to every one) — a coarsening of [`cmp_sv`].
+fn bucket(v: &Sv, n: usize) -> usize {
+    match v.len {
+        0 => n,
+        _ if v.num[0] < 0 => v.idx[0] as usize,
+        _ => 2 * n - v.idx[0] as usize,
+    }
+}
+
+/// For every nondegenerate basic solution v of wrench vertex r, adds 1 to
+/// `acc[#targets ≤ v]` (`targets` sorted by [`cmp_sv`]). A vertex whose [`bucket`] holds no
+/// target is placed by its bucket alone (O(1), no fraction comparisons); the others are
+/// compared only with the targets in their bucket.
+fn count_before(p: &Prep, r: usize, targets: &[Sv]) -> Vec<usize> {
+    let n = p.cols.len();
+    let key = |t: &Sv| (t.r as usize, bucket(t, n));
+    // below[c]: targets in an earlier bucket, so targets[below[c]..below[c + 1]] are those
+    // in bucket c.
+    let below: Vec<usize> = (0..=2 * n + 1)
+        .map(|c| targets.partition_point(|t| key(t) < (r, c)))
+        .collect();
+    let g = &p.cols;
+    let mw = p.ws[r].map(|x| -x);
+    let cross = |u: &[i128; 3], v: &[i128; 3]| {
+        [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ]
+    };
+    let dot = |u: &[i128; 3], v: &[i128; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let x: Vec<[i128; 3]> = g.iter().map(|c| cross(&mw, c)).collect();
+    let init = || vec![0usize; targets.len() + 1];
+    (1..n.saturating_sub(1))
+        .into_par_iter()
+        .fold(init, |mut acc, b| {
+            for c in b + 1..n {
+                let cbc = cross(&g[b], &g[c]);
+                if cbc == [0, 0, 0] {
+                    continue;
+                }
+                let na = dot(&mw, &cbc);
+                if na == 0 {
+                    // Every solution on this (b, c) is degenerate: counted from the set.
+                    continue;
+                }
+                for a in 0..b {
+                    let dd = dot(&g[a], &cbc);
+                    if dd == 0 {
+                        continue;
+                    }
+                    let nb = dot(&g[a], &x[c]);
+                    let nc = -dot(&g[a], &x[b]);
+                    if nb == 0 || nc == 0 {
+                        continue;
+                    }
+                    // The support is {a, b, c}; y_a < 0 iff na and dd differ in sign.
+                    let cls = if (dd < 0) != (na < 0) { a } else { 2 * n - a };
+                    let (lo, hi) = (below[cls], below[cls + 1]);
+                    if lo == hi {
+                        acc[lo] += 1;
+                        continue;
+                    }
+                    let sg = if dd < 0 { -1 } else { 1 };
+                    let v = Sv {
+                        r: r as u32,
+                        len: 3,
+                        idx: [a as u32, b as u32, c as u32],
+                        num: [sg * na, sg * nb, sg * nc],
+                        den: dd.abs(),
+                    };
+                    let within =
+                        targets[lo..hi].partition_point(|t| cmp_sv(t, &v) != Ordering::Greater);
+                    acc[lo + within] += 1;
+                }
+            }
+            acc
+        })
+        .reduce(init, |mut x, y| {
+            for (a, b) in x.iter_mut().zip(y) {
+                *a += b;
+            }
+            x
+        })
+}
+
 fn gcd(mut a: i128, mut b: i128) -> i128 {
     a = a.abs();
     b = b.abs();
@@ -922,22 +1011,7 @@ pub fn fast_sign_off_with(s: &Setup<Rational>, opts: FastOptions) -> Option<Fast
     let mut before = vec![0usize; targets.len() + 1];
     if opts.positions {
         for r in 0..p.ws.len() {
-            let counts = fold_bases(
-                &p,
-                r,
-                || vec![0usize; targets.len() + 1],
-                |acc, v| {
-                    if v.len == 3 {
-                        acc[targets.partition_point(|t| cmp_sv(t, &v) != Ordering::Greater)] += 1;
-                    }
-                },
-                |mut x, y| {
-                    for (a, b) in x.iter_mut().zip(y) {
-                        *a += b;
-                    }
-                    x
-                },
-            );
+            let counts = count_before(&p, r, &targets);
             for (a, b) in before.iter_mut().zip(counts) {
                 *a += b;
             }
