@@ -396,36 +396,136 @@ fn zero_threshold(y: &[f64], eps: f64) -> f64 {
 
 /// The distinct basic solutions at one prepared wrench, with the first basis producing
 /// each: the same rule and order as `basis::distinct_points` (sorted lexicographically,
-/// the first of a cluster is its value), plus provenance.
+/// the first of a cluster is its value), plus provenance. O(C(2k, r)) solves, then
+/// [`merge_with_bases`].
 fn distinct_with_bases(prep: &Prepared, rank: usize, eps: f64) -> Vec<(Vec<usize>, Vec<f64>)> {
-    let solutions = basis::basic_solutions(prep, rank, eps);
+    merge_with_bases(&basis::basic_solutions(prep, rank, eps), eps)
+}
+
+/// The merge of [`distinct_with_bases`]: solutions are taken in lexicographic order of
+/// value (ties in enumeration order); p joins the latest kept point q with
+/// q₁ ≥ p₁ − ω (ω the largest threshold ζ of all solutions) and |q_j − p_j| ≤
+/// max(ζ(p), ζ(q)) for every j, which then takes the smaller enumeration index of the
+/// two; otherwise p is kept. Each kept point returns with the basis of the smallest
+/// enumeration index that joined it.
+///
+/// The candidates q are found as in `basis::distinct_points`: a key κ(y) = Σ c_j y_j
+/// (weights c_j ∈ [1, 2)) moves by at most C·ζ between two points within ζ of each other
+/// (C = Σ c_j), plus the rounding of the two sums, so only kept points q whose keys lie
+/// within radius(p) + radius(q) of κ(p) can match. Points are grouped by the binary
+/// exponent of their radius and each group is searched with its own largest radius.
+/// (Pruning by the first coordinate alone, as before, fails: most basic solutions are 0
+/// there, so nearly every kept point was compared, O(s²·2k): over 220 s of
+/// `check --engine float` at k = 50. One window for all, with the largest radius of all,
+/// still took 78 s there: a few huge, ill-conditioned solutions widened every search.)
+/// The windows only prune; the tests above decide, so the result is that of the plain
+/// scan. O(s log s) for the sorts, O(s · (g log s + w · 2k)) for the scan, for s
+/// solutions, g groups (≤ the exponent range, about 60 for real data) and w points whose
+/// keys fall in the windows (O(1) for generic data).
+fn merge_with_bases(solutions: &[basis::BasicSolution], eps: f64) -> Vec<(Vec<usize>, Vec<f64>)> {
     let mut order: Vec<usize> = (0..solutions.len()).collect();
     order.sort_by(|&a, &b| lexicographic(&solutions[a].y, &solutions[b].y));
     let window = solutions
         .iter()
         .map(|s| zero_threshold(&s.y, eps))
         .fold(0.0, f64::max);
+    let n = solutions.first().map_or(0, |s| s.y.len());
+    // Weights 1 + frac(j · golden ratio): distinct, so generic distinct points rarely
+    // share a key, and all in [1, 2), so C ≤ 2n. O(n).
+    let weights: Vec<f64> = (0..n)
+        .map(|j| 1.0 + (j as f64 * 0.618_033_988_749_895).fract())
+        .collect();
+    let weight_sum: f64 = weights.iter().sum();
+    // Rounding bound of an n-term sum: γ_n = n·u/(1 − n·u) ≤ 2n·u, doubled for margin.
+    let gamma = 4.0 * n as f64 * f64::EPSILON;
+    // Per position in `order`, O(s · n): the key and the radius C·ζ(p) + γ·Σ|c_j p_j|;
+    // p, q within max(ζp, ζq) of each other have |κ(p) − κ(q)| ≤ radius(p) + radius(q).
+    let keyed: Vec<(f64, f64)> = order
+        .iter()
+        .map(|&idx| {
+            let p = &solutions[idx].y;
+            let key: f64 = p.iter().zip(&weights).map(|(y, c)| y * c).sum();
+            let size: f64 = p.iter().zip(&weights).map(|(y, c)| (y * c).abs()).sum();
+            (key, weight_sum * zero_threshold(p, eps) + gamma * size)
+        })
+        .collect();
+    // Positions grouped by the binary exponent of their radius (one group for non-finite
+    // keys or radii, always scanned whole), each group sorted by key with its largest
+    // radius: a few huge, ill-conditioned solutions then widen only their own group's
+    // window, not every search. O(s log s).
+    let group_of = |(key, radius): (f64, f64)| -> i64 {
+        if !(key.is_finite() && radius.is_finite()) {
+            i64::MAX
+        } else if radius > 0.0 {
+            radius.log2().floor() as i64
+        } else {
+            i64::MIN
+        }
+    };
+    let mut grouped: std::collections::BTreeMap<i64, Vec<usize>> = Default::default();
+    for (pos, &kr) in keyed.iter().enumerate() {
+        grouped.entry(group_of(kr)).or_default().push(pos);
+    }
+    // (largest radius, positions by key, their keys)
+    let groups: Vec<(f64, Vec<usize>, Vec<f64>)> = grouped
+        .into_iter()
+        .map(|(g, mut members)| {
+            members.sort_by(|&a, &b| keyed[a].0.total_cmp(&keyed[b].0));
+            let largest = if g == i64::MAX {
+                f64::INFINITY
+            } else {
+                members.iter().map(|&i| keyed[i].1).fold(0.0, f64::max)
+            };
+            let keys = members.iter().map(|&i| keyed[i].0).collect();
+            (largest, members, keys)
+        })
+        .collect();
+    // Per position: its slot in `kept` if it was kept. Slots grow with the position, so
+    // the latest kept match is the one at the largest position.
+    let mut slot_of: Vec<Option<usize>> = vec![None; order.len()];
     // (value, smallest enumeration index of the cluster)
-    let mut kept: Vec<(Vec<f64>, usize)> = Vec::new();
-    for idx in order {
+    let mut kept: Vec<(&[f64], usize)> = Vec::new();
+    for (pos, &idx) in order.iter().enumerate() {
         let p = &solutions[idx].y;
         let first = p.first().copied().unwrap_or(0.0);
         let zeta_p = zero_threshold(p, eps);
-        let hit = kept
-            .iter_mut()
-            .rev()
-            .take_while(|(q, _)| q.first().copied().unwrap_or(0.0) >= first - window)
-            .find(|(q, _)| {
-                let zeta = zeta_p.max(zero_threshold(q, eps));
-                q.iter().zip(p).all(|(a, b)| (a - b).abs() <= zeta)
-            });
+        let (key, radius) = keyed[pos];
+        let candidates = groups.iter().flat_map(|(largest, members, keys)| {
+            let reach = radius + largest;
+            // An overflowing key (|y| near f64::MAX) prunes nothing: compare with all.
+            let (lo, hi) = if key.is_finite() && reach.is_finite() {
+                (
+                    keys.partition_point(|&x| x < key - reach),
+                    keys.partition_point(|&x| x <= key + reach),
+                )
+            } else {
+                (0, members.len())
+            };
+            &members[lo..hi]
+        });
+        let hit = candidates
+            .filter_map(|&q_pos| slot_of[q_pos].map(|slot| (q_pos, slot)))
+            .filter(|&(_, slot)| {
+                let q = kept[slot].0;
+                // Lexicographic order makes q₁ non-decreasing along `kept` (no −0 or NaN
+                // reaches here), so this is the old reverse scan's stopping rule.
+                q.first().copied().unwrap_or(0.0) >= first - window && {
+                    let zeta = zeta_p.max(zero_threshold(q, eps));
+                    q.iter().zip(p).all(|(a, b)| (a - b).abs() <= zeta)
+                }
+            })
+            .max_by_key(|&(q_pos, _)| q_pos)
+            .map(|(_, slot)| slot);
         match hit {
-            Some((_, at)) => *at = (*at).min(idx),
-            None => kept.push((p.clone(), idx)),
+            Some(slot) => kept[slot].1 = kept[slot].1.min(idx),
+            None => {
+                slot_of[pos] = Some(kept.len());
+                kept.push((p, idx));
+            }
         }
     }
     kept.into_iter()
-        .map(|(y, idx)| (solutions[idx].basis.clone(), y))
+        .map(|(y, idx)| (solutions[idx].basis.clone(), y.to_vec()))
         .collect()
 }
 
@@ -1225,6 +1325,184 @@ pub fn synthesize(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The merge of [`merge_with_bases`] as it was written first, by the plain route:
+    /// lexicographic order, each point compared with the kept points in reverse order
+    /// while their first coordinate is within ω of its own. O(s² · n) on sparse points.
+    fn merge_with_bases_reverse_scan(
+        solutions: &[basis::BasicSolution],
+        eps: f64,
+    ) -> Vec<(Vec<usize>, Vec<f64>)> {
+        let mut order: Vec<usize> = (0..solutions.len()).collect();
+        order.sort_by(|&a, &b| lexicographic(&solutions[a].y, &solutions[b].y));
+        let window = solutions
+            .iter()
+            .map(|s| zero_threshold(&s.y, eps))
+            .fold(0.0, f64::max);
+        let mut kept: Vec<(Vec<f64>, usize)> = Vec::new();
+        for idx in order {
+            let p = &solutions[idx].y;
+            let first = p.first().copied().unwrap_or(0.0);
+            let zeta_p = zero_threshold(p, eps);
+            let hit = kept
+                .iter_mut()
+                .rev()
+                .take_while(|(q, _)| q.first().copied().unwrap_or(0.0) >= first - window)
+                .find(|(q, _)| {
+                    let zeta = zeta_p.max(zero_threshold(q, eps));
+                    q.iter().zip(p).all(|(a, b)| (a - b).abs() <= zeta)
+                });
+            match hit {
+                Some((_, at)) => *at = (*at).min(idx),
+                None => kept.push((p.clone(), idx)),
+            }
+        }
+        kept.into_iter()
+            .map(|(y, idx)| (solutions[idx].basis.clone(), y))
+            .collect()
+    }
+
+    fn bits(v: &[(Vec<usize>, Vec<f64>)]) -> Vec<(Vec<usize>, Vec<u64>)> {
+        v.iter()
+            .map(|(b, y)| (b.clone(), y.iter().map(|x| x.to_bits()).collect()))
+            .collect()
+    }
+
+    /// Sparse points (three nonzeros of n, as basic solutions are), most with a zero first
+    /// coordinate, with exact copies and near-copies inside and just outside the
+    /// tolerance (so chains where one point is near two kept ones occur), some huge and
+    /// some tiny, each with its own basis label: the key-window merge must keep the same
+    /// points, in the same order, with the same provenance, bit for bit, as the reverse
+    /// scan.
+    #[test]
+    fn key_window_merge_equals_the_reverse_scan() {
+        let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for &eps in &[0.0, 1e-9, 1e-3] {
+            let n = 12;
+            let mut ys = Vec::new();
+            for _ in 0..400 {
+                let mut y = vec![0.0; n];
+                for _ in 0..3 {
+                    let j = (next() * n as f64) as usize % n;
+                    let scale = [1e-6, 1.0, 1e6][(next() * 3.0) as usize % 3];
+                    y[j] = (next() - 0.5) * scale;
+                }
+                // Copies: each from y or from the previous copy (a walk, so chains of
+                // points each near the next, and points near two kept ones, arise),
+                // one or two coordinates moved.
+                let copies = (next() * 5.0) as usize;
+                let mut last = y.clone();
+                for _ in 0..copies {
+                    let mut z = if next() < 0.5 {
+                        y.clone()
+                    } else {
+                        last.clone()
+                    };
+                    for _ in 0..1 + (next() * 2.0) as usize {
+                        // An exact copy, or a move uniform in [−2, 2]·ζ(y).
+                        let jitter = if next() < 0.2 {
+                            0.0
+                        } else {
+                            next() * 4.0 - 2.0
+                        };
+                        let j = (next() * n as f64) as usize % n;
+                        if z[j] != 0.0 {
+                            z[j] += jitter * zero_threshold(&y, eps);
+                        }
+                    }
+                    last = z.clone();
+                    ys.push(z);
+                }
+                ys.push(y);
+            }
+            // Shuffle so the enumeration order differs from the construction order.
+            for i in (1..ys.len()).rev() {
+                let j = (next() * (i + 1) as f64) as usize % (i + 1);
+                ys.swap(i, j);
+            }
+            let solutions: Vec<basis::BasicSolution> = ys
+                .into_iter()
+                .enumerate()
+                .map(|(i, y)| basis::BasicSolution { basis: vec![i], y })
+                .collect();
+            let fast = merge_with_bases(&solutions, eps);
+            let plain = merge_with_bases_reverse_scan(&solutions, eps);
+            // Tests that could fail: copies exist, so some points must merge, and (for
+            // ε > 0, where near-copies merge) some cluster's basis must come from a
+            // solution other than its lexicographic first. (For ε = 0 only exact copies
+            // merge, and the stable sort puts the smallest index first among them.)
+            assert!(plain.len() < solutions.len(), "eps = {eps}");
+            assert_eq!(
+                eps > 0.0,
+                plain.iter().any(|(b, y)| solutions[b[0]].y != *y),
+                "eps = {eps}"
+            );
+            assert_eq!(bits(&fast), bits(&plain), "eps = {eps}");
+        }
+    }
+
+    /// On real basic solutions: random grasps, and grid grasps (integer positions, axis
+    /// and diagonal normals) where many bases give one degenerate vertex.
+    #[test]
+    fn key_window_merge_equals_the_reverse_scan_on_grasps() {
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        const DIRS: [[f64; 2]; 8] = [
+            [1.0, 0.0],
+            [1.0, 1.0],
+            [0.0, 1.0],
+            [-1.0, 1.0],
+            [-1.0, 0.0],
+            [-1.0, -1.0],
+            [0.0, -1.0],
+            [1.0, -1.0],
+        ];
+        let mut merged_somewhere = false;
+        for case in 0..40 {
+            let grid = case % 2 == 1;
+            let k = 3 + case % 6;
+            let mut coord = |scale: f64| {
+                if grid {
+                    ((next() * 7.0).floor() - 3.0) * scale
+                } else {
+                    (next() * 2.0 - 1.0) * scale
+                }
+            };
+            let positions: Vec<[f64; 2]> = (0..k).map(|_| [coord(1.0), coord(1.0)]).collect();
+            let wrench = [coord(1.0), coord(1.0), coord(1.0)];
+            let normals: Vec<[f64; 2]> = (0..k)
+                .map(|i| {
+                    if grid {
+                        DIRS[(i * 5 + case) % 8]
+                    } else {
+                        [next() + 0.1, next() - 0.5]
+                    }
+                })
+                .collect();
+            let g = FloatGrasp { positions, normals };
+            let eps = Tolerances::default().rel;
+            let Ok((prep, rank)) = prepare_balanced(&g, wrench, eps) else {
+                continue;
+            };
+            let solutions = basis::basic_solutions(&prep, rank, eps);
+            let fast = merge_with_bases(&solutions, eps);
+            let plain = merge_with_bases_reverse_scan(&solutions, eps);
+            merged_somewhere |= plain.len() < solutions.len();
+            assert_eq!(bits(&fast), bits(&plain), "case {case}");
+        }
+        assert!(merged_somewhere, "no degenerate vertex was exercised");
+    }
 
     #[test]
     fn solve3_handles_full_and_deficient_rank() {
