@@ -595,20 +595,8 @@ pub fn float_preload(g: &Grasp<Quadratic>, obj: Objective) -> Result<FloatPreloa
 }
 
 fn infeasible(f: &FloatSynthesisFailure) -> OptimalPreload<f64> {
-    let list = f
-        .conflicting_contacts
-        .iter()
-        .map(|i| (i + 1).to_string())
-        .collect::<Vec<_>>()
-        .join(", ");
-    let reason = format!(
-        "no equilibrium preload keeps every contact in its friction cone for the whole wrench set: \
-         no preload in the kernel of the grasp matrix lies strictly inside every cone \
-         (largest common slack {}; Lemma 5.1 needs a force-closure preload), so the friction \
-         is too small for this geometry; the cone constraints of contacts {{{list}}} already \
-         conflict (a larger friction coefficient there, or a different contact layout, is needed)",
-        decimal(f.interior_margin)
-    );
+    let reason =
+        crate::preload::infeasible_reason(&f.conflicting_contacts, &decimal(f.interior_margin));
     OptimalPreload {
         feasible: false,
         value: None,

@@ -152,21 +152,25 @@ fn preload_in<F: OrderedField>(
     })
 }
 
-fn infeasible<F: OrderedField>(f: &SynthesisFailure<F>) -> OptimalPreload<String> {
-    let list = f
-        .conflicting_contacts
+/// Why no equilibrium preload exists, for both engines: `conflicting` 0-based contacts,
+/// `margin` the largest common cone slack as the engine prints it.
+pub(crate) fn infeasible_reason(conflicting: &[usize], margin: &str) -> String {
+    let list = conflicting
         .iter()
         .map(|i| (i + 1).to_string())
         .collect::<Vec<_>>()
         .join(", ");
-    let reason = format!(
+    format!(
         "no equilibrium preload keeps every contact in its friction cone for the whole wrench set: \
          no preload in the kernel of the grasp matrix lies strictly inside every cone \
-         (largest common slack {}; Lemma 5.1 needs a force-closure preload), so the friction \
+         (largest common slack {margin}; Lemma 5.1 needs a force-closure preload), so the friction \
          is too small for this geometry; the cone constraints of contacts {{{list}}} already \
-         conflict (a larger friction coefficient there, or a different contact layout, is needed)",
-        f.interior_margin.exact_string()
-    );
+         conflict (a larger friction coefficient there, or a different contact layout, is needed)"
+    )
+}
+
+fn infeasible<F: OrderedField>(f: &SynthesisFailure<F>) -> OptimalPreload<String> {
+    let reason = infeasible_reason(&f.conflicting_contacts, &f.interior_margin.exact_string());
     OptimalPreload {
         feasible: false,
         value: None,

@@ -386,6 +386,20 @@ fn prepare(s: &Setup<Rational>) -> Option<Prep> {
     })
 }
 
+/// u × v in i128 (entries are bit-bounded by `prepare`, so this cannot overflow).
+fn cross(u: &[i128; 3], v: &[i128; 3]) -> [i128; 3] {
+    [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ]
+}
+
+/// u · v in i128 (bit-bounded as for [`cross`]).
+fn dot(u: &[i128; 3], v: &[i128; 3]) -> i128 {
+    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+}
+
 /// Every basic solution of wrench vertex r (rank 3), folded with rayon.
 fn fold_bases<A: Send>(
     p: &Prep,
@@ -397,14 +411,7 @@ fn fold_bases<A: Send>(
     let n = p.cols.len();
     let g = &p.cols;
     let mw = p.ws[r].map(|x| -x);
-    let cross = |u: &[i128; 3], v: &[i128; 3]| {
-        [
-            u[1] * v[2] - u[2] * v[1],
-            u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0],
-        ]
-    };
-    let dot = |u: &[i128; 3], v: &[i128; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    // x[c] = −w × ḡ_c, once per wrench vertex (shared by every basis through c)
     let x: Vec<[i128; 3]> = g.iter().map(|c| cross(&mw, c)).collect();
     (1..n.saturating_sub(1))
         .into_par_iter()
@@ -471,14 +478,7 @@ fn count_before(p: &Prep, r: usize, targets: &[Sv]) -> Vec<usize> {
         .collect();
     let g = &p.cols;
     let mw = p.ws[r].map(|x| -x);
-    let cross = |u: &[i128; 3], v: &[i128; 3]| {
-        [
-            u[1] * v[2] - u[2] * v[1],
-            u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0],
-        ]
-    };
-    let dot = |u: &[i128; 3], v: &[i128; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    // x[c] = −w × ḡ_c, once per wrench vertex (shared by every basis through c)
     let x: Vec<[i128; 3]> = g.iter().map(|c| cross(&mw, c)).collect();
     let init = || vec![0usize; targets.len() + 1];
     (1..n.saturating_sub(1))
