@@ -69,6 +69,20 @@ pub fn refuse_beyond(path: &Path, limit: u64, what: &str) -> Result<(), String> 
 
 /// Reads and validates a grasp file; the error names the file.
 pub fn load(path: &Path) -> Result<Grasp<polybound_exact::Quadratic>, String> {
+    let text = read_text(path)?;
+    parse_grasp(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+#[allow(dead_code)] // used by the 3-D commands (issue 8, in progress)
+/// Reads and validates a grasp file of either dimension (docs/spatial.md); the error names
+/// the file. A planar file reads exactly as with [`load`].
+pub fn load_any(path: &Path) -> Result<polybound_model::spatial::AnyGrasp, String> {
+    let text = read_text(path)?;
+    polybound_model::spatial::parse_any(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// A grasp file's text, refused from its size beyond `MAX_FILE_BYTES`.
+fn read_text(path: &Path) -> Result<String, String> {
     let meta =
         std::fs::metadata(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     if meta.len() > polybound_model::MAX_FILE_BYTES as u64 {
@@ -87,7 +101,7 @@ pub fn load(path: &Path) -> Result<Grasp<polybound_exact::Quadratic>, String> {
             e.utf8_error().valid_up_to()
         )
     })?;
-    parse_grasp(&text).map_err(|e| format!("{}: {e}", path.display()))
+    Ok(text)
 }
 
 pub fn core_err(path: &Path) -> impl Fn(CoreError) -> String + '_ {

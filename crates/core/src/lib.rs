@@ -10,6 +10,9 @@ pub mod error;
 pub mod float_signoff;
 pub mod floats;
 pub mod preload;
+pub mod spatial;
+pub mod spatial_check;
+pub mod spatial_float;
 pub mod stiffness;
 
 pub use bound::{bound_report, BoundOptions, BoundOutput, ExactBound};

@@ -8,6 +8,7 @@
 pub mod input;
 pub mod json;
 pub mod report;
+pub mod spatial;
 
 pub use input::{
     parse_grasp, Contact, Grasp, InputError, StiffnessInterval, Wrench, WrenchSet, MAX_CONTACTS,
