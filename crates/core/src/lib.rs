@@ -11,8 +11,11 @@ pub mod float_signoff;
 pub mod floats;
 pub mod preload;
 pub mod spatial;
+pub mod spatial_certificate;
 pub mod spatial_check;
+pub mod spatial_common;
 pub mod spatial_float;
+pub mod spatial_preload;
 pub mod stiffness;
 
 pub use bound::{bound_report, BoundOptions, BoundOutput, ExactBound};

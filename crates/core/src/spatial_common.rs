@@ -1,0 +1,53 @@
+//! What every three-dimensional report shares (issue 8): the engine's view of a
+//! [`Grasp3`], coordinate labels, the balance test with its error.
+
+use crate::CoreError;
+use polybound_exact::OrderedField;
+use polybound_model::spatial::Grasp3;
+use polybound_spatial::{Contact, GraspMatrix};
+
+/// The engine's view of the contacts.
+pub fn engine_contacts<F: OrderedField>(g: &Grasp3<F>) -> Vec<Contact<F>> {
+    g.contacts
+        .iter()
+        .map(|c| Contact {
+            position: c.position.clone(),
+            normal: c.normal.clone(),
+            tangents: c.tangents.clone(),
+            frictionless: c.frictionless,
+        })
+        .collect()
+}
+
+/// Ḡ (6 × 3k) of the file.
+pub fn grasp_matrix3<F: OrderedField>(g: &Grasp3<F>) -> GraspMatrix<F> {
+    GraspMatrix::new(&engine_contacts(g))
+}
+
+/// Coordinate labels of docs/spatial.md: `u1, v1, n1, u2, …`.
+pub fn labels3(k: usize) -> Vec<String> {
+    (1..=k)
+        .flat_map(|i| [format!("u{i}"), format!("v{i}"), format!("n{i}")])
+        .collect()
+}
+
+/// Every wrench vertex must be balanced by the contacts; the error names the first that
+/// is not (`field` is the file's wrench key, e.g. `wrench` or `wrenches[2]`).
+pub fn require_balanced<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    w: &[F; 6],
+    field: &str,
+) -> Result<(), CoreError> {
+    if g.balances(w) {
+        Ok(())
+    } else {
+        Err(CoreError::at(
+            field,
+            format!(
+                "the contacts cannot balance this wrench (rank of the grasp matrix is {}, and \
+                 the wrench is not in its range)",
+                g.rank()
+            ),
+        ))
+    }
+}

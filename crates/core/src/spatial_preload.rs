@@ -1,0 +1,1 @@
+//! (issue 8) placeholder, filled by its owner.
