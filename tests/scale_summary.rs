@@ -169,6 +169,14 @@ fn size_guard_refuses_a_report_that_cannot_fit() {
         "{err}"
     );
     assert!(err.contains("× 400 × "), "{err}");
+    // The streamed JSON report holds the vertices once — still far beyond memory here.
+    let (out, err, code) = run(&["bound", p, "--json"]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert!(
+        err.contains("k200.json: contacts:") && err.contains("10586800 vertices"),
+        "{err}"
+    );
     let (out, _, code) = run(&["bound", p, "--summary", "--json"]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();

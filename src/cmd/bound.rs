@@ -1,6 +1,6 @@
 //! `polybound bound FILE`: the polyhedral bound P̄ for the file's wrench (SPEC "bound").
 
-use super::{core_err, load, Common};
+use super::{core_err, Common};
 use crate::render;
 use clap::ValueEnum;
 use polybound_core::BoundOptions;
@@ -39,12 +39,14 @@ pub struct BoundArgs {
 }
 
 pub fn run(a: BoundArgs) -> Result<u8, String> {
-    let g = load(&a.common.file)?;
+    // Three-dimensional files go to their own module (docs/spatial.md); a planar file reads
+    // exactly as `load` reads it and takes the path below unchanged.
+    let g = match super::load_any(&a.common.file)? {
+        polybound_model::spatial::AnyGrasp::Planar(g) => g,
+        polybound_model::spatial::AnyGrasp::Spatial(g3) => return super::bound3::run(&a, &g3),
+    };
     if a.summary {
         return summary::run(&a, &g);
-    }
-    if a.common.engine.engine() == polybound_core::Engine::Exact && !a.whole_set {
-        summary::size_guard(&a, &g)?;
     }
     let opts = BoundOptions {
         engine: a.common.engine.engine(),
@@ -55,6 +57,13 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
         wrench_vertex: a.wrench_vertex,
         whole_set: a.whole_set,
     };
+    if a.common.json && polybound_core::bound_stream::streams(&g, &opts) {
+        summary::size_guard(&a, &g, summary::Held::VerticesOnce)?;
+        return stream_json(&a, &g, &opts);
+    }
+    if a.common.engine.engine() == polybound_core::Engine::Exact && !a.whole_set {
+        summary::size_guard(&a, &g, summary::Held::EveryPiece)?;
+    }
     let out = polybound_core::bound_report(&g, &opts).map_err(core_err(&a.common.file))?;
     let text = if a.common.json {
         polybound_core::stiffness::annotate_json(render::bound_json(&out), &g)
@@ -68,6 +77,29 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
     };
     crate::cmd::emit(&text);
     Ok(0)
+}
+
+/// The exact JSON report written piece by piece (`polybound_core::bound_stream`): memory
+/// holds P̄'s distinct vertices once, not every piece's list. Same bytes as the in-memory
+/// report. A closed pipe ends the output quietly, as [`crate::cmd::emit`] does.
+fn stream_json(
+    a: &BoundArgs,
+    g: &polybound_model::Grasp<polybound_exact::Quadratic>,
+    opts: &BoundOptions,
+) -> Result<u8, String> {
+    use polybound_core::bound_stream::{write_json, StreamError};
+    use std::io::Write;
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, stdout.lock());
+    let written = write_json(g, opts, &mut out).and_then(|()| out.flush().map_err(StreamError::Io));
+    match written {
+        Ok(()) => Ok(0),
+        Err(StreamError::Core(e)) => Err(core_err(&a.common.file)(e)),
+        Err(StreamError::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            std::process::exit(0)
+        }
+        Err(StreamError::Io(e)) => Err(format!("polybound: cannot write the report: {e}")),
+    }
 }
 
 /// `bound --summary` (counts and extremes, O(k) memory) and the size guard of the full
@@ -249,6 +281,18 @@ mod summary {
     /// text on the heap.
     pub const BYTES_PER_COORDINATE: u64 =
         (std::mem::size_of::<Rational>() + 3 * (std::mem::size_of::<String>() + 1)) as u64;
+    /// The streamed JSON report holds each distinct vertex once, as exact values only.
+    pub const BYTES_PER_COORDINATE_STREAMED: u64 = std::mem::size_of::<Rational>() as u64;
+
+    /// What a report keeps in memory while it is written.
+    #[derive(Clone, Copy, PartialEq, Eq)]
+    pub enum Held {
+        /// The streamed JSON report: the distinct vertices, once.
+        VerticesOnce,
+        /// The in-memory report (readable text, `--algorithm simplex`): every piece with
+        /// its vertex list — counted here, at the least, as the vertices once.
+        EveryPiece,
+    }
 
     /// Available memory: `MemAvailable` of /proc/meminfo, or 4 GiB where there is none.
     fn available() -> u64 {
@@ -267,11 +311,15 @@ mod summary {
     /// report holds, with V counted exactly by the streaming path (or bounded by C(2k, 3),
     /// the number of bases, where that path does not apply). The guard fires above half
     /// of the available memory.
-    pub fn size_guard(a: &BoundArgs, g: &Grasp<Quadratic>) -> Result<(), String> {
+    pub fn size_guard(a: &BoundArgs, g: &Grasp<Quadratic>, held: Held) -> Result<(), String> {
         let n = 2 * g.contacts.len() as u64;
         let bases = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
         let limit = available() / 2;
-        let need = |v: u64| v.saturating_mul(n).saturating_mul(BYTES_PER_COORDINATE);
+        let per = match held {
+            Held::VerticesOnce => BYTES_PER_COORDINATE_STREAMED,
+            Held::EveryPiece => BYTES_PER_COORDINATE,
+        };
+        let need = |v: u64| v.saturating_mul(n).saturating_mul(per);
         if need(bases) <= limit || polybound_core::stiffness::is_known(g) {
             return Ok(());
         }
@@ -293,7 +341,7 @@ mod summary {
         }
         let mib = |b: u64| b >> 20;
         Err(format!(
-            "{}: contacts: the full report would list {}{count} vertices of P̄ with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {BYTES_PER_COORDINATE} bytes), more than half of the {} MiB available; pass --summary for counts and extremes",
+            "{}: contacts: the full report would list {}{count} vertices of P̄ with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {per} bytes), more than half of the {} MiB available; pass --summary for counts and extremes",
             a.common.file.display(),
             if exact { "" } else { "up to " },
             mib(need(count)),

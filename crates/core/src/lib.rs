@@ -5,6 +5,7 @@
 //! engine (`polybound-geometry`) or the float mirror (`polybound-float`) is run.
 
 pub mod bound;
+pub mod bound_stream;
 pub mod check;
 pub mod error;
 pub mod float_signoff;

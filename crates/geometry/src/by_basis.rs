@@ -57,21 +57,79 @@ pub(crate) fn tope_pieces<F: OrderedField>(
     topes: &[SignVector],
 ) -> Vec<(SignVector, TopePiece<F>)> {
     let vertices = distinct_points(&basic_solutions(g, w));
-    let masks: Vec<Mask> = vertices
-        .iter()
-        .map(|v| Mask::of(&SignVector::of(v)))
-        .collect();
-    let supports: Vec<Vec<u64>> = masks.iter().map(Mask::support).collect();
-    let n = g.dim();
+    let index = VertexIndex::new(&vertices);
     let mut out = Vec::new();
     for x in topes {
-        let xm = Mask::of(x);
-        let members: Vec<usize> = (0..vertices.len())
-            .filter(|&i| masks[i].conforms_to(&xm))
-            .collect();
-        if members.is_empty() {
+        let Some((members, d)) = index.describe(g, x) else {
             continue; // U misses K̄_X: a nonempty bounded polytope has a vertex
+        };
+        let piece = TopePiece {
+            signs: d.signs,
+            dimension: d.dimension,
+            facets: d.facets,
+            vertices: members.iter().map(|&i| vertices[i].clone()).collect(),
+        };
+        out.push((x.clone(), piece));
+    }
+    out
+}
+
+/// A piece described without its vertex list: relative-interior signs, dimension, facets.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Description {
+    pub signs: SignVector,
+    pub dimension: usize,
+    pub facets: Vec<usize>,
+}
+
+/// The sign masks of P̄'s distinct vertices, for conformance tests against topes.
+#[derive(Clone, Debug)]
+pub(crate) struct VertexIndex {
+    masks: Vec<Mask>,
+    supports: Vec<Vec<u64>>,
+    /// Number of nonzero coordinates of each vertex.
+    sizes: Vec<usize>,
+}
+
+impl VertexIndex {
+    pub fn new<F: OrderedField>(vertices: &[Vec<F>]) -> Self {
+        let masks: Vec<Mask> = vertices
+            .iter()
+            .map(|v| Mask::of(&SignVector::of(v)))
+            .collect();
+        let supports: Vec<Vec<u64>> = masks.iter().map(Mask::support).collect();
+        let sizes = supports
+            .iter()
+            .map(|s| s.iter().map(|w| w.count_ones() as usize).sum())
+            .collect();
+        VertexIndex {
+            masks,
+            supports,
+            sizes,
         }
+    }
+
+    /// Indices of the vertices in the closed orthant of tope `x` (the vertices of
+    /// U ∩ K̄_X), increasing. O(#vertices · k/64).
+    pub fn members(&self, x: &SignVector) -> Vec<usize> {
+        let xm = Mask::of(x);
+        (0..self.masks.len())
+            .filter(|&i| self.masks[i].conforms_to(&xm))
+            .collect()
+    }
+
+    /// The piece U ∩ K̄_X: its member vertices and description, `None` when empty.
+    pub fn describe<F: OrderedField>(
+        &self,
+        g: &GraspMatrix<F>,
+        x: &SignVector,
+    ) -> Option<(Vec<usize>, Description)> {
+        let members = self.members(x);
+        if members.is_empty() {
+            return None;
+        }
+        let supports = &self.supports;
+        let n = g.dim();
         // Coordinates that are nonzero at some member vertex.
         let mut union = vec![0u64; supports[0].len()];
         for &i in &members {
@@ -84,7 +142,20 @@ pub(crate) fn tope_pieces<F: OrderedField>(
                 .map(|j| if bit(&union, j) { x.0[j] } else { 0 })
                 .collect(),
         );
-        let dimension = affine_hull_dimension(g, &relint);
+        let rank = g.rank();
+        // dim U ∩ {y_Z = 0} = |free| − rank(Ḡ on the free columns). A vertex's support lies
+        // in a basis, so its columns are independent: when some vertex of the face has
+        // rank(Ḡ) nonzero coordinates, the free columns have full rank and no elimination
+        // is needed (the common case; the rank computation is the fallback).
+        let dimension_of_face = |union: &[u64], widest: usize, zero: &SignVector| {
+            if widest == rank {
+                union.iter().map(|u| u.count_ones() as usize).sum::<usize>() - rank
+            } else {
+                affine_hull_dimension(g, zero)
+            }
+        };
+        let widest = members.iter().map(|&i| self.sizes[i]).max().unwrap_or(0);
+        let dimension = dimension_of_face(&union, widest, &relint);
         let facets = if dimension == 0 {
             Vec::new()
         } else {
@@ -94,9 +165,11 @@ pub(crate) fn tope_pieces<F: OrderedField>(
                     // The face on y_j = 0: members with y_j = 0, and its zero set.
                     let mut face_union = vec![0u64; union.len()];
                     let mut any = false;
+                    let mut widest = 0;
                     for &i in &members {
                         if !bit(&supports[i], j) {
                             any = true;
+                            widest = widest.max(self.sizes[i]);
                             for (u, s) in face_union.iter_mut().zip(&supports[i]) {
                                 *u |= s;
                             }
@@ -108,18 +181,18 @@ pub(crate) fn tope_pieces<F: OrderedField>(
                                 .map(|c| if bit(&face_union, c) { 1 } else { 0 })
                                 .collect(),
                         );
-                        affine_hull_dimension(g, &face) + 1 == dimension
+                        dimension_of_face(&face_union, widest, &face) + 1 == dimension
                     }
                 })
                 .collect()
         };
-        let piece = TopePiece {
-            signs: relint,
-            dimension,
-            facets,
-            vertices: members.iter().map(|&i| vertices[i].clone()).collect(),
-        };
-        out.push((x.clone(), piece));
+        Some((
+            members,
+            Description {
+                signs: relint,
+                dimension,
+                facets,
+            },
+        ))
     }
-    out
 }

@@ -8,12 +8,14 @@
 //! - [`response`]: the unique force change for a known stiffness Σ (eq. 25).
 //! - [`stiffness`]: the bound sharpened by stiffness intervals (Corollary 3.2).
 
+pub mod appendix_c;
 pub mod basic;
 pub mod bound;
 mod by_basis;
 mod by_simplex;
 pub mod fast;
 pub mod grasp;
+pub mod lean;
 pub mod linalg;
 pub mod response;
 pub mod signs;
