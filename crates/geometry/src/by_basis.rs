@@ -89,6 +89,8 @@ pub(crate) struct VertexIndex {
     supports: Vec<Vec<u64>>,
     /// Number of nonzero coordinates of each vertex.
     sizes: Vec<usize>,
+    /// The nonzero coordinates of each vertex (at most rank(Ḡ) ≤ 3 of them).
+    lists: Vec<Vec<usize>>,
 }
 
 impl VertexIndex {
@@ -102,10 +104,15 @@ impl VertexIndex {
             .iter()
             .map(|s| s.iter().map(|w| w.count_ones() as usize).sum())
             .collect();
+        let lists = vertices
+            .iter()
+            .map(|v| (0..v.len()).filter(|&j| !v[j].is_zero()).collect())
+            .collect();
         VertexIndex {
             masks,
             supports,
             sizes,
+            lists,
         }
     }
 
@@ -156,33 +163,58 @@ impl VertexIndex {
         };
         let widest = members.iter().map(|&i| self.sizes[i]).max().unwrap_or(0);
         let dimension = dimension_of_face(&union, widest, &relint);
+        // Per piece, co-occurrence counts of coordinates in the members' supports (each
+        // support has at most rank(Ḡ) ≤ 3 coordinates): the face on y_j = 0 has free
+        // coordinates {c : some member has c and not j} = {c : count[c] > co[c][j]}, and a
+        // member of full support without j makes its dimension a count. O(|members|·r² + n²)
+        // per piece instead of O(|members|·n); faces without such a member take the
+        // member scan and an elimination (the fallback below).
+        let mut count = vec![0u32; n];
+        let mut co = vec![0u32; n * n];
+        let (mut full, mut full_with) = (0u32, vec![0u32; n]);
+        for &i in &members {
+            let l = &self.lists[i];
+            for &a in l {
+                count[a] += 1;
+                for &b in l {
+                    co[a * n + b] += 1;
+                }
+                if l.len() == rank {
+                    full_with[a] += 1;
+                }
+            }
+            full += u32::from(l.len() == rank);
+        }
         let facets = if dimension == 0 {
             Vec::new()
         } else {
             (0..n)
                 .filter(|&j| relint.0[j] != 0)
                 .filter(|&j| {
+                    if members.len() as u32 == count[j] {
+                        return false; // every vertex has y_j ≠ 0: the face is empty
+                    }
+                    if full > full_with[j] {
+                        let free = (0..n).filter(|&c| count[c] > co[c * n + j]).count();
+                        return free - rank + 1 == dimension;
+                    }
                     // The face on y_j = 0: members with y_j = 0, and its zero set.
                     let mut face_union = vec![0u64; union.len()];
-                    let mut any = false;
                     let mut widest = 0;
                     for &i in &members {
                         if !bit(&supports[i], j) {
-                            any = true;
                             widest = widest.max(self.sizes[i]);
                             for (u, s) in face_union.iter_mut().zip(&supports[i]) {
                                 *u |= s;
                             }
                         }
                     }
-                    any && {
-                        let face = SignVector(
-                            (0..n)
-                                .map(|c| if bit(&face_union, c) { 1 } else { 0 })
-                                .collect(),
-                        );
-                        dimension_of_face(&face_union, widest, &face) + 1 == dimension
-                    }
+                    let face = SignVector(
+                        (0..n)
+                            .map(|c| if bit(&face_union, c) { 1 } else { 0 })
+                            .collect(),
+                    );
+                    dimension_of_face(&face_union, widest, &face) + 1 == dimension
                 })
                 .collect()
         };
