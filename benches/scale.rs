@@ -2,12 +2,17 @@
 //! integer tope enumeration with its fitted growth exponent, and the paper's algorithm
 //! (`Algorithm::Simplex`) against the default (`Algorithm::Basis`).
 //!
-//! `cargo bench --bench scale` — criterion for k = 10 and 50 (check summary, with positions,
-//! and the full failing report with its stiffness witness); single timed iterations for
-//! k = 200 (check) and the tope sweep over k = 10…400 (the count alone, O(k² log k), and
+//! `cargo bench --bench scale` — criterion for k = 10 and 50 (check summary, with positions)
+//! and k = 10, 50, 100, 200 (the full failing report with its stiffness witness: issue 7's
+//! targets are k = 50 under 50 ms and k = 200 under 1 s); single timed iterations for
+//! k = 10…200 (check) and the tope sweep over k = 10…400 (the count alone, O(k² log k), and
 //! every tope written out), printed as markdown tables with t ∝ k^p fitted by least squares
 //! on log–log; the paper's algorithm against the default for k = 2…4 (5 with
 //! `POLYBOUND_BENCH_PAPER5=1`: minutes per run).
+//!
+//! A filter argument (`cargo bench --bench scale -- check`) selects criterion's benchmarks
+//! as usual and also skips the tables whose name (`check`, `topes`, `paper`) it is not
+//! part of.
 
 use criterion::Criterion;
 use polybound_crosscheck::cases::benchmark_grasp;
@@ -56,6 +61,15 @@ fn fit(points: &[(usize, f64)]) -> f64 {
     sxy / sxx
 }
 
+/// Whether the table `name` runs under the command line's filter (the first argument that is
+/// not a flag, as criterion reads it), if any.
+fn wanted(name: &str) -> bool {
+    let filter = std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with('-') && a != "bench");
+    filter.map_or(true, |f| name.contains(&f) || f.contains(name))
+}
+
 fn main() {
     let mut c = Criterion::default()
         .configure_from_args()
@@ -78,18 +92,24 @@ fn main() {
             })
         });
     }
+    let check_tables = wanted("check");
     println!("\n| k | check summary (s) | check with positions (s) |\n|---|---|---|");
     let mut pts = Vec::new();
-    for k in [10usize, 25, 50, 100, 200] {
+    for k in [10usize, 25, 50, 100, 200]
+        .into_iter()
+        .filter(|_| check_tables)
+    {
         let s = setup(k);
         let a = once(|| fast_sign_off_with(&s, SUMMARY).unwrap().vertex_count);
         let b = once(|| fast_sign_off_with(&s, POSITIONS).unwrap().vertex_count);
         println!("| {k} | {a:.4} | {b:.4} |");
         pts.push((k, a));
     }
-    println!("check (summary) growth exponent: {:.2}", fit(&pts));
+    if check_tables {
+        println!("check (summary) growth exponent: {:.2}", fit(&pts));
+    }
     let full = FastOptions::default();
-    for k in [10usize, 50] {
+    for k in [10usize, 50, 100, 200] {
         let s = setup(k);
         c.bench_function(&format!("check/full/{k}"), |b| {
             b.iter(|| {
@@ -100,10 +120,13 @@ fn main() {
         });
     }
     println!("\n| k | check, full report with witness (s) |\n|---|---|");
-    for k in [50usize, 100, 200] {
+    for k in [50usize, 100, 200].into_iter().filter(|_| check_tables) {
         let s = setup(k);
         let a = once(|| fast_sign_off_with(&s, full).unwrap().vertex_count);
         println!("| {k} | {a:.4} |");
+    }
+    if !wanted("topes") {
+        return paper_table(&mut c);
     }
     println!("\n| k | topes | count only (s) | all written out (s) |\n|---|---|---|---|");
     let (mut pc, mut pw) = (Vec::new(), Vec::new());
@@ -126,6 +149,14 @@ fn main() {
         fit(&pc),
         fit(&pw)
     );
+    paper_table(&mut c);
+}
+
+/// The paper's algorithm against the default (if wanted), then criterion's summary.
+fn paper_table(c: &mut Criterion) {
+    if !wanted("paper") {
+        return c.final_summary();
+    }
     println!("\n| k | basis (s) | paper/simplex (s) | ratio |\n|---|---|---|---|");
     let mut ks = vec![2usize, 3, 4];
     if std::env::var_os("POLYBOUND_BENCH_PAPER5").is_some() {

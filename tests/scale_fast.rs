@@ -1,8 +1,10 @@
 //! The streaming integer fast path of `check` (rational files, no `--certificate`) against
 //! the generic route (`--certificate` forces it): the same report, byte for byte, on random
 //! grasps — general position, a degenerate grid (parallel and repeated columns, degenerate
-//! basic solutions), wrench boxes (several wrench vertices) and equilibrium preloads — and
-//! the batch mode's lines and exit codes.
+//! basic solutions), wrench boxes (several wrench vertices) and equilibrium preloads, up to
+//! k = 10, and grasps with large denominators (scaled entries above 2³¹ and determinants
+//! above 2⁶³: the `i128` basis loop and the 256-bit fraction comparisons) — and the batch
+//! mode's lines and exit codes.
 
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::{GraspMatrix, PointContact};
@@ -29,12 +31,33 @@ fn q(v: &Rational) -> String {
     v.exact_string()
 }
 
+/// Denominators near 2³³ for [`Family::Wide`] positions (one per contact, shared by x and y,
+/// so a column's scale stays one such number and its entries below 2⁴⁰).
+const WIDE_DENOMINATORS: [i64; 4] = [8_589_934_583, 8_589_934_609, 8_589_934_621, 6_442_450_967];
+
 /// A random grasp file: `grid` uses integer positions in [−2, 2]² and 8 directions.
 fn grasp(rng: &mut Rng, k: usize, grid: bool, boxed: bool, preload: bool) -> String {
+    grasp_of(rng, k, grid, false, boxed, preload)
+}
+
+/// [`grasp`], or with `wide` positions p/q with q ≈ 2³³ and |p| < 2³⁴ (integer normals).
+fn grasp_of(rng: &mut Rng, k: usize, grid: bool, wide: bool, boxed: bool, preload: bool) -> String {
     let mut contacts = Vec::new();
     let mut pcs = Vec::new();
     for _ in 0..k {
-        let (p, n) = if grid {
+        let (p, n) = if wide {
+            let q = WIDE_DENOMINATORS[rng.range(0, 3) as usize];
+            let n = loop {
+                let n = (rng.range(-5, 5), rng.range(-5, 5));
+                if n != (0, 0) {
+                    break n;
+                }
+            };
+            (
+                [rng.range(-2 * q, 2 * q), q, rng.range(-2 * q, 2 * q), q],
+                n,
+            )
+        } else if grid {
             const D: [(i64, i64); 8] = [
                 (1, 0),
                 (1, 1),
@@ -180,6 +203,92 @@ fn fast_path_reports_equal_the_generic_route() {
         }
     }
     assert!(n >= 25, "only {n} usable random grasps");
+}
+
+/// The same comparison on larger random grasps (k = 7…10: hundreds of bases, so many more
+/// ties, zero determinants and record updates of the running extremes) and on grasps with
+/// large denominators (entries above 2³¹: the `i128` basis loop; determinants above 2⁶³: the
+/// 256-bit comparisons), each with and without preload and with wrench boxes.
+#[test]
+fn fast_path_reports_equal_the_generic_route_larger_and_wide() {
+    let d = dir("equal-wide");
+    let cert = d.join("cert.json");
+    let mut rng = Rng(41);
+    let (mut n, mut wide_n) = (0, 0);
+    for k in 3..=10 {
+        for case in 0..6 {
+            let wide = case >= 4 || (k <= 5 && case >= 2);
+            let (grid, boxed, preload) = (case == 1 && !wide, case % 2 == 0, case % 3 != 2);
+            let text = grasp_of(&mut rng, k, grid, wide, boxed, preload);
+            let path = d.join(format!("k{k}-{case}.json"));
+            std::fs::write(&path, &text).unwrap();
+            let (_, code) = run(&["check", path.to_str().unwrap(), "--json"]);
+            if code == 2 {
+                continue;
+            }
+            same_report(&path, &cert);
+            n += 1;
+            wide_n += wide as usize;
+        }
+    }
+    assert!(
+        n >= 30 && wide_n >= 10,
+        "only {n} usable grasps, {wide_n} wide"
+    );
+}
+
+/// The wide family really takes the fast path (entries above 2³¹ yet within its 40 bits),
+/// and the fast path's counts and extreme values equal the generic sign-off's there.
+#[test]
+fn wide_grasps_take_the_fast_path_and_agree() {
+    use polybound_signoff::{fast::fast_sign_off, sign_off, Setup};
+    let mut rng = Rng(5);
+    let mut checked = 0;
+    for k in 3..=7 {
+        let pcs: Vec<PointContact<Rational>> = (0..k)
+            .map(|_| {
+                let q = WIDE_DENOMINATORS[rng.range(0, 3) as usize];
+                let q = |p: i64| Rational::from_i64(p) / Rational::from_i64(q);
+                let n = loop {
+                    let n = (rng.range(-5, 5), rng.range(-5, 5));
+                    if n != (0, 0) {
+                        break n;
+                    }
+                };
+                PointContact {
+                    position: [
+                        q(rng.range(-1 << 34, 1 << 34)),
+                        q(rng.range(-1 << 34, 1 << 34)),
+                    ],
+                    normal: [Rational::from_i64(n.0), Rational::from_i64(n.1)],
+                }
+            })
+            .collect();
+        let g = GraspMatrix::new(&pcs);
+        let w = [0, 1, 2].map(|_| Rational::from_i64(rng.range(-3, 3)));
+        if !g.balances(&w) || g.rank() != 3 {
+            continue;
+        }
+        let s = Setup {
+            grasp: g,
+            friction: vec![Rational::from_i64(1) / Rational::from_i64(2); k],
+            preload: None,
+            wrench_vertices: vec![w],
+        };
+        let fast = fast_sign_off(&s).expect("entries within 40 bits: the fast path applies");
+        let slow = sign_off(&s).unwrap();
+        assert_eq!(fast.vertex_count, slow.vertices.len(), "k = {k}");
+        for (a, b) in fast.signoff.extremes.iter().zip(&slow.extremes) {
+            assert_eq!(a.min_normal, b.min_normal, "k = {k}");
+            assert_eq!(a.max_tangential, b.max_tangential, "k = {k}");
+        }
+        assert_eq!(
+            fast.signoff.evaluation.violations,
+            slow.evaluation.violations
+        );
+        checked += 1;
+    }
+    assert!(checked >= 4, "only {checked} wide grasps checked");
 }
 
 #[test]

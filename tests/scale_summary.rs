@@ -174,7 +174,12 @@ fn size_guard_refuses_a_report_that_cannot_fit() {
     assert_eq!(code, 2);
     assert!(out.is_empty());
     assert!(
-        err.contains("k200.json: contacts:") && err.contains("10586800 vertices"),
+        err.contains("k200.json: contacts:")
+            && err.contains("vertices of P̄ with 400 coordinates each")
+            && err.contains(&format!(
+                "× 400 × {} bytes",
+                std::mem::size_of::<polybound_exact::Rational>()
+            )),
         "{err}"
     );
     let (out, _, code) = run(&["bound", p, "--summary", "--json"]);

@@ -5,11 +5,13 @@
 //! vertices by a common positive integer d so that every entry is an integer of at most
 //! [`MAX_ENTRY_BITS`] bits (otherwise [`fast_sign_off`] returns `None` and the caller uses
 //! the generic route). Then Cramer's rule on a basis B gives y_j = s_j N_j / (d D) with
-//! integer determinants |N_j|, |D| < 2¹²³: exact in `i128` without overflow checks. Every
-//! comparison of two such values is a comparison of fractions N/D (the factor s_j/d is common
-//! to a coordinate) by cross multiplication, in `i128` when it fits and in `BigInt`
-//! otherwise. Slacks and preload-scale ratios use checked `i128` arithmetic; an overflow
-//! there abandons the fast path (`None`). No floating point.
+//! integer determinants |N_j|, |D| < 2¹²³: exact in `i128` without overflow checks (and in
+//! `i64` entries when every scaled entry is below 2³¹). Every comparison of two such values
+//! is a comparison of fractions N/D (the factor s_j/d is common to a coordinate) by cross
+//! multiplication: 64 × 64-bit products when all four numbers are below 2⁶³, else exact
+//! 256-bit products. Slacks use 64-bit or unchecked `i128` products where bit bounds (a
+//! Hadamard bound on the determinants, [`vb_bound`]) prove them safe, else checked `i128`
+//! arithmetic; an overflow there abandons the fast path (`None`). No floating point.
 //!
 //! Streaming: a basic solution has at most 3 nonzero coordinates, so a vertex is stored as
 //! its support and numerators (a few dozen bytes, `Copy`) and is folded into per-contact
@@ -65,25 +67,16 @@ impl Default for FastOptions {
 }
 
 /// A basic solution: wrench vertex, support (sorted, nonzero entries only) and y_j =
-/// s_j num_j / (d den) with den > 0.
+/// s_j num_j / (d den) with den > 0; `ord` = (r, [`bucket`]) packed as r·2³² + bucket, a
+/// coarsening of the list order [`cmp_sv`] (a smaller `ord` comes first).
 #[derive(Clone, Copy, Debug)]
 struct Sv {
     r: u32,
     len: u8,
     idx: [u32; 3],
+    ord: u64,
     num: [i128; 3],
     den: i128,
-}
-
-impl Sv {
-    fn get(&self, j: u32) -> i128 {
-        for t in 0..self.len as usize {
-            if self.idx[t] == j {
-                return self.num[t];
-            }
-        }
-        0
-    }
 }
 
 fn big(v: i128) -> BigInt {
@@ -96,20 +89,58 @@ fn bits(x: i128) -> u32 {
     128 - x.unsigned_abs().leading_zeros()
 }
 
-/// n1/d1 vs n2/d2 with d1, d2 > 0.
+/// The exact 256-bit product of a and b, as (high, low) 128-bit halves (schoolbook on 64-bit
+/// limbs: four 64 × 64 → 128-bit products, no overflow possible).
 #[inline]
-fn cmp_frac(n1: i128, d1: i128, n2: i128, d2: i128) -> Ordering {
-    if d1 == d2 {
-        return n1.cmp(&n2);
+fn mul_wide(a: u128, b: u128) -> (u128, u128) {
+    const M: u128 = u64::MAX as u128;
+    let (a0, a1, b0, b1) = (a & M, a >> 64, b & M, b >> 64);
+    let (p00, p01, p10, p11) = (a0 * b0, a0 * b1, a1 * b0, a1 * b1);
+    // < 3 · 2⁶⁴: no overflow
+    let mid = (p00 >> 64) + (p01 & M) + (p10 & M);
+    let lo = (p00 & M) | (mid << 64);
+    let hi = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);
+    (hi, lo)
+}
+
+/// a·d vs b·c for nonnegative a, b, c, d, exactly: one 64-bit multiplication each when all
+/// four are below 2⁶³ (the common case), else the 256-bit products of [`mul_wide`].
+#[inline]
+fn cmp_products(a: u128, d: u128, b: u128, c: u128) -> Ordering {
+    if (a | b | c | d) >> 63 == 0 {
+        let m = |x: u128, y: u128| (x as u64 as u128) * (y as u64 as u128);
+        return m(a, d).cmp(&m(b, c));
     }
+    mul_wide(a, d).cmp(&mul_wide(b, c))
+}
+
+/// n1/d1 vs n2/d2 with d1, d2 > 0, exactly. When all four are below 2⁶³ in magnitude,
+/// n1·d2 vs n2·d1 in i128 (products below 2¹²⁶), with no branch on the signs; otherwise
+/// [`cmp_frac_wide`].
+#[inline(always)]
+fn cmp_frac(n1: i128, d1: i128, n2: i128, d2: i128) -> Ordering {
+    let fit = |x: i128| x as i64 as i128 == x;
+    if fit(n1) & fit(d1) & fit(n2) & fit(d2) {
+        let (a, b, c, d) = (n1 as i64, d1 as i64, n2 as i64, d2 as i64);
+        return (a.mul(d)).cmp(&c.mul(b));
+    }
+    cmp_frac_wide(n1, d1, n2, d2)
+}
+
+/// n1/d1 vs n2/d2 with d1, d2 > 0, exactly (signs first, then |n1|·d2 vs |n2|·d1 by
+/// [`cmp_products`]).
+#[inline(never)]
+fn cmp_frac_wide(n1: i128, d1: i128, n2: i128, d2: i128) -> Ordering {
     let (s1, s2) = (n1.signum(), n2.signum());
     if s1 != s2 {
         return s1.cmp(&s2);
     }
-    if bits(n1) + bits(d2) <= 126 && bits(n2) + bits(d1) <= 126 {
-        return (n1 * d2).cmp(&(n2 * d1));
+    let o = cmp_products(n1.unsigned_abs(), d2 as u128, n2.unsigned_abs(), d1 as u128);
+    if s1 < 0 {
+        o.reverse()
+    } else {
+        o
     }
-    (big(n1) * big(d2)).cmp(&(big(n2) * big(d1)))
 }
 
 /// The list order: wrench vertex, then lexicographic on the dense y (absent = 0).
@@ -156,20 +187,38 @@ fn min_sv(a: Option<Sv>, b: Option<Sv>) -> Option<Sv> {
 /// The least vertex (in list order) whose key set misses j, for every j, in O(1) space:
 /// the least vertex g overall, and for the ≤ 3 keys of g the least vertex missing each.
 /// Keys are coordinates (y_j ≠ 0) or, with `contact`, contacts (y_2i or y_2i+1 ≠ 0).
-#[derive(Clone, Copy, Debug, Default)]
+///
+/// `limit` is the greatest `ord` among g and the ex entries (`u64::MAX` while one is
+/// missing): a vertex with a greater `ord` comes after all of them and changes nothing, so
+/// [`Excluding::insert`] rejects most vertices with one integer comparison.
+#[derive(Clone, Copy, Debug)]
 struct Excluding {
     contact: bool,
     g: Option<Sv>,
     ex: [(u32, Option<Sv>); 3],
     n: usize,
+    limit: u64,
 }
 
 impl Excluding {
     fn empty(contact: bool) -> Self {
         Excluding {
             contact,
-            ..Default::default()
+            g: None,
+            ex: [(0, None); 3],
+            n: 0,
+            limit: u64::MAX,
         }
+    }
+    fn with_limit(mut self) -> Self {
+        self.limit = match self.g {
+            None => u64::MAX,
+            Some(g) => self.ex[..self.n]
+                .iter()
+                .try_fold(g.ord, |m, (_, e)| e.map(|e| m.max(e.ord)))
+                .unwrap_or(u64::MAX),
+        };
+        self
     }
     fn keys(v: &Sv, contact: bool) -> ([u32; 3], usize) {
         let mut out = [0u32; 3];
@@ -194,7 +243,9 @@ impl Excluding {
             g: Some(v),
             ex,
             n,
+            limit: u64::MAX,
         }
+        .with_limit()
     }
     /// The least vertex missing key j.
     fn missing(&self, j: u32) -> Option<Sv> {
@@ -207,6 +258,9 @@ impl Excluding {
     }
     /// Adds one vertex in place (the same as merging with its singleton).
     fn insert(&mut self, v: &Sv) {
+        if v.ord > self.limit {
+            return;
+        }
         let Some(g) = self.g else {
             *self = Excluding::single(*v, self.contact);
             return;
@@ -222,9 +276,12 @@ impl Excluding {
                 g: Some(*v),
                 ex,
                 n: vn,
-            };
+                limit: u64::MAX,
+            }
+            .with_limit();
             return;
         }
+        let mut changed = false;
         for t in 0..self.n {
             let (j, cur) = self.ex[t];
             if vk[..vn].contains(&j) {
@@ -236,7 +293,11 @@ impl Excluding {
             };
             if better {
                 self.ex[t].1 = Some(*v);
+                changed = true;
             }
+        }
+        if changed {
+            *self = self.with_limit();
         }
     }
     fn merge(self, o: Excluding) -> Excluding {
@@ -254,7 +315,9 @@ impl Excluding {
             g,
             ex,
             n,
+            limit: u64::MAX,
         }
+        .with_limit()
     }
 }
 
@@ -264,6 +327,10 @@ struct Ineq {
     p: i128,
     kn: i128,
     kt: i128,
+    /// p, kn, kt as i64 (exact when `bits` ≤ 60, the only case they are read).
+    p64: i64,
+    kn64: i64,
+    kt64: i64,
     /// The largest bit size of p, kn, kt.
     bits: u32,
 }
@@ -282,6 +349,14 @@ struct Prep {
     /// slack at f0 alone, exact.
     a: Vec<[Rational; 3]>,
     base_fails: Vec<u8>,
+    /// Per contact: c.bits + [`vb_bound`] ≤ 124 for its three inequalities, so the slacks of
+    /// every basic solution are computed in unchecked `i128` without a per-vertex bit count.
+    unchecked: Vec<bool>,
+    /// Per contact: c.bits ≤ 60 for its three inequalities (64-bit products in the slacks
+    /// of vertices whose values are below 2⁶³).
+    narrow_ineq: Vec<bool>,
+    /// Every scaled entry of Ḡ and of the wrench vertices is below 2³¹ in magnitude.
+    narrow: bool,
 }
 
 fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
@@ -354,6 +429,9 @@ fn prepare(s: &Setup<Rational>) -> Option<Prep> {
             p: 0,
             kn: 0,
             kt: 0,
+            p64: 0,
+            kn64: 0,
+            kt64: 0,
             bits: 0,
         }; 3];
         for t in 0..3 {
@@ -363,6 +441,9 @@ fn prepare(s: &Setup<Rational>) -> Option<Prep> {
                 p,
                 kn,
                 kt,
+                p64: p as i64,
+                kn64: kn as i64,
+                kt64: kt as i64,
                 bits: bits(p).max(bits(kn)).max(bits(kt)),
             };
         }
@@ -372,6 +453,20 @@ fn prepare(s: &Setup<Rational>) -> Option<Prep> {
         base_fails.push(a.iter().filter(|x| x.is_negative()).count() as u8);
         a_all.push(a);
     }
+    let vb = vb_bound(&cols, &ws);
+    let narrow = cols
+        .iter()
+        .chain(&ws)
+        .flatten()
+        .all(|x| x.unsigned_abs() < 1 << 31);
+    let unchecked = ineq
+        .iter()
+        .map(|row: &[Ineq; 3]| row.iter().all(|c| c.bits + vb <= 124))
+        .collect();
+    let narrow_ineq = ineq
+        .iter()
+        .map(|row: &[Ineq; 3]| row.iter().all(|c| c.bits <= 60))
+        .collect();
     Some(Prep {
         k,
         cols,
@@ -383,7 +478,22 @@ fn prepare(s: &Setup<Rational>) -> Option<Prep> {
         a_sign,
         a: a_all,
         base_fails,
+        unchecked,
+        narrow_ineq,
+        narrow,
     })
+}
+
+/// A bound on the bit size of every Cramer determinant of the scaled system: with M2 the
+/// greatest ‖ḡ_c‖² and W2 the greatest ‖w‖², Hadamard's inequality gives D² ≤ M2³ and
+/// N_j² ≤ W2·M2² (one column replaced by −w), so |N_j|, |D| ≤ √X < 2^⌈bits(X)/2⌉ for
+/// X = max(M2³, W2·M2²).
+fn vb_bound(cols: &[[i128; 3]], ws: &[[i128; 3]]) -> u32 {
+    let norm2 = |c: &[i128; 3]| c.iter().map(|x| big(*x) * big(*x)).sum::<BigInt>();
+    let m2 = cols.iter().map(norm2).max().unwrap_or_default();
+    let w2 = ws.iter().map(norm2).max().unwrap_or_default();
+    let x = (&m2 * &m2 * &m2).max(&w2 * &m2 * &m2);
+    (x.bits() as u32).div_ceil(2)
 }
 
 /// u × v in i128 (entries are bit-bounded by `prepare`, so this cannot overflow).
@@ -395,56 +505,134 @@ fn cross(u: &[i128; 3], v: &[i128; 3]) -> [i128; 3] {
     ]
 }
 
-/// u · v in i128 (bit-bounded as for [`cross`]).
-fn dot(u: &[i128; 3], v: &[i128; 3]) -> i128 {
-    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+/// An integer entry type of the basis loop: `i64` when `prepare` has proven every value of
+/// the loop (entries, cross products) below 2⁶³ in magnitude, else `i128`. Products widen to
+/// `i128` (for `i64` one 64 × 64 → 128-bit multiplication).
+trait Entry: Copy + Send + Sync + PartialEq {
+    fn from_i128(x: i128) -> Self;
+    fn wide(self) -> i128;
+    fn mul(self, o: Self) -> i128;
 }
 
-/// Every basic solution of wrench vertex r (rank 3), folded with rayon.
+impl Entry for i64 {
+    #[inline(always)]
+    fn from_i128(x: i128) -> Self {
+        x as i64
+    }
+    #[inline(always)]
+    fn wide(self) -> i128 {
+        self as i128
+    }
+    #[inline(always)]
+    fn mul(self, o: Self) -> i128 {
+        (self as i128) * (o as i128)
+    }
+}
+
+impl Entry for i128 {
+    #[inline(always)]
+    fn from_i128(x: i128) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn wide(self) -> i128 {
+        self
+    }
+    #[inline(always)]
+    fn mul(self, o: Self) -> i128 {
+        self * o
+    }
+}
+
+/// u · v widened to i128.
+#[inline(always)]
+fn dot_n<E: Entry>(u: &[E; 3], v: &[E; 3]) -> i128 {
+    u[0].mul(v[0]) + u[1].mul(v[1]) + u[2].mul(v[2])
+}
+
+/// Every basic solution of wrench vertex r (rank 3), folded with rayon. When every scaled
+/// entry of Ḡ and w is below 2³¹ in magnitude (`Prep::narrow`), the cross products
+/// ḡ_b × ḡ_c and −w × ḡ_c are below 2 · 2⁶² = 2⁶³, so the loop runs on `i64` and each
+/// per-basis dot product term is one 64-bit multiplication.
 fn fold_bases<A: Send>(
     p: &Prep,
     r: usize,
     init: impl Fn() -> A + Sync + Send,
-    step: impl Fn(&mut A, Sv) + Sync + Send,
+    step: impl Fn(&mut A, &Sv) + Sync + Send,
+    merge: impl Fn(A, A) -> A + Sync + Send,
+) -> A {
+    if p.narrow {
+        fold_bases_in::<A, i64>(p, r, init, step, merge)
+    } else {
+        fold_bases_in::<A, i128>(p, r, init, step, merge)
+    }
+}
+
+/// The loop's data in entry type E: columns, −w, −w × ḡ_c per column.
+fn loop_data<E: Entry>(p: &Prep, r: usize) -> (Vec<[E; 3]>, [E; 3], Vec<[E; 3]>) {
+    let mw = p.ws[r].map(|x| -x);
+    let g = p.cols.iter().map(|c| c.map(E::from_i128)).collect();
+    // x[c] = −w × ḡ_c, once per wrench vertex (shared by every basis through c)
+    let x = p
+        .cols
+        .iter()
+        .map(|c| cross(&mw, c).map(E::from_i128))
+        .collect();
+    (g, mw.map(E::from_i128), x)
+}
+
+/// ḡ_b × ḡ_c in E (computed in i128; it fits E by `prepare`'s bound).
+#[inline(always)]
+fn cross_e<E: Entry>(u: &[E; 3], v: &[E; 3]) -> [E; 3] {
+    cross(&u.map(E::wide), &v.map(E::wide)).map(E::from_i128)
+}
+
+fn fold_bases_in<A: Send, E: Entry>(
+    p: &Prep,
+    r: usize,
+    init: impl Fn() -> A + Sync + Send,
+    step: impl Fn(&mut A, &Sv) + Sync + Send,
     merge: impl Fn(A, A) -> A + Sync + Send,
 ) -> A {
     let n = p.cols.len();
-    let g = &p.cols;
-    let mw = p.ws[r].map(|x| -x);
-    // x[c] = −w × ḡ_c, once per wrench vertex (shared by every basis through c)
-    let x: Vec<[i128; 3]> = g.iter().map(|c| cross(&mw, c)).collect();
+    let (g, mw, x) = loop_data::<E>(p, r);
+    let zero = E::from_i128(0);
+    let rk = (r as u64) << 32;
     (1..n.saturating_sub(1))
         .into_par_iter()
         .fold(&init, |mut acc, b| {
             for c in b + 1..n {
-                let cbc = cross(&g[b], &g[c]);
-                if cbc == [0, 0, 0] {
+                let cbc = cross_e(&g[b], &g[c]);
+                if cbc == [zero; 3] {
                     continue;
                 }
-                let na = dot(&mw, &cbc);
-                for a in 0..b {
-                    let dd = dot(&g[a], &cbc);
+                let na = dot_n(&mw, &cbc);
+                let (xb, xc) = (&x[b], &x[c]);
+                for (a, ga) in g[..b].iter().enumerate() {
+                    let dd = dot_n(ga, &cbc);
                     if dd == 0 {
                         continue;
                     }
-                    let nb = dot(&g[a], &x[c]);
-                    let nc = -dot(&g[a], &x[b]);
-                    let (sg, den) = if dd < 0 { (-1, -dd) } else { (1, dd) };
+                    let nb = dot_n(ga, xc);
+                    let nc = -dot_n(ga, xb);
+                    let neg = dd < 0;
                     let mut v = Sv {
                         r: r as u32,
                         len: 0,
                         idx: [0; 3],
+                        ord: 0,
                         num: [0; 3],
-                        den,
+                        den: dd.abs(),
                     };
                     for (j, nj) in [(a, na), (b, nb), (c, nc)] {
                         if nj != 0 {
                             v.idx[v.len as usize] = j as u32;
-                            v.num[v.len as usize] = sg * nj;
+                            v.num[v.len as usize] = if neg { -nj } else { nj };
                             v.len += 1;
                         }
                     }
-                    step(&mut acc, v);
+                    v.ord = rk | bucket(&v, n) as u64;
+                    step(&mut acc, &v);
                 }
             }
             acc
@@ -469,6 +657,14 @@ fn bucket(v: &Sv, n: usize) -> usize {
 /// target is placed by its bucket alone (O(1), no fraction comparisons); the others are
 /// compared only with the targets in their bucket.
 fn count_before(p: &Prep, r: usize, targets: &[Sv]) -> Vec<usize> {
+    if p.narrow {
+        count_before_in::<i64>(p, r, targets)
+    } else {
+        count_before_in::<i128>(p, r, targets)
+    }
+}
+
+fn count_before_in<E: Entry>(p: &Prep, r: usize, targets: &[Sv]) -> Vec<usize> {
     let n = p.cols.len();
     let key = |t: &Sv| (t.r as usize, bucket(t, n));
     // below[c]: targets in an earlier bucket, so targets[below[c]..below[c + 1]] are those
@@ -476,31 +672,30 @@ fn count_before(p: &Prep, r: usize, targets: &[Sv]) -> Vec<usize> {
     let below: Vec<usize> = (0..=2 * n + 1)
         .map(|c| targets.partition_point(|t| key(t) < (r, c)))
         .collect();
-    let g = &p.cols;
-    let mw = p.ws[r].map(|x| -x);
-    // x[c] = −w × ḡ_c, once per wrench vertex (shared by every basis through c)
-    let x: Vec<[i128; 3]> = g.iter().map(|c| cross(&mw, c)).collect();
+    let (g, mw, x) = loop_data::<E>(p, r);
+    let zero = E::from_i128(0);
     let init = || vec![0usize; targets.len() + 1];
     (1..n.saturating_sub(1))
         .into_par_iter()
         .fold(init, |mut acc, b| {
             for c in b + 1..n {
-                let cbc = cross(&g[b], &g[c]);
-                if cbc == [0, 0, 0] {
+                let cbc = cross_e(&g[b], &g[c]);
+                if cbc == [zero; 3] {
                     continue;
                 }
-                let na = dot(&mw, &cbc);
+                let na = dot_n(&mw, &cbc);
                 if na == 0 {
                     // Every solution on this (b, c) is degenerate: counted from the set.
                     continue;
                 }
-                for a in 0..b {
-                    let dd = dot(&g[a], &cbc);
+                let (xb, xc) = (&x[b], &x[c]);
+                for (a, ga) in g[..b].iter().enumerate() {
+                    let dd = dot_n(ga, &cbc);
                     if dd == 0 {
                         continue;
                     }
-                    let nb = dot(&g[a], &x[c]);
-                    let nc = -dot(&g[a], &x[b]);
+                    let nb = dot_n(ga, xc);
+                    let nc = -dot_n(ga, xb);
                     if nb == 0 || nc == 0 {
                         continue;
                     }
@@ -511,12 +706,13 @@ fn count_before(p: &Prep, r: usize, targets: &[Sv]) -> Vec<usize> {
                         acc[lo] += 1;
                         continue;
                     }
-                    let sg = if dd < 0 { -1 } else { 1 };
+                    let sg = |x: i128| if dd < 0 { -x } else { x };
                     let v = Sv {
                         r: r as u32,
                         len: 3,
                         idx: [a as u32, b as u32, c as u32],
-                        num: [sg * na, sg * nb, sg * nc],
+                        ord: ((r as u64) << 32) | cls as u64,
+                        num: [sg(na), sg(nb), sg(nc)],
                         den: dd.abs(),
                     };
                     let within =
@@ -593,51 +789,86 @@ impl State {
         }
     }
 
-    fn add(&mut self, p: &Prep, v: Sv) {
+    fn add(&mut self, p: &Prep, v: &Sv) {
         self.count += 1;
-        self.coord.insert(&v);
-        self.contact.insert(&v);
-        let mut done = [u32::MAX; 3];
-        for t in 0..v.len as usize {
+        self.coord.insert(v);
+        self.contact.insert(v);
+        // The support is sorted, so a contact's two coordinates are adjacent in it.
+        let len = v.len as usize;
+        let mut t = 0;
+        while t < len {
             let j = v.idx[t];
-            let i = j / 2;
-            if done.contains(&i) {
-                continue;
-            }
-            done[t] = i;
-            let iu = i as usize;
-            let (nt, nn) = (v.get(2 * i), v.get(2 * i + 1));
-            if nn != 0 {
+            let iu = (j / 2) as usize;
+            let (nt, nn) = if t + 1 < len && v.idx[t + 1] / 2 == j / 2 {
+                t += 2;
+                (v.num[t - 2], v.num[t - 1])
+            } else {
+                t += 1;
+                // Which coordinate of the contact is random: select by mask, not by branch.
+                let odd = -((j & 1) as i128);
+                (v.num[t - 1] & !odd, v.num[t - 1] & odd)
+            };
+            // `nn != 0 &&` after the comparison (computed either way, without branches on
+            // the narrow path): the rarely true outcome is the one branched on.
+            {
                 let better = match &self.min_n[iu] {
-                    None => true,
+                    None => nn != 0,
                     Some((a, b, w)) => match cmp_frac(nn, v.den, *a, *b) {
-                        Ordering::Less => true,
-                        Ordering::Equal => cmp_sv(&v, w) == Ordering::Less,
+                        Ordering::Less => nn != 0,
+                        Ordering::Equal => nn != 0 && cmp_sv(v, w) == Ordering::Less,
                         Ordering::Greater => false,
                     },
                 };
                 if better {
-                    self.min_n[iu] = Some((nn, v.den, v));
+                    self.min_n[iu] = Some((nn, v.den, *v));
                 }
             }
-            if nt != 0 {
+            {
                 let better = match &self.max_t[iu] {
-                    None => true,
+                    None => nt != 0,
                     Some((a, b, w)) => match cmp_frac(nt.abs(), v.den, *a, *b) {
-                        Ordering::Greater => true,
-                        Ordering::Equal => cmp_sv(&v, w) == Ordering::Less,
+                        Ordering::Greater => nt != 0,
+                        Ordering::Equal => nt != 0 && cmp_sv(v, w) == Ordering::Less,
                         Ordering::Less => false,
                     },
                 };
                 if better {
-                    self.max_t[iu] = Some((nt.abs(), v.den, v));
+                    self.max_t[iu] = Some((nt.abs(), v.den, *v));
                 }
             }
             let mut fails = 0i64;
-            let vb = bits(nn).max(bits(nt)).max(bits(v.den));
+            let fit = |x: i128| x as i64 as i128 == x;
+            // cb ≤ 60 and nn, nt, den below 2⁶³: each product below 2¹²³, one 64-bit
+            // multiplication each.
+            let narrow = p.narrow_ineq[iu] && fit(nn) && fit(nt) && fit(v.den);
+            let vb = if narrow || p.unchecked[iu] {
+                0
+            } else {
+                bits(nn).max(bits(nt)).max(bits(v.den))
+            };
+            // Without preload on the normal inequality (a = 0, so p = 0 and kt = 0), its slack
+            // is kn·nn with kn > 0: it fails iff nn < 0, and its worst violation is the
+            // least y_n (the same order and tie-break as `min_n`), set by `finish`.
+            let zero_normal = p.a_sign[iu][0] == Ordering::Equal;
+            let normal_fails = zero_normal && matches!(self.min_n[iu], Some((a, _, _)) if a < 0);
             for (qi, c) in p.ineq[iu].iter().enumerate() {
+                if qi == 0 && zero_normal {
+                    self.infeasible |= nn < 0;
+                    fails += (nn < 0) as i64;
+                    continue;
+                }
                 // |kn·nn + kt·nt + p·den| < 3·2^(cb+vb) ≤ 2^126: no overflow possible.
-                let (l, x) = if c.bits + vb <= 124 {
+                let (l, x) = if narrow {
+                    let l = c.kn64.mul(nn as i64) + c.kt64.mul(nt as i64);
+                    (
+                        l,
+                        if c.p64 == 0 {
+                            l
+                        } else {
+                            c.p64.mul(v.den as i64) + l
+                        },
+                    )
+                } else if c.bits + vb <= 124 {
                     let l = c.kn * nn + c.kt * nt;
                     (l, c.p * v.den + l)
                 } else {
@@ -653,11 +884,7 @@ impl State {
                 };
                 // preload scale
                 match p.a_sign[iu][qi] {
-                    Ordering::Equal => {
-                        if l < 0 {
-                            self.infeasible = true;
-                        }
-                    }
+                    Ordering::Equal => self.infeasible |= l < 0,
                     Ordering::Greater => {
                         let cand = (-l, v.den);
                         let slot = &mut self.ratio[iu][qi];
@@ -677,16 +904,36 @@ impl State {
                         }
                     }
                 }
-                if x < 0 {
-                    fails += 1;
+                fails += (x < 0) as i64;
+                // A normal violation at this contact outranks any friction one.
+                if x < 0 && !normal_fails {
                     let class = if qi == 0 { 0u8 } else { 1 };
-                    let cand = (class, x, v.den, qi as u8, v);
-                    if worst_better(&cand, &self.worst[iu]) {
-                        self.worst[iu] = Some(cand);
+                    if worst_better(class, x, v.den, qi as u8, v, &self.worst[iu]) {
+                        self.worst[iu] = Some((class, x, v.den, qi as u8, *v));
                     }
                 }
             }
             self.fail_delta += fails - p.base_fails[iu] as i64;
+        }
+    }
+
+    /// After the last vertex: the worst violation of contacts whose normal inequality was
+    /// left to `min_n` by [`State::add`] (no preload there) — the least y_n if it is
+    /// negative (class 0 outranks the friction violations kept in `worst`).
+    fn finish(&mut self, p: &Prep) {
+        for i in 0..p.k {
+            if p.a_sign[i][0] != Ordering::Equal {
+                continue;
+            }
+            if let Some((nn, den, v)) = self.min_n[i] {
+                if nn < 0 {
+                    let Some(x) = p.ineq[i][0].kn.checked_mul(nn) else {
+                        self.overflow = true;
+                        return;
+                    };
+                    self.worst[i] = Some((0, x, den, 0, v));
+                }
+            }
         }
     }
 
@@ -725,7 +972,7 @@ impl State {
                 }
             }
             if let Some(c) = o.worst[i] {
-                if worst_better(&c, &self.worst[i]) {
+                if worst_better(c.0, c.1, c.2, c.3, &c.4, &self.worst[i]) {
                     self.worst[i] = Some(c);
                 }
             }
@@ -751,18 +998,26 @@ impl State {
 }
 
 /// Is candidate c worse (comes first) than the current worst?
-fn worst_better(c: &(u8, i128, i128, u8, Sv), cur: &Option<(u8, i128, i128, u8, Sv)>) -> bool {
+#[inline]
+fn worst_better(
+    class: u8,
+    x: i128,
+    den: i128,
+    q: u8,
+    v: &Sv,
+    cur: &Option<(u8, i128, i128, u8, Sv)>,
+) -> bool {
     let Some(w) = cur else { return true };
-    if c.0 != w.0 {
-        return c.0 < w.0;
+    if class != w.0 {
+        return class < w.0;
     }
-    match cmp_frac(c.1, c.2, w.1, w.2) {
+    match cmp_frac(x, den, w.1, w.2) {
         Ordering::Less => true,
         Ordering::Greater => false,
-        Ordering::Equal => match cmp_sv(&c.4, &w.4) {
+        Ordering::Equal => match cmp_sv(v, &w.4) {
             Ordering::Less => true,
             Ordering::Greater => false,
-            Ordering::Equal => c.3 < w.3,
+            Ordering::Equal => q < w.3,
         },
     }
 }
@@ -799,7 +1054,7 @@ pub fn fast_sign_off_with(s: &Setup<Rational>, opts: FastOptions) -> Option<Fast
                 || (State::new(k), DegSet::new()),
                 |acc, v| {
                     if v.len < 3 {
-                        acc.1.entry(key(&v)).or_insert(v);
+                        acc.1.entry(key(v)).or_insert(*v);
                     } else {
                         acc.0.add(&p, v);
                     }
@@ -814,11 +1069,12 @@ pub fn fast_sign_off_with(s: &Setup<Rational>, opts: FastOptions) -> Option<Fast
             );
             state = std::mem::replace(&mut state, State::new(k)).merge(st, &p);
             for v in deg.values() {
-                state.add(&p, *v);
+                state.add(&p, v);
             }
             degenerate.push(deg);
         }
     }
+    state.finish(&p);
     if state.overflow || state.count == 0 {
         return None;
     }
@@ -1003,23 +1259,31 @@ pub fn fast_sign_off_with(s: &Setup<Rational>, opts: FastOptions) -> Option<Fast
         }
     };
     let lemma = lemma_5_1(&extremes, &s.friction, s.preload.as_deref());
-    let stiffness_witness = evaluation.worst.as_ref().filter(|_| opts.witness).map(|v| {
-        let vx = &vertices[v.vertex];
-        crate::witness::stiffness_witness(&s.grasp, &vx.y, &s.wrench_vertices[vx.wrench_vertex])
-    });
+    // The witness (one LP and a sweep, sequential) and the positions (a second enumeration,
+    // itself parallel) are independent: run side by side.
+    let witness = || {
+        evaluation.worst.as_ref().filter(|_| opts.witness).map(|v| {
+            let vx = &vertices[v.vertex];
+            crate::witness::stiffness_witness(&s.grasp, &vx.y, &s.wrench_vertices[vx.wrench_vertex])
+        })
+    };
     // Positions in the full list: count the vertices before each target.
-    let mut before = vec![0usize; targets.len() + 1];
-    if opts.positions {
-        for r in 0..p.ws.len() {
-            let counts = count_before(&p, r, &targets);
-            for (a, b) in before.iter_mut().zip(counts) {
-                *a += b;
-            }
-            for v in degenerate[r].values() {
-                before[targets.partition_point(|t| cmp_sv(t, v) != Ordering::Greater)] += 1;
+    let positions = || {
+        let mut before = vec![0usize; targets.len() + 1];
+        if opts.positions {
+            for r in 0..p.ws.len() {
+                let counts = count_before(&p, r, &targets);
+                for (a, b) in before.iter_mut().zip(counts) {
+                    *a += b;
+                }
+                for v in degenerate[r].values() {
+                    before[targets.partition_point(|t| cmp_sv(t, v) != Ordering::Greater)] += 1;
+                }
             }
         }
-    }
+        before
+    };
+    let (stiffness_witness, before) = rayon::join(witness, positions);
     // before[t] counts vertices v with targets[t-1] < v <= ... ; a vertex equal to a target
     // goes after it, so the number of vertices before target t is Σ_{u ≤ t} before[u].
     let mut index = Vec::with_capacity(targets.len());
@@ -1133,7 +1397,13 @@ pub fn bound_summary(
     };
     let p = prepare(&setup)?;
     let n = p.cols.len();
-    let e = fold_bases(&p, 0, || Extent::new(n), |acc, v| acc.add(v), Extent::merge);
+    let e = fold_bases(
+        &p,
+        0,
+        || Extent::new(n),
+        |acc, v| acc.add(*v),
+        Extent::merge,
+    );
     let count = e.nondegenerate + e.degenerate.len();
     if count == 0 {
         return None;
@@ -1159,4 +1429,104 @@ pub fn bound_summary(
         min,
         max,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Values near every limit the fast paths switch on (2⁶³, 2⁶⁴, 2¹²⁶), small ones, and
+    /// pseudo-random ones of every bit size up to 126.
+    fn samples() -> Vec<i128> {
+        let mut v: Vec<i128> = vec![0, 1, 2, 3, 7, (1 << 62) - 1, 1 << 62];
+        for e in [31u32, 62, 63, 64, 65, 100, 122, 123, 125, 126] {
+            let x = 1i128 << e;
+            v.extend([x - 1, x, x + 1]);
+        }
+        let mut z: u64 = 0x2545_f491_4f6c_dd1d;
+        for bits in 1..=126u32 {
+            z ^= z << 13;
+            z ^= z >> 7;
+            z ^= z << 17;
+            let hi = z as u128 | ((z.rotate_left(29) as u128) << 64);
+            v.push((hi >> (128 - bits)) as i128);
+        }
+        let neg: Vec<i128> = v.iter().map(|x| -x).collect();
+        v.extend(neg);
+        v
+    }
+
+    #[test]
+    fn mul_wide_equals_bigint() {
+        let s = samples();
+        for &a in &s {
+            for &b in s.iter().step_by(3) {
+                let (a, b) = (a.unsigned_abs(), b.unsigned_abs());
+                let (hi, lo) = mul_wide(a, b);
+                let got = (BigInt::from(hi) << 128) + BigInt::from(lo);
+                assert_eq!(got, BigInt::from(a) * BigInt::from(b), "{a} * {b}");
+            }
+        }
+    }
+
+    /// Every path of `cmp_frac` (64-bit products, 256-bit products, signs) against the
+    /// comparison of BigInt cross products, including equal fractions (ties).
+    #[test]
+    fn cmp_frac_equals_bigint_cross_multiplication() {
+        let s = samples();
+        let dens: Vec<i128> = s.iter().filter(|&&d| d > 0).copied().step_by(2).collect();
+        let mut ties = 0;
+        for &n1 in s.iter().step_by(2) {
+            for &d1 in &dens {
+                for (n2, d2) in [(n1, d1), (n1 / 2, (d1 / 2).max(1)), (n1 - 1, d1), (3, 5)] {
+                    for &(x, dx, y, dy) in &[(n1, d1, n2, d2), (n2, d2, n1, d1)] {
+                        let want = (BigInt::from(x) * BigInt::from(dy))
+                            .cmp(&(BigInt::from(y) * BigInt::from(dx)));
+                        assert_eq!(cmp_frac(x, dx, y, dy), want, "{x}/{dx} vs {y}/{dy}");
+                        assert_eq!(cmp_frac_wide(x, dx, y, dy), want, "{x}/{dx} vs {y}/{dy}");
+                        ties += (want == Ordering::Equal) as usize;
+                    }
+                }
+            }
+        }
+        assert!(ties > 1000, "only {ties} ties");
+    }
+
+    /// The Hadamard bound of `vb_bound` holds for every basis of a few small systems with
+    /// large entries (brute force over all bases).
+    #[test]
+    fn vb_bound_bounds_every_determinant() {
+        let cols: Vec<[i128; 3]> = vec![
+            [(1 << 40) - 1, -(1 << 39), 12345],
+            [-(1 << 40) + 3, 1 << 40, -(1 << 38)],
+            [7, (1 << 40) - 5, (1 << 40) - 1],
+            [1 << 40, 1 << 40, -(1 << 40)],
+            [-3, 5, (1 << 40) - 9],
+        ];
+        let ws = vec![[(1 << 40) - 1, -(1 << 40) + 1, 1 << 39]];
+        let vb = vb_bound(&cols, &ws);
+        let det = |a: &[i128; 3], b: &[i128; 3], c: &[i128; 3]| {
+            let ab = cross(&b.map(|x| x), c);
+            BigInt::from(a[0]) * ab[0] + BigInt::from(a[1]) * ab[1] + BigInt::from(a[2]) * ab[2]
+        };
+        let mw = ws[0].map(|x| -x);
+        let mut seen = 0;
+        for a in 0..cols.len() {
+            for b in a + 1..cols.len() {
+                for c in b + 1..cols.len() {
+                    for d in [
+                        det(&cols[a], &cols[b], &cols[c]),
+                        det(&mw, &cols[b], &cols[c]),
+                        det(&cols[a], &mw, &cols[c]),
+                        det(&cols[a], &cols[b], &mw),
+                    ] {
+                        assert!(d.bits() as u32 <= vb, "{d} has more than {vb} bits");
+                        seen += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(seen, 40);
+        assert!(vb >= 120 && vb <= 123, "vb = {vb}");
+    }
 }
