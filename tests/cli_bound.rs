@@ -106,7 +106,7 @@ fn bad_inputs_exit_2_with_one_message_naming_file_and_field() {
         (
             "typo.json",
             format!(r#"{{"contacts": {TWO}, "wrench": [0, 1, 0], "fricton": "1/2"}}"#),
-            "polybound: typo.json: fricton: unknown key `fricton` (did you mean `friction`?); allowed: name, contacts, wrench, force, at, wrenches, wrench_box, friction, preload, stiffness, stiffness_ratio",
+            "polybound: typo.json: fricton: unknown key `fricton` (did you mean `friction`?); allowed: name, dimension, contacts, wrench, force, at, wrenches, wrench_box, friction, preload, stiffness, stiffness_ratio",
         ),
         (
             "contact-typo.json",

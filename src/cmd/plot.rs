@@ -1,8 +1,10 @@
 //! `polybound plot FILE -o OUT.svg`: pictures of the grasp, the per-contact force envelopes
 //! and P̄ in kernel coordinates ν (crate `polybound-plot`). Errors read `FILE: field: message`.
 
-use super::{load, Common, EngineArg};
+use super::{load_any, Common, EngineArg};
 use polybound_exact::{parse_number, Quadratic};
+use polybound_model::spatial::{AnyGrasp, Grasp3};
+use polybound_plot::spatial::{figure3, Figure3, PlotOptions3};
 use polybound_plot::{BasisChoice, Figure, PlotOptions, View, DEFAULT_DPI};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
@@ -93,7 +95,10 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
             "pictures are drawn from the exact engine only (every vertex, ν coordinate and cone test is exact); drop --engine float".into(),
         ));
     }
-    let g = load(file)?;
+    let g = match load_any(file)? {
+        AnyGrasp::Planar(g) => g,
+        AnyGrasp::Spatial(g3) => return run3(&a, &g3, views, basis, &out, format),
+    };
     if polybound_core::stiffness::is_known(&g) {
         let field = if g.stiffness_ratio.is_some() {
             "stiffness_ratio"
@@ -138,12 +143,16 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
 }
 
 /// The file's `"at"` point, if the wrench was given as a force at a point. The file has
-/// already been validated by `load`, so anything unexpected here just means "no point".
+/// already been validated by `load_any`, so anything unexpected here just means "no point".
 fn application_point(file: &Path) -> Option<[Quadratic; 2]> {
+    application_point_n::<2>(file)
+}
+
+fn application_point_n<const N: usize>(file: &Path) -> Option<[Quadratic; N]> {
     let text = std::fs::read_to_string(file).ok()?;
     let v: Value = serde_json::from_str(&text).ok()?;
     let at = v.get("at")?.as_array()?;
-    if at.len() != 2 {
+    if at.len() != N {
         return None;
     }
     let num = |x: &Value| -> Option<Quadratic> {
@@ -154,7 +163,99 @@ fn application_point(file: &Path) -> Option<[Quadratic; 2]> {
         };
         parse_number(&t).ok().map(|p| p.value)
     };
-    Some([num(&at[0])?, num(&at[1])?])
+    let xs: Option<Vec<Quadratic>> = at.iter().map(num).collect();
+    xs?.try_into().ok()
+}
+
+/// A three-dimensional file (docs/spatial.md "Pictures"): the isometric grasp view and the
+/// per-contact envelopes in the tangent planes.
+fn run3(
+    a: &PlotArgs,
+    g: &Grasp3<Quadratic>,
+    views: Vec<View>,
+    basis: BasisChoice,
+    out: &Path,
+    format: Format,
+) -> Result<u8, String> {
+    let file = &a.common.file;
+    let err = |field: &str, msg: String| format!("{}: {field}: {msg}", file.display());
+    if basis != BasisChoice::Kernel {
+        return Err(err(
+            "--basis",
+            "the ν basis is for the planar ν view; a 3-D file has views grasp and envelopes".into(),
+        ));
+    }
+    let opts = PlotOptions3 {
+        views,
+        source: file.display().to_string(),
+        application_point: application_point_n::<3>(file),
+        wrench_vertex: a.wrench_vertex,
+    };
+    let fig = figure3(g, &opts).map_err(|e| match e.field.as_str() {
+        "view" => err("--view", e.message),
+        "wrench_vertex" => err("--wrench-vertex", e.message),
+        _ => format!("{}: {e}", file.display()),
+    })?;
+    let bytes = match format {
+        Format::Svg => fig.svg.clone().into_bytes(),
+        Format::Png => polybound_plot::svg_to_png(&fig.svg, a.dpi).map_err(|e| {
+            if e.field == "dpi" {
+                err("--dpi", e.message)
+            } else {
+                format!("{}: {e}", file.display())
+            }
+        })?,
+    };
+    std::fs::write(out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
+    if a.common.json {
+        crate::cmd::emitln(&summary3(&fig, out, format, g.contacts.len()));
+    } else {
+        crate::cmd::emit(&human3(&fig, out, format));
+    }
+    Ok(0)
+}
+
+fn summary3(fig: &Figure3, out: &Path, format: Format, k: usize) -> String {
+    let v = json!({
+        "output": out.display().to_string(),
+        "format": format_name(format),
+        "dimension": 3,
+        "views": fig.views.iter().map(|v| v.name()).collect::<Vec<_>>(),
+        "engine": "exact",
+        "contacts": k,
+        "envelopes": fig.envelopes,
+        "frictionless": fig.frictionless,
+        "rank": fig.rank,
+        "wrench_vertices": fig.wrench_vertices,
+        "vertices": fig.vertices,
+    });
+    serde_json::to_string_pretty(&v).unwrap_or_default()
+}
+
+fn human3(fig: &Figure3, out: &Path, format: Format) -> String {
+    let views: Vec<&str> = fig.views.iter().map(|v| v.name()).collect();
+    let list = |xs: &[usize]| {
+        xs.iter()
+            .map(|x| x.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut s = format!(
+        "wrote {} ({}; 3-D; views: {})\n  P̄ has {} vertices over {} wrench vertices; envelopes of contacts {}\n",
+        out.display(),
+        format_name(format),
+        views.join(", "),
+        fig.vertices,
+        fig.wrench_vertices,
+        list(&fig.envelopes)
+    );
+    if !fig.frictionless.is_empty() {
+        s.push_str(&format!(
+            "  frictionless (normal force only, no envelope): contacts {}\n",
+            list(&fig.frictionless)
+        ));
+    }
+    s
 }
 
 fn format_name(f: Format) -> &'static str {

@@ -216,6 +216,12 @@ impl Grasp<Quadratic> {
 
 /// Reads and validates a grasp file's text.
 pub fn parse_grasp(text: &str) -> Result<Grasp<Quadratic>, InputError> {
+    let v = parse_value(text)?;
+    parse_grasp_value(&v)
+}
+
+/// The file's JSON, refused beyond [`MAX_FILE_BYTES`] (shared with the 3-D reader).
+pub(crate) fn parse_value(text: &str) -> Result<Value, InputError> {
     if text.len() > MAX_FILE_BYTES {
         return Err(InputError::at(
             "",
@@ -225,18 +231,50 @@ pub fn parse_grasp(text: &str) -> Result<Grasp<Quadratic>, InputError> {
             ),
         ));
     }
-    let v = parse_json(text)?;
-    let mut r = Reader { radicand: None };
-    r.grasp(&v)
+    Ok(parse_json(text)?)
 }
 
-struct Reader {
+/// A planar grasp from the file's parsed JSON.
+pub(crate) fn parse_grasp_value(v: &Value) -> Result<Grasp<Quadratic>, InputError> {
+    let mut r = Reader::new();
+    r.grasp(v)
+}
+
+/// Reads numbers and vectors exactly, remembering the file's one radicand (shared with the
+/// 3-D reader, so that both give the same errors for the same numbers).
+pub(crate) struct Reader {
     /// (d, field where it first appeared)
-    radicand: Option<(u64, String)>,
+    pub(crate) radicand: Option<(u64, String)>,
+}
+
+/// `"dimension"` of a file: `None` when absent, else 2 or 3 (anything else is an error).
+pub(crate) fn declared_dimension(top: &Map<String, Value>) -> Result<Option<u8>, InputError> {
+    let Some(v) = top.get("dimension") else {
+        return Ok(None);
+    };
+    let text = match v {
+        Value::Number(n) => number_text(n),
+        Value::String(s) => s.trim().to_string(),
+        other => {
+            return Err(InputError::at(
+                "dimension",
+                format!("expected 2 or 3, found {}", kind(other)),
+            ))
+        }
+    };
+    match text.as_str() {
+        "2" => Ok(Some(2)),
+        "3" => Ok(Some(3)),
+        _ => Err(InputError::at(
+            "dimension",
+            format!("expected 2 or 3, found `{}`", quoted(&text)),
+        )),
+    }
 }
 
 const TOP_KEYS: &[&str] = &[
     "name",
+    "dimension",
     "contacts",
     "wrench",
     "force",
@@ -250,17 +288,17 @@ const TOP_KEYS: &[&str] = &[
 ];
 const CONTACT_KEYS: &[&str] = &["position", "normal", "friction"];
 
-fn object<'a>(v: &'a Value, path: &str) -> Result<&'a Map<String, Value>, InputError> {
+pub(crate) fn object<'a>(v: &'a Value, path: &str) -> Result<&'a Map<String, Value>, InputError> {
     v.as_object()
         .ok_or_else(|| InputError::at(path, format!("expected an object, found {}", kind(v))))
 }
 
-fn array<'a>(v: &'a Value, path: &str) -> Result<&'a Vec<Value>, InputError> {
+pub(crate) fn array<'a>(v: &'a Value, path: &str) -> Result<&'a Vec<Value>, InputError> {
     v.as_array()
         .ok_or_else(|| InputError::at(path, format!("expected an array, found {}", kind(v))))
 }
 
-fn kind(v: &Value) -> &'static str {
+pub(crate) fn kind(v: &Value) -> &'static str {
     match v {
         Value::Null => "null",
         Value::Bool(_) => "a boolean",
@@ -271,7 +309,11 @@ fn kind(v: &Value) -> &'static str {
     }
 }
 
-fn check_keys(m: &Map<String, Value>, allowed: &[&str], path: &str) -> Result<(), InputError> {
+pub(crate) fn check_keys(
+    m: &Map<String, Value>,
+    allowed: &[&str],
+    path: &str,
+) -> Result<(), InputError> {
     for k in m.keys() {
         if !allowed.contains(&k.as_str()) {
             let hint = closest(k, allowed)
@@ -294,7 +336,7 @@ fn check_keys(m: &Map<String, Value>, allowed: &[&str], path: &str) -> Result<()
 }
 
 /// The allowed key within edit distance 2, for typo hints.
-fn closest<'a>(k: &str, allowed: &[&'a str]) -> Option<&'a str> {
+pub(crate) fn closest<'a>(k: &str, allowed: &[&'a str]) -> Option<&'a str> {
     allowed
         .iter()
         .map(|a| (edit_distance(k, a), *a))
@@ -320,7 +362,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-fn join(path: &str, key: &str) -> String {
+pub(crate) fn join(path: &str, key: &str) -> String {
     if path.is_empty() {
         key.to_string()
     } else {
@@ -329,7 +371,11 @@ fn join(path: &str, key: &str) -> String {
 }
 
 impl Reader {
-    fn number(&mut self, v: &Value, path: &str) -> Result<Quadratic, InputError> {
+    pub(crate) fn new() -> Self {
+        Reader { radicand: None }
+    }
+
+    pub(crate) fn number(&mut self, v: &Value, path: &str) -> Result<Quadratic, InputError> {
         let text = match v {
             Value::String(s) => s.clone(),
             Value::Number(n) => number_text(n),
@@ -361,7 +407,7 @@ impl Reader {
         Ok(p.value)
     }
 
-    fn vector<const N: usize>(
+    pub(crate) fn vector<const N: usize>(
         &mut self,
         v: &Value,
         path: &str,
@@ -380,7 +426,12 @@ impl Reader {
         Ok(out.try_into().expect("length checked"))
     }
 
-    fn nonnegative(&mut self, v: &Value, path: &str, what: &str) -> Result<Quadratic, InputError> {
+    pub(crate) fn nonnegative(
+        &mut self,
+        v: &Value,
+        path: &str,
+        what: &str,
+    ) -> Result<Quadratic, InputError> {
         let x = self.number(v, path)?;
         if x.is_negative() {
             return Err(InputError::at(path, format!("{what} must be ≥ 0, got {x}")));
@@ -391,6 +442,13 @@ impl Reader {
     fn grasp(&mut self, v: &Value) -> Result<Grasp<Quadratic>, InputError> {
         let top = object(v, "")?;
         check_keys(top, TOP_KEYS, "")?;
+        // `"dimension": 2` may say what the shape of the vectors already says.
+        if declared_dimension(top)? == Some(3) {
+            return Err(InputError::at(
+                "dimension",
+                "a three-dimensional file (docs/spatial.md); this reads planar files only",
+            ));
+        }
         let name = match top.get("name") {
             None => None,
             Some(Value::String(s)) => Some(s.clone()),

@@ -2,11 +2,19 @@
 //! with 3-vectors, `"dimension": 3` (or inferred from the vectors; mixing is an error), an
 //! optional tangent frame per contact and a wrench (f, τ) ∈ R⁶.
 //!
-//! Types only are fixed here; [`parse_grasp3`] reads and validates a file's text exactly,
-//! with the same error style as the planar reader (`contacts[2].tangents[1]`: message).
+//! [`parse_any`] picks the reader (`"dimension"`, else the length of `contacts[0].position`);
+//! [`parse_grasp3`] reads and validates a 3-D file's text exactly, with the planar reader's
+//! number, key and error machinery (`input::Reader`), so shared checks give the planar
+//! words; errors name their field (`contacts[2].tangents[1]: message`). Reading is linear
+//! in the file's size; the preload's equilibrium check ([`preload_wrench`]) is O(k).
 
-use crate::input::InputError;
+use crate::input::{
+    array, check_keys, declared_dimension, join, kind, object, parse_grasp_value, parse_value,
+    InputError, Reader, MAX_CONTACTS, MAX_WRENCH_VERTICES,
+};
+use crate::json::{number_text, quoted};
 use polybound_exact::{OrderedField, Quadratic};
+use serde_json::{Map, Value};
 
 /// A wrench (f_x, f_y, f_z, τ_x, τ_y, τ_z), τ = p × f about the object-frame origin.
 pub type Wrench6<F> = [F; 6];
@@ -71,13 +79,15 @@ pub struct Contact3<F> {
 }
 
 /// The default tangent frame of a normal n, exact and without normalising: a = the
-/// coordinate axis on which |n_i| is smallest (the first such), t1 = n × a, t2 = n × t1.
-/// Then t1 ⊥ n, t2 ⊥ n, t1 ⊥ t2 and t1 × t2 = |t1|² n (right-handed). For a normal in the
-/// xy-plane, a = e_z and t1 = (n_y, −n_x, 0): the planar tangent of SPEC.md.
+/// coordinate axis on which |n_i| is smallest (the last such: ties go toward e_z), t1 =
+/// n × a, t2 = n × t1. Then t1 ⊥ n, t2 ⊥ n, t1 ⊥ t2 and t1 × t2 = |t1|² n (right-handed).
+/// For a normal in the xy-plane, n_z = 0 is a smallest |n_i|, so a = e_z and t1 =
+/// (n_y, −n_x, 0): the planar tangent of SPEC.md — also for (0, 1, 0) or (1, 0, 0), which
+/// is why ties go to the last axis, not the first.
 pub fn default_tangents<F: OrderedField>(n: &[F; 3]) -> [[F; 3]; 2] {
     let mut axis = 0;
     for i in 1..3 {
-        if n[i].abs() < n[axis].abs() {
+        if n[i].abs() <= n[axis].abs() {
             axis = i;
         }
     }
@@ -192,13 +202,511 @@ impl Grasp3<Quadratic> {
     }
 }
 
-/// Reads and validates a three-dimensional grasp file's text.
+/// Reads and validates a three-dimensional grasp file's text (docs/spatial.md "Input
+/// file"). A file that says `"dimension": 2` is refused; without the key the file is read
+/// as three-dimensional. Work is linear in the file's size plus O(k) for the equilibrium
+/// check of a preload.
 pub fn parse_grasp3(text: &str) -> Result<Grasp3<Quadratic>, InputError> {
-    let _ = text;
-    Err(InputError::at(
-        "",
-        "three-dimensional files are not read yet",
-    ))
+    let v = parse_value(text)?;
+    let top = object(&v, "")?;
+    if declared_dimension(top)? == Some(2) {
+        return Err(InputError::at(
+            "dimension",
+            "a planar file (SPEC.md); this reads three-dimensional files only",
+        ));
+    }
+    Reader::new().grasp3(top, dimension_source(top))
+}
+
+/// Keys of a 3-D file (stiffness keys are refused by name before these are checked).
+const TOP_KEYS3: &[&str] = &[
+    "name",
+    "dimension",
+    "contacts",
+    "wrench",
+    "force",
+    "at",
+    "wrenches",
+    "wrench_box",
+    "friction",
+    "friction_pyramid",
+    "preload",
+];
+const CONTACT_KEYS3: &[&str] = &["position", "normal", "tangents", "friction", "frictionless"];
+/// The sides an inscribed friction pyramid may have.
+pub const PYRAMID_SIDES: std::ops::RangeInclusive<u32> = 3..=64;
+
+/// Why a file is three-dimensional, for the error of a vector of the other dimension.
+fn dimension_source(top: &Map<String, Value>) -> &'static str {
+    if top.contains_key("dimension") {
+        "`dimension` is 3"
+    } else {
+        "contacts[0].position has 3 numbers"
+    }
+}
+
+/// 3 when the file says so, or says nothing and its first contact's position has three
+/// numbers; else 2 (the planar reader then gives today's errors, unchanged).
+fn dimension_of(v: &Value) -> Result<u8, InputError> {
+    let Some(top) = v.as_object() else {
+        return Ok(2);
+    };
+    if let Some(d) = declared_dimension(top)? {
+        return Ok(d);
+    }
+    let first_position = top
+        .get("contacts")
+        .and_then(Value::as_array)
+        .and_then(|cs| cs.first())
+        .and_then(Value::as_object)
+        .and_then(|c| c.get("position"))
+        .and_then(Value::as_array);
+    Ok(match first_position {
+        Some(p) if p.len() == 3 => 3,
+        _ => 2,
+    })
+}
+
+/// The wrench of α along v at p: α (v, p × v).
+fn wrench_of(p: &[Quadratic; 3], v: &[Quadratic; 3], alpha: &Quadratic) -> Wrench6<Quadratic> {
+    let t = cross(p, v);
+    [
+        v[0].clone() * alpha,
+        v[1].clone() * alpha,
+        v[2].clone() * alpha,
+        t[0].clone() * alpha,
+        t[1].clone() * alpha,
+        t[2].clone() * alpha,
+    ]
+}
+
+/// Ḡ f0 — the net wrench of a preload in α coordinates (u, v, n per contact); O(k).
+pub fn preload_wrench(
+    contacts: &[Contact3<Quadratic>],
+    preload: &[[Quadratic; 3]],
+) -> Wrench6<Quadratic> {
+    let mut r: Wrench6<Quadratic> = std::array::from_fn(|_| Quadratic::zero());
+    for (c, alpha) in contacts.iter().zip(preload) {
+        let dirs = [&c.tangents[0], &c.tangents[1], &c.normal];
+        for (d, a) in dirs.into_iter().zip(alpha) {
+            if !a.is_zero() {
+                let w = wrench_of(&c.position, d, a);
+                for (ri, wi) in r.iter_mut().zip(w) {
+                    *ri = ri.clone() + wi;
+                }
+            }
+        }
+    }
+    r
+}
+
+impl Reader {
+    /// An N-vector of a 3-D file; a vector of the planar length is the mixed-dimension error.
+    fn vector3d<const N: usize>(
+        &mut self,
+        v: &Value,
+        path: &str,
+        source: &str,
+    ) -> Result<[Quadratic; N], InputError> {
+        if let Some(a) = v.as_array() {
+            let planar = if N == 6 { 3 } else { 2 };
+            if a.len() == planar && a.len() != N {
+                return Err(InputError::at(
+                    path,
+                    format!(
+                        "expected {N} numbers, found {planar}: planar and spatial vectors mixed \
+                         in one file (it is three-dimensional: {source})"
+                    ),
+                ));
+            }
+        }
+        self.vector::<N>(v, path)
+    }
+
+    fn grasp3(
+        &mut self,
+        top: &Map<String, Value>,
+        source: &str,
+    ) -> Result<Grasp3<Quadratic>, InputError> {
+        for key in ["stiffness", "stiffness_ratio"] {
+            if top.contains_key(key) {
+                return Err(InputError::at(
+                    key,
+                    "stiffness knowledge is not supported for three-dimensional grasps: the \
+                     3-D commands bound over all stiffnesses (docs/spatial.md, \"Input file\")",
+                ));
+            }
+        }
+        check_keys(top, TOP_KEYS3, "")?;
+        let name = match top.get("name") {
+            None => None,
+            Some(Value::String(s)) => Some(s.clone()),
+            Some(other) => {
+                return Err(InputError::at(
+                    "name",
+                    format!("expected a string, found {}", kind(other)),
+                ))
+            }
+        };
+        let friction = match top.get("friction") {
+            None => None,
+            Some(x) => Some(self.nonnegative(x, "friction", "the friction coefficient")?),
+        };
+        let contacts = self.contacts3(top, source)?;
+        let wrench = self.wrench3(top, source)?;
+        let preload = match top.get("preload") {
+            None => None,
+            Some(p) => Some(self.preload3(p, &contacts, source)?),
+        };
+        let friction_pyramid = match top.get("friction_pyramid") {
+            None => None,
+            Some(v) => Some(pyramid_sides(v)?),
+        };
+        if let Some(p) = &preload {
+            let r = preload_wrench(&contacts, p);
+            if !r.iter().all(|x| x.is_zero()) {
+                return Err(InputError::at(
+                    "preload",
+                    format!(
+                        "the preload is not in equilibrium: its net wrench is ({}, {}, {}, {}, {}, {}), not 0",
+                        r[0], r[1], r[2], r[3], r[4], r[5]
+                    ),
+                ));
+            }
+        }
+        Ok(Grasp3 {
+            name,
+            contacts,
+            wrench,
+            friction,
+            preload,
+            friction_pyramid,
+            radicand: self.radicand.as_ref().map(|(d, _)| *d),
+        })
+    }
+
+    fn contacts3(
+        &mut self,
+        top: &Map<String, Value>,
+        source: &str,
+    ) -> Result<Vec<Contact3<Quadratic>>, InputError> {
+        let list = array(
+            top.get("contacts").ok_or_else(|| {
+                InputError::at("contacts", "missing field: the file must list its contacts")
+            })?,
+            "contacts",
+        )?;
+        if list.len() < 2 {
+            return Err(InputError::at(
+                "contacts",
+                format!("a grasp needs at least 2 contacts, found {}", list.len()),
+            ));
+        }
+        if list.len() > MAX_CONTACTS {
+            return Err(InputError::at(
+                "contacts",
+                format!("{} contacts; the limit is {MAX_CONTACTS}", list.len()),
+            ));
+        }
+        let mut out = Vec::with_capacity(list.len());
+        for (i, c) in list.iter().enumerate() {
+            let path = format!("contacts[{i}]");
+            let m = object(c, &path)?;
+            check_keys(m, CONTACT_KEYS3, &path)?;
+            let get = |key: &str| {
+                m.get(key)
+                    .ok_or_else(|| InputError::at(join(&path, key), "missing field"))
+            };
+            let position =
+                self.vector3d::<3>(get("position")?, &join(&path, "position"), source)?;
+            let normal = self.vector3d::<3>(get("normal")?, &join(&path, "normal"), source)?;
+            if normal.iter().all(|x| x.is_zero()) {
+                return Err(InputError::at(
+                    join(&path, "normal"),
+                    "the normal is the zero vector; it must point into the object",
+                ));
+            }
+            let frictionless = match m.get("frictionless") {
+                None => false,
+                Some(Value::Bool(b)) => *b,
+                Some(other) => {
+                    return Err(InputError::at(
+                        join(&path, "frictionless"),
+                        format!("expected true or false, found {}", kind(other)),
+                    ))
+                }
+            };
+            let friction = match m.get("friction") {
+                Some(_) if frictionless => {
+                    return Err(InputError::at(
+                        join(&path, "friction"),
+                        "a frictionless contact has no friction coefficient: give `friction` \
+                         or `\"frictionless\": true`, not both",
+                    ))
+                }
+                Some(x) => Some(self.nonnegative(
+                    x,
+                    &join(&path, "friction"),
+                    "the friction coefficient",
+                )?),
+                None => None,
+            };
+            let (tangents, tangents_given) = match m.get("tangents") {
+                None => (default_tangents(&normal), false),
+                Some(t) => (
+                    self.tangents(t, &normal, &join(&path, "tangents"), source)?,
+                    true,
+                ),
+            };
+            out.push(Contact3 {
+                position,
+                normal,
+                tangents,
+                tangents_given,
+                friction,
+                frictionless,
+            });
+        }
+        Ok(out)
+    }
+
+    /// A given frame `[u, v]`, checked exactly: nonzero, u ⟂ n, v ⟂ n, u ⟂ v, (u × v)·n > 0.
+    fn tangents(
+        &mut self,
+        t: &Value,
+        normal: &[Quadratic; 3],
+        path: &str,
+        source: &str,
+    ) -> Result<[[Quadratic; 3]; 2], InputError> {
+        let list = array(t, path)?;
+        if list.len() != 2 {
+            return Err(InputError::at(
+                path,
+                format!("expected two vectors [u, v], found {}", list.len()),
+            ));
+        }
+        let u = self.vector3d::<3>(&list[0], &format!("{path}[0]"), source)?;
+        let v = self.vector3d::<3>(&list[1], &format!("{path}[1]"), source)?;
+        for (j, (w, name)) in [(&u, "u"), (&v, "v")].into_iter().enumerate() {
+            if w.iter().all(|x| x.is_zero()) {
+                return Err(InputError::at(
+                    format!("{path}[{j}]"),
+                    format!("the tangent {name} is the zero vector"),
+                ));
+            }
+            let d = dot(w, normal);
+            if !d.is_zero() {
+                return Err(InputError::at(
+                    format!("{path}[{j}]"),
+                    format!("the tangent {name} is not orthogonal to the normal: {name}·n = {d}"),
+                ));
+            }
+        }
+        let uv = dot(&u, &v);
+        if !uv.is_zero() {
+            return Err(InputError::at(
+                path,
+                format!("the tangents are not orthogonal to each other: u·v = {uv}"),
+            ));
+        }
+        // u, v nonzero, orthogonal and both ⟂ n: u × v is a nonzero multiple of n.
+        let handed = dot(&cross(&u, &v), normal);
+        if !handed.is_positive() {
+            return Err(InputError::at(
+                path,
+                format!(
+                    "the frame is left-handed: (u × v)·n = {handed} < 0; swap u and v \
+                     (or negate one)"
+                ),
+            ));
+        }
+        Ok([u, v])
+    }
+
+    fn wrench3(
+        &mut self,
+        top: &Map<String, Value>,
+        source: &str,
+    ) -> Result<WrenchSet6<Quadratic>, InputError> {
+        let given: Vec<&str> = ["wrench", "force", "wrenches", "wrench_box"]
+            .into_iter()
+            .filter(|k| top.contains_key(*k))
+            .collect();
+        if given.len() > 1 {
+            return Err(InputError::at(
+                given[1],
+                format!(
+                    "give one external wrench: `{}` and `{}` both appear",
+                    given[0], given[1]
+                ),
+            ));
+        }
+        if top.contains_key("at") && !top.contains_key("force") {
+            return Err(InputError::at("at", "`at` goes with `force`"));
+        }
+        match given.first().copied() {
+            None => Err(InputError::at(
+                "wrench",
+                "missing field: give `wrench`, `force` + `at`, `wrenches` or `wrench_box`",
+            )),
+            Some("wrench") => Ok(WrenchSet6::Single(self.vector3d::<6>(
+                &top["wrench"],
+                "wrench",
+                source,
+            )?)),
+            Some("force") => {
+                let f = self.vector3d::<3>(&top["force"], "force", source)?;
+                let at = self.vector3d::<3>(
+                    top.get("at").ok_or_else(|| {
+                        InputError::at(
+                            "at",
+                            "missing field: `force` needs `at`, the point it acts at",
+                        )
+                    })?,
+                    "at",
+                    source,
+                )?;
+                let tau = cross(&at, &f);
+                let [fx, fy, fz] = f;
+                let [tx, ty, tz] = tau;
+                Ok(WrenchSet6::Single([fx, fy, fz, tx, ty, tz]))
+            }
+            Some("wrenches") => {
+                let list = array(&top["wrenches"], "wrenches")?;
+                if list.is_empty() {
+                    return Err(InputError::at(
+                        "wrenches",
+                        "the wrench set needs at least one vertex",
+                    ));
+                }
+                if list.len() > MAX_WRENCH_VERTICES {
+                    return Err(InputError::at(
+                        "wrenches",
+                        format!(
+                            "{} vertices; the limit is {MAX_WRENCH_VERTICES}",
+                            list.len()
+                        ),
+                    ));
+                }
+                let mut ws = Vec::with_capacity(list.len());
+                for (i, w) in list.iter().enumerate() {
+                    ws.push(self.vector3d::<6>(w, &format!("wrenches[{i}]"), source)?);
+                }
+                Ok(WrenchSet6::Hull(ws))
+            }
+            Some(_) => {
+                // 2⁶ = 64 vertices at most: within MAX_WRENCH_VERTICES.
+                let m = object(&top["wrench_box"], "wrench_box")?;
+                check_keys(m, &["center", "half_width"], "wrench_box")?;
+                let center = self.vector3d::<6>(
+                    m.get("center")
+                        .ok_or_else(|| InputError::at("wrench_box.center", "missing field"))?,
+                    "wrench_box.center",
+                    source,
+                )?;
+                let hw = m
+                    .get("half_width")
+                    .ok_or_else(|| InputError::at("wrench_box.half_width", "missing field"))?;
+                let half_width = self.vector3d::<6>(hw, "wrench_box.half_width", source)?;
+                for (i, h) in half_width.iter().enumerate() {
+                    if h.is_negative() {
+                        return Err(InputError::at(
+                            format!("wrench_box.half_width[{i}]"),
+                            format!("a half width must be ≥ 0, got {h}"),
+                        ));
+                    }
+                }
+                Ok(WrenchSet6::Box { center, half_width })
+            }
+        }
+    }
+
+    fn preload3(
+        &mut self,
+        v: &Value,
+        contacts: &[Contact3<Quadratic>],
+        source: &str,
+    ) -> Result<Vec<[Quadratic; 3]>, InputError> {
+        let list = array(v, "preload")?;
+        if list.len() != contacts.len() {
+            return Err(InputError::at(
+                "preload",
+                format!(
+                    "one entry per contact: {} contacts, {} preload entries",
+                    contacts.len(),
+                    list.len()
+                ),
+            ));
+        }
+        let mut out = Vec::with_capacity(list.len());
+        for (i, (p, c)) in list.iter().zip(contacts).enumerate() {
+            let path = format!("preload[{i}]");
+            let m = object(p, &path)?;
+            check_keys(m, &["tangential", "normal", "force"], &path)?;
+            let alpha = if let Some(f) = m.get("force") {
+                if m.contains_key("tangential") || m.contains_key("normal") {
+                    return Err(InputError::at(
+                        path,
+                        "give either `force` or `tangential` + `normal`, not both",
+                    ));
+                }
+                let f = self.vector3d::<3>(f, &join(&path, "force"), source)?;
+                // u, v, n are pairwise orthogonal: f = Σ (f·e/|e|²) e over e ∈ {u, v, n}.
+                let coord = |e: &[Quadratic; 3]| dot(&f, e) / &dot(e, e);
+                [
+                    coord(&c.tangents[0]),
+                    coord(&c.tangents[1]),
+                    coord(&c.normal),
+                ]
+            } else {
+                let get = |key: &str| {
+                    m.get(key).ok_or_else(|| {
+                        InputError::at(join(&path, key), "missing field (or give `force`)")
+                    })
+                };
+                let [au, av] =
+                    self.vector3d::<2>(get("tangential")?, &join(&path, "tangential"), source)?;
+                let an = self.number(get("normal")?, &join(&path, "normal"))?;
+                [au, av, an]
+            };
+            if c.frictionless && !(alpha[0].is_zero() && alpha[1].is_zero()) {
+                return Err(InputError::at(
+                    path,
+                    format!(
+                        "contacts[{i}] is frictionless: its preload must be normal, but its \
+                         tangential part is (α_u, α_v) = ({}, {})",
+                        alpha[0], alpha[1]
+                    ),
+                ));
+            }
+            out.push(alpha);
+        }
+        Ok(out)
+    }
+}
+
+/// `"friction_pyramid"`: an integer N with 3 ≤ N ≤ 64 (a JSON number or its text).
+fn pyramid_sides(v: &Value) -> Result<u32, InputError> {
+    let text = match v {
+        Value::Number(n) => number_text(n),
+        Value::String(s) => s.trim().to_string(),
+        other => {
+            return Err(InputError::at(
+                "friction_pyramid",
+                format!("expected an integer from 3 to 64, found {}", kind(other)),
+            ))
+        }
+    };
+    match text.parse::<u32>() {
+        Ok(n) if PYRAMID_SIDES.contains(&n) => Ok(n),
+        _ => Err(InputError::at(
+            "friction_pyramid",
+            format!(
+                "expected an integer from 3 to 64 (the pyramid's sides), found `{}`",
+                quoted(&text)
+            ),
+        )),
+    }
 }
 
 /// A grasp file of either dimension.
@@ -212,5 +720,13 @@ pub enum AnyGrasp {
 /// length of the vectors. A planar file reads exactly as [`crate::parse_grasp`] reads it
 /// (same values, same errors).
 pub fn parse_any(text: &str) -> Result<AnyGrasp, InputError> {
-    crate::input::parse_grasp(text).map(AnyGrasp::Planar)
+    let v = parse_value(text)?;
+    if dimension_of(&v)? == 3 {
+        let top = object(&v, "")?;
+        Reader::new()
+            .grasp3(top, dimension_source(top))
+            .map(AnyGrasp::Spatial)
+    } else {
+        parse_grasp_value(&v).map(AnyGrasp::Planar)
+    }
 }

@@ -15,6 +15,7 @@ mod draw;
 mod png;
 mod pretty;
 mod scene;
+pub mod spatial;
 
 pub use png::{decode_png, svg_to_png, DecodedPng, DEFAULT_DPI};
 
