@@ -2,6 +2,7 @@
 //! argument groups and file loading live here.
 
 pub mod bound;
+mod bound3;
 pub mod check;
 pub mod plot;
 pub mod preload;

@@ -1,0 +1,155 @@
+//! `polybound bound FILE` for a three-dimensional file (docs/spatial.md "bound"): the exact
+//! report of `polybound_core::spatial`, as JSON or text; `--summary` prints counts only.
+
+use super::bound::{AlgorithmArg, BoundArgs};
+use super::core_err;
+use polybound_core::spatial::{
+    bound_report3_with, bound_summary3, BoundOptions3, BoundReport3, CONJECTURE,
+};
+use polybound_core::Engine;
+use polybound_exact::Quadratic;
+use polybound_geometry::Algorithm;
+use polybound_model::spatial::Grasp3;
+use std::fmt::Write;
+
+pub fn run(a: &BoundArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
+    let file = a.common.file.display();
+    if a.whole_set {
+        return Err(format!(
+            "{file}: wrench: --whole-set is not available for three-dimensional files yet: pass --wrench-vertex I, or drop it for the set's nominal wrench"
+        ));
+    }
+    if a.common.engine.engine() == Engine::Float {
+        // DISPATCH POINT (float mirror, issue 8): when `polybound_core::spatial_float`
+        // provides `bound_report3_float`, call it here and render its report like the
+        // exact one. Until then the float engine refuses 3-D `bound` (exit 2).
+        return Err(format!(
+            "{file}: --engine float: `bound` for three-dimensional files is not yet available in the float engine: use --engine exact"
+        ));
+    }
+    if a.summary {
+        let s = bound_summary3(g, a.wrench_vertex).map_err(core_err(&a.common.file))?;
+        let text = if a.common.json {
+            super::report_json(&s)
+        } else {
+            let mut t = String::new();
+            if let Some(n) = &g.name {
+                let _ = writeln!(t, "{n}");
+            }
+            let _ = writeln!(
+                t,
+                "polyhedral bound P̄ (exact, in {}), three-dimensional grasp, summary, wrench ({})",
+                s.field,
+                s.wrenches[0].join(", ")
+            );
+            if s.wrench_choice != "the file's wrench" {
+                let _ = writeln!(t, "  computed for {}", s.wrench_choice);
+            }
+            let _ = writeln!(
+                t,
+                "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
+                s.contacts, s.rank, s.kernel_dimension
+            );
+            let _ = writeln!(t, "  topes (orthants occupied by V): {}", s.topes);
+            let _ = writeln!(t, "  vertices of P̄: {}", s.vertex_count);
+            t
+        };
+        super::emit(&text);
+        return Ok(0);
+    }
+    let opts = BoundOptions3 {
+        algorithm: match a.algorithm {
+            AlgorithmArg::Basis => Algorithm::Basis,
+            AlgorithmArg::Simplex => Algorithm::Simplex,
+        },
+        wrench_vertex: a.wrench_vertex,
+    };
+    let r = bound_report3_with(g, &opts).map_err(core_err(&a.common.file))?;
+    let text = if a.common.json {
+        super::report_json(&r)
+    } else {
+        text_report(g, &r)
+    };
+    super::emit(&text);
+    Ok(0)
+}
+
+/// The readable report: counts, tangent frames, pieces, vertices, the conjecture.
+pub fn text_report(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
+    let mut s = String::new();
+    if let Some(n) = &g.name {
+        let _ = writeln!(s, "{n}");
+    }
+    let _ = writeln!(
+        s,
+        "polyhedral bound P̄ (exact, in {}), three-dimensional grasp, wrench ({})",
+        r.field,
+        r.wrenches[0].join(", ")
+    );
+    if r.wrench_choice != "the file's wrench" {
+        let _ = writeln!(s, "  computed for {}", r.wrench_choice);
+    }
+    let _ = writeln!(
+        s,
+        "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
+        r.contacts, r.rank, r.kernel_dimension
+    );
+    let _ = writeln!(
+        s,
+        "  topes (orthants occupied by V): {}; met in their interior by U: {}",
+        r.topes, r.interior_quadrants
+    );
+    let _ = writeln!(s, "  coordinates: {}", r.coordinates.join(" "));
+    let _ = writeln!(s, "  -Ḡ†w = ({})", r.min_norm_solution.join(", "));
+    let _ = writeln!(
+        s,
+        "\ntangent frames (u_i, v_i, n_i; Σ is taken diagonal in these):"
+    );
+    for (i, f) in r.tangent_frames.iter().enumerate() {
+        let frictionless = g.contacts.get(i).is_some_and(|c| c.frictionless);
+        let _ = writeln!(
+            s,
+            "  contact {}: u = ({}), v = ({}), n = ({}){}{}",
+            i + 1,
+            f[0].join(", "),
+            f[1].join(", "),
+            r.normals[i].join(", "),
+            if r.tangents_given[i] {
+                "  (given)"
+            } else {
+                "  (default frame)"
+            },
+            if frictionless {
+                ", frictionless: u and v forces are 0"
+            } else {
+                ""
+            }
+        );
+    }
+    let _ = writeln!(s, "\n{} pieces:", r.pieces.len());
+    for p in &r.pieces {
+        let facets = if p.facets.is_empty() {
+            "none".to_string()
+        } else {
+            p.facets.join(" ")
+        };
+        let _ = writeln!(
+            s,
+            "  {}  dimension {}, facets on y = 0 for: {}",
+            p.signs, p.dimension, facets
+        );
+        for v in &p.vertices {
+            let _ = writeln!(s, "      ({})", v.join(", "));
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\n{} vertices of P̄ (exact  ≈ decimal):",
+        r.vertices.len()
+    );
+    for (v, d) in r.vertices.iter().zip(&r.vertex_decimals) {
+        let _ = writeln!(s, "  ({})  ≈ ({})", v.join(", "), d.join(", "));
+    }
+    let _ = writeln!(s, "\n{CONJECTURE}");
+    s
+}
