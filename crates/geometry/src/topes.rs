@@ -113,23 +113,75 @@ pub fn lexicographic_sign<F: OrderedField>(
 /// therefore what the primal simplex returns too. Otherwise (a degenerate dual: the primal
 /// optimum may be a face) the primal LP itself is solved.
 pub fn interior_point<F: OrderedField>(g: &GraspMatrix<F>, x: &SignVector) -> Option<[F; 3]> {
-    match interior_point_by_dual(g, x) {
-        Some(unique) => unique,
+    if let Some(unique) = interior_point_by_cuts(g, x) {
+        return unique;
+    }
+    let all: Vec<usize> = (0..g.columns.len()).collect();
+    match interior_point_by_dual(g, x, &all) {
+        Some(unique) => unique.map(|(p, _)| p),
         None => interior_point_lp(g, x),
     }
 }
 
-/// `Some(answer)` when the dual certifies a unique primal optimum, `None` to fall back.
-fn interior_point_by_dual<F: OrderedField>(
+/// The LP on a subset S of the tope's constraints, growing S by the constraints its
+/// optimum violates (a cutting-plane loop). When the subset's dual certifies a unique
+/// optimum (p*, t*) that satisfies every constraint, it is the unique optimum of the whole
+/// LP too: the whole LP's optimal value is at most the subset's (fewer constraints), p*
+/// attains it, and every optimum of the whole LP is an optimum of the subset's, which has
+/// only p*. So the answer is [`interior_point_lp`]'s, from LPs of a few dozen columns
+/// instead of 2k + 6. `None` (fall back to the whole LP) when the dual of a subset is
+/// degenerate or the loop runs long; small grasps go straight to the whole LP.
+fn interior_point_by_cuts<F: OrderedField>(
     g: &GraspMatrix<F>,
     x: &SignVector,
 ) -> Option<Option<[F; 3]>> {
-    use polybound_simplex::{minimize_standard, Outcome};
     let n = g.columns.len();
-    // Primal rows M(p, t) ≤ h: −x_j ḡ_j·p + t ≤ 0 (j < n); p_i ≤ 1; −p_i ≤ 1.
+    if n <= 24 {
+        return None;
+    }
+    let slack = |j: usize, p: &[F; 3], t: &F| {
+        let c = &g.columns[j];
+        let d = c[0].clone() * &p[0] + c[1].clone() * &p[1] + c[2].clone() * &p[2];
+        let d = if x.0[j] < 0 { -d } else { d };
+        d - t
+    };
+    // Start from a spread of the constraints; add at most 8 violated ones per round.
+    let mut active: Vec<usize> = (0..n).step_by(n.div_ceil(12)).collect();
+    for _round in 0..12 {
+        let (p, t) = match interior_point_by_dual(g, x, &active)? {
+            // t* ≤ 0 already on a subset: the whole LP (more constraints) cannot do better.
+            None => return Some(None),
+            Some(sol) => sol,
+        };
+        let mut violated: Vec<(F, usize)> = (0..n)
+            .filter(|j| !active.contains(j))
+            .map(|j| (slack(j, &p, &t), j))
+            .filter(|(s, _)| s.is_negative())
+            .collect();
+        if violated.is_empty() {
+            return Some(Some(p));
+        }
+        violated.sort();
+        active.extend(violated.iter().take(8).map(|(_, j)| *j));
+    }
+    None
+}
+
+/// On the constraints `cols` of the tope (and the box): `Some(answer)` when the dual
+/// certifies a unique primal optimum (p*, t*) — `Some(None)` when t* ≤ 0 — and `None` to
+/// fall back.
+fn interior_point_by_dual<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    x: &SignVector,
+    cols: &[usize],
+) -> Option<Option<([F; 3], F)>> {
+    use polybound_simplex::{minimize_standard, Outcome};
+    let n = cols.len();
+    // Primal rows M(p, t) ≤ h: −x_j ḡ_j·p + t ≤ 0 (j in cols); p_i ≤ 1; −p_i ≤ 1.
     let mut rows: Vec<[F; 4]> = Vec::with_capacity(n + 6);
-    for (c, s) in g.columns.iter().zip(&x.0) {
-        let s = F::from_i64(-(*s as i64));
+    for &j in cols {
+        let c = &g.columns[j];
+        let s = F::from_i64(-(x.0[j] as i64));
         rows.push([s.clone() * &c[0], s.clone() * &c[1], s * &c[2], F::one()]);
     }
     let mut h = vec![F::zero(); n];
@@ -157,7 +209,10 @@ fn interior_point_by_dual<F: OrderedField>(
     let m: Vec<Vec<F>> = sol.basis.iter().map(|&j| rows[j].to_vec()).collect();
     let rhs: Vec<F> = sol.basis.iter().map(|&j| h[j].clone()).collect();
     let z = crate::linalg::solve_square(&m, &rhs)?;
-    Some(Some([z[0].clone(), z[1].clone(), z[2].clone()]))
+    Some(Some((
+        [z[0].clone(), z[1].clone(), z[2].clone()],
+        z[3].clone(),
+    )))
 }
 
 /// [`interior_point`] by the primal LP in the general form (2k + 6 rows).
