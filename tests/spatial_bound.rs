@@ -1,7 +1,7 @@
 //! `bound` on three-dimensional files end to end (docs/spatial.md "bound"): JSON reports
 //! of the fixtures (insta snapshots, reviewed line by line), equilibrium of every reported
 //! vertex checked exactly, triangle-embedded against the planar report of the same grasp,
-//! `--summary`, and the errors (unbalanced wrench, float engine not yet available).
+//! `--summary`, the float mirror's counts, and the errors (unbalanced wrench).
 
 use polybound_core::spatial_common::grasp_matrix3;
 use polybound_exact::{parse_number, OrderedField, Quadratic};
@@ -279,13 +279,50 @@ fn unbalanced_wrench_exits_2_naming_the_field() {
     assert!(stdout(&o).is_empty());
 }
 
+/// The float mirror's 3-D bound has the exact report's counts (topes, interior
+/// quadrants, pieces and their sign vectors, vertices) on the bundled grasps, with values
+/// printed as exact p/q strings of doubles and `"engine": "float"`.
 #[test]
-fn float_engine_is_not_yet_available_for_3d_bound() {
+fn float_engine_gives_the_exact_counts_for_3d_bound() {
+    for f in ["fixtures3d/tripod.json", "fixtures3d/box4.json"] {
+        let exact = polybound(&["bound", f, "--json"]);
+        let float = polybound(&["bound", f, "--json", "--engine", "float"]);
+        assert_eq!(float.status.code(), Some(0), "{f}: {}", stderr(&float));
+        let e: serde_json::Value = serde_json::from_str(&stdout(&exact)).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&stdout(&float)).unwrap();
+        assert_eq!(v["engine"], "float", "{f}");
+        assert_eq!(v["field"], "f64", "{f}");
+        for key in ["topes", "interior_quadrants", "rank", "kernel_dimension"] {
+            assert_eq!(v[key], e[key], "{f}: {key}");
+        }
+        let signs = |r: &serde_json::Value| -> Vec<String> {
+            r["pieces"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| p["signs"].as_str().unwrap().to_string())
+                .collect()
+        };
+        assert_eq!(signs(&v), signs(&e), "{f}");
+        assert_eq!(
+            v["vertices"].as_array().unwrap().len(),
+            e["vertices"].as_array().unwrap().len(),
+            "{f}"
+        );
+        // values are strings in the input grammar (integers or p/q)
+        let first = v["vertices"][0][0].as_str().unwrap();
+        assert!(
+            first
+                .chars()
+                .all(|c| c.is_ascii_digit() || c == '-' || c == '/'),
+            "{first}"
+        );
+    }
     let o = polybound(&["bound", "fixtures3d/tripod.json", "--engine", "float"]);
-    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(o.status.code(), Some(0));
     assert!(
-        stderr(&o).contains("not yet available in the float engine"),
+        stdout(&o).contains("float mirror, f64: not certified"),
         "{}",
-        stderr(&o)
+        stdout(&o)
     );
 }

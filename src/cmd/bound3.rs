@@ -20,12 +20,22 @@ pub fn run(a: &BoundArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
         ));
     }
     if a.common.engine.engine() == Engine::Float {
-        // DISPATCH POINT (float mirror, issue 8): when `polybound_core::spatial_float`
-        // provides `bound_report3_float`, call it here and render its report like the
-        // exact one. Until then the float engine refuses 3-D `bound` (exit 2).
-        return Err(format!(
-            "{file}: --engine float: `bound` for three-dimensional files is not yet available in the float engine: use --engine exact"
-        ));
+        // The float mirror (polybound_float::spatial): the same report with f64 values,
+        // printed as the doubles' exact p/q in JSON and shortest round-trip decimals in text.
+        if a.summary || matches!(a.algorithm, AlgorithmArg::Simplex) {
+            return Err(format!(
+                "{file}: --engine float: the float mirror gives the full report by basic solutions only: drop --summary / --algorithm simplex, or use --engine exact"
+            ));
+        }
+        let r = polybound_core::spatial_float::bound_report3_float(g, a.wrench_vertex)
+            .map_err(core_err(&a.common.file))?;
+        let text = if a.common.json {
+            super::report_json(&r)
+        } else {
+            text_report(g, &as_text(r))
+        };
+        super::emit(&text);
+        return Ok(0);
     }
     if a.summary {
         let s = bound_summary3(g, a.wrench_vertex).map_err(core_err(&a.common.file))?;
@@ -82,8 +92,12 @@ pub fn text_report(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
     }
     let _ = writeln!(
         s,
-        "polyhedral bound P̄ (exact, in {}), three-dimensional grasp, wrench ({})",
-        r.field,
+        "polyhedral bound P̄ ({}), three-dimensional grasp, wrench ({})",
+        if r.engine == "float" {
+            "float mirror, f64: not certified".to_string()
+        } else {
+            format!("exact, in {}", r.field)
+        },
         r.wrenches[0].join(", ")
     );
     if r.wrench_choice != "the file's wrench" {
@@ -152,4 +166,43 @@ pub fn text_report(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
     }
     let _ = writeln!(s, "\n{CONJECTURE}");
     s
+}
+
+/// A float report's values as shortest round-trip decimals, for the readable report.
+fn as_text(r: BoundReport3<f64>) -> BoundReport3 {
+    let t = |v: &f64| format!("{v}");
+    let list = |v: &Vec<f64>| v.iter().map(t).collect::<Vec<String>>();
+    BoundReport3 {
+        dimension: r.dimension,
+        contacts: r.contacts,
+        field: r.field,
+        coordinates: r.coordinates,
+        kernel_dimension: r.kernel_dimension,
+        topes: r.topes,
+        interior_quadrants: r.interior_quadrants,
+        pieces: r
+            .pieces
+            .into_iter()
+            .map(|p| polybound_model::report::PieceReport {
+                signs: p.signs,
+                dimension: p.dimension,
+                facets: p.facets,
+                vertices: p.vertices.iter().map(list).collect(),
+            })
+            .collect(),
+        vertex_decimals: r.vertices.iter().map(list).collect(),
+        vertices: r.vertices.iter().map(list).collect(),
+        engine: r.engine,
+        rank: r.rank,
+        min_norm_solution: list(&r.min_norm_solution),
+        wrenches: r.wrenches.iter().map(list).collect(),
+        wrench_choice: r.wrench_choice,
+        tangent_frames: r
+            .tangent_frames
+            .iter()
+            .map(|f| f.each_ref().map(|v| v.each_ref().map(t)))
+            .collect(),
+        tangents_given: r.tangents_given,
+        normals: r.normals,
+    }
 }

@@ -4,7 +4,7 @@
 //! (`polybound_signoff::fast`, same report byte for byte); others the generic route.
 //! `--batch DIR_OR_JSONL` checks many grasps on all cores, one JSON line each (docs/scale.md).
 
-use super::{core_err, load, Common};
+use super::{core_err, Common};
 use polybound_core::float_signoff::{check_report_strings, float_check};
 use polybound_core::{check_report, CheckOptions, Engine};
 use polybound_exact::Rational;
@@ -97,7 +97,12 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
         return batch::run(&a.common.file, a.common.engine.engine());
     }
     let file = &a.common.file;
-    let g = load(file)?;
+    // A three-dimensional file goes to its own module (docs/spatial.md); a planar file
+    // reads exactly as with `load`.
+    let g = match super::load_any(file)? {
+        polybound_model::spatial::AnyGrasp::Planar(g) => g,
+        polybound_model::spatial::AnyGrasp::Spatial(g3) => return super::check3::run(&a, &g3),
+    };
     let engine = a.common.engine.engine();
     if a.certificate.is_some() && polybound_core::stiffness::is_known(&g) {
         let field = if g.stiffness_ratio.is_some() {
@@ -494,16 +499,29 @@ pub mod batch {
     fn one(item: &Item, engine: Engine) -> (u8, serde_json::Value) {
         let start = Instant::now();
         let (name, loaded) = match item {
-            Item::File(p) => (p.display().to_string(), super::load(p)),
+            Item::File(p) => (p.display().to_string(), crate::cmd::load_any(p)),
             Item::Line { name, text } => (
                 name.clone(),
-                polybound_model::parse_grasp(text).map_err(|e| format!("{name}: {e}")),
+                polybound_model::spatial::parse_any(text).map_err(|e| format!("{name}: {e}")),
             ),
         };
         // (verdict, least preload scale as JSON: an exact string or a float number, count)
-        let result = loaded.and_then(|g| {
+        let result = loaded.and_then(|any| {
             let line =
                 |verdict: String, scale: serde_json::Value, count: usize| (verdict, scale, count);
+            let g = match any {
+                polybound_model::spatial::AnyGrasp::Planar(g) => g,
+                // A three-dimensional grasp: the exact 3-D sign-off (docs/spatial.md).
+                polybound_model::spatial::AnyGrasp::Spatial(g3) => {
+                    let r = if engine == Engine::Float {
+                        polybound_core::spatial_float::check_report3_float(&g3)
+                    } else {
+                        polybound_core::spatial_check::check_report3(&g3)
+                    }
+                    .map_err(|e| format!("{name}: {e}"))?;
+                    return Ok(line(r.verdict, r.min_preload_scale.into(), r.vertex_count));
+                }
+            };
             if engine == Engine::Float {
                 return float_check(&g)
                     .map(|c| {

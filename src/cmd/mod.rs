@@ -4,8 +4,10 @@
 pub mod bound;
 mod bound3;
 pub mod check;
+mod check3;
 pub mod plot;
 pub mod preload;
+pub mod preload3;
 pub mod response;
 pub mod verify;
 

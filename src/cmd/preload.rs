@@ -2,11 +2,12 @@
 //! optimal equilibrium preload.
 
 use super::check::{approx, tuple};
-use super::{core_err, load, Common};
+use super::{core_err, load_any, Common};
 use clap::ValueEnum;
 use polybound_core::float_signoff::{float_preload, preload_report_strings};
 use polybound_core::{preload_report, Engine, Objective, PreloadOptions};
 use polybound_model::report::PreloadReport;
+use polybound_model::spatial::AnyGrasp;
 use polybound_model::Grasp;
 use std::fmt::Write;
 
@@ -30,7 +31,10 @@ pub struct PreloadArgs {
 
 pub fn run(a: PreloadArgs) -> Result<u8, String> {
     let file = &a.common.file;
-    let g = load(file)?;
+    let g = match load_any(file)? {
+        AnyGrasp::Planar(g) => g,
+        AnyGrasp::Spatial(g3) => return super::preload3::run(&a, &g3),
+    };
     let opts = PreloadOptions {
         engine: a.common.engine.engine(),
         objective: match a.objective {

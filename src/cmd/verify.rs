@@ -21,7 +21,14 @@ pub fn run(a: VerifyArgs) -> Result<u8, String> {
     super::refuse_beyond(path, super::MAX_CERTIFICATE_BYTES, "a certificate")?;
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    let verdict = verify(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    // A three-dimensional certificate (`"dimension": 3`, docs/spatial.md) goes to the
+    // verifier's own 3-D re-check; every other text takes the planar path unchanged.
+    let verdict = if polybound_verify::spatial::is_spatial(&text) {
+        polybound_verify::spatial::verify3(&text)
+    } else {
+        verify(&text)
+    }
+    .map_err(|e| format!("{}: {e}", path.display()))?;
     let (valid, reason) = match &verdict {
         Verdict::Valid(_) => (true, None),
         Verdict::Invalid(r) => (false, Some(r.clone())),

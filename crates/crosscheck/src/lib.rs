@@ -11,6 +11,9 @@
 //!   facets) and vertices (one-to-one [`matching`], worst relative error).
 //! - [`report`]: markdown table and JSON, with the parameter at which float stops agreeing.
 //!
+//! - [`spatial`]: the same for three-dimensional grasps (issue 8): fixtures3d, generated
+//!   and near-parallel 3-D grasps, exact `polybound-spatial` against `polybound_float::spatial`.
+//!
 //! The binary `polybound-crosscheck` runs a sweep and prints the report; see
 //! `docs/crosscheck.md` for the results and where float goes wrong.
 
@@ -20,6 +23,7 @@ pub mod conditioning;
 pub mod matching;
 pub mod report;
 pub mod rng;
+pub mod spatial;
 
 pub use cases::{Case, Family, Sweep};
 pub use compare::{run_all, run_case, CaseReport, Options, Verdict};

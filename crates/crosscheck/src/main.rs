@@ -57,6 +57,10 @@ struct Args {
     /// The exact engine's route.
     #[arg(long, value_enum, default_value = "basis")]
     algorithm: AlgorithmArg,
+    /// Run the three-dimensional sweep instead (fixtures3d/ and generated 3-D grasps;
+    /// markdown only; `--fixtures` then names the 3-D fixture directory).
+    #[arg(long)]
+    spatial: bool,
 }
 
 fn main() -> ExitCode {
@@ -71,6 +75,9 @@ fn main() -> ExitCode {
             args.tolerance
         );
         return ExitCode::from(2);
+    }
+    if args.spatial {
+        return spatial_main(&args, matches!(sweep, Sweep::Full));
     }
     let dir = args.fixtures.clone().unwrap_or_else(default_fixtures_dir);
     let fixtures = (!args.no_fixtures).then_some(dir.as_path());
@@ -110,6 +117,38 @@ fn main() -> ExitCode {
         .well_conditioned_disagreements
         .is_empty()
     {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}
+
+/// `--spatial`: the 3-D sweep (`polybound_crosscheck::spatial`), same exit codes.
+fn spatial_main(args: &Args, full: bool) -> ExitCode {
+    use polybound_crosscheck::spatial::{
+        default_fixtures3d_dir, markdown3, run_all3, sweep_cases3, unexpected_disagreements,
+        Options3,
+    };
+    let dir = args.fixtures.clone().unwrap_or_else(default_fixtures3d_dir);
+    let fixtures = (!args.no_fixtures).then_some(dir.as_path());
+    let mut cases = match sweep_cases3(full, fixtures) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("polybound-crosscheck: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if let Some(f) = &args.filter {
+        cases.retain(|c| c.id.contains(f.as_str()));
+    }
+    let reports = run_all3(
+        &cases,
+        &Options3 {
+            vertex_tolerance: args.vertex_tolerance,
+        },
+    );
+    print!("{}", markdown3(&reports));
+    if unexpected_disagreements(&reports).is_empty() {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)

@@ -57,6 +57,7 @@ mod pieces;
 mod prepare;
 pub mod signoff;
 pub mod simplex;
+pub mod spatial;
 mod svd;
 mod topes;
 mod vec3;

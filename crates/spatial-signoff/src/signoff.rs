@@ -1,0 +1,835 @@
+//! The three-dimensional sign-off on the set vertices (MATH.md facts 4 and 7): per-contact
+//! extremes, the closed-cone verdict with a preload, the least preload scale λ, and the
+//! 3-D analogue of the paper's rule (18).
+//!
+//! Contact i carries f = f0_i + y_i, α coordinates (α_u, α_v, α_n) in its frame. Every
+//! cone is convex, so it holds on conv P̄(W) iff it holds at every set vertex.
+//!
+//! Cost: with V set vertices and k contacts, the extremes and the verdict are O(V·k)
+//! cone evaluations (O(1) each, O(N) for an N-sided pyramid); the preload scale is O(V·k)
+//! intervals, each from one quadratic (circular) or O(N) linear terms (pyramid), combined by
+//! O(V·k) exact comparisons of values a + b√d ([`crate::surd::Root`]).
+
+use crate::cones::{Cone, Frame, Prepared, Violated};
+use crate::surd::{RationalSurd, Root};
+use crate::vertices::{set_vertices, SetVertex, Unbalanced};
+use polybound_exact::OrderedField;
+use polybound_spatial::GraspMatrix;
+use std::cmp::Ordering;
+
+/// Everything a 3-D sign-off needs, in the engine's field.
+#[derive(Clone, Debug)]
+pub struct Setup3<F> {
+    pub grasp: GraspMatrix<F>,
+    /// Per contact.
+    pub cones: Vec<Cone<F>>,
+    /// Per contact: (u, v, n) as given.
+    pub frames: Vec<Frame<F>>,
+    /// α per contact, in equilibrium (Ḡ f0 = 0); `None` means f0 = 0.
+    pub preload: Option<Vec<[F; 3]>>,
+    /// The vertices of the wrench set (distinct).
+    pub wrenches: Vec<[F; 6]>,
+    /// The file's radicand d (F = Q(√d)), `None` for Q: which square roots lie in F.
+    pub field_radicand: Option<u64>,
+}
+
+impl<F: OrderedField> Setup3<F> {
+    pub fn contacts(&self) -> usize {
+        self.cones.len()
+    }
+    pub fn preload_or_zero(&self) -> Vec<[F; 3]> {
+        self.preload
+            .clone()
+            .unwrap_or_else(|| vec![[F::zero(), F::zero(), F::zero()]; self.contacts()])
+    }
+    pub fn prepared(&self) -> Vec<Prepared<F>> {
+        self.cones
+            .iter()
+            .zip(&self.frames)
+            .map(|(c, f)| Prepared::new(c, f))
+            .collect()
+    }
+}
+
+/// Contact i's α triple of a full coordinate vector.
+pub fn alpha_of<F: OrderedField>(y: &[F], i: usize) -> [F; 3] {
+    [y[3 * i].clone(), y[3 * i + 1].clone(), y[3 * i + 2].clone()]
+}
+
+fn add3<F: OrderedField>(a: &[F; 3], b: &[F; 3]) -> [F; 3] {
+    [
+        a[0].clone() + &b[0],
+        a[1].clone() + &b[1],
+        a[2].clone() + &b[2],
+    ]
+}
+
+/// Per contact over the set vertices: m = min Δα_n and
+/// M² = max (Δα_u²|u|² + Δα_v²|v|²)/|n|² (the squared tangential change in units of α_n,
+/// comparable with μ²α_n²; its root would leave the field), with the first vertex (index
+/// into the list) attaining each.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Extremes3<F> {
+    pub min_normal: F,
+    pub min_normal_at: usize,
+    pub max_tangential_squared: F,
+    pub max_tangential_squared_at: usize,
+}
+
+/// Extremes per contact; `vertices` nonempty. O(V·k).
+pub fn extremes<F: OrderedField>(
+    prepared: &[Prepared<F>],
+    vertices: &[SetVertex<F>],
+) -> Vec<Extremes3<F>> {
+    prepared
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let a0 = alpha_of(&vertices[0].y, i);
+            let mut e = Extremes3 {
+                min_normal: a0[2].clone(),
+                min_normal_at: 0,
+                max_tangential_squared: p.tangential_squared(&a0),
+                max_tangential_squared_at: 0,
+            };
+            for (idx, v) in vertices.iter().enumerate().skip(1) {
+                let a = alpha_of(&v.y, i);
+                if a[2] < e.min_normal {
+                    e.min_normal = a[2].clone();
+                    e.min_normal_at = idx;
+                }
+                let t = p.tangential_squared(&a);
+                if t > e.max_tangential_squared {
+                    e.max_tangential_squared = t;
+                    e.max_tangential_squared_at = idx;
+                }
+            }
+            e
+        })
+        .collect()
+}
+
+/// A failing (vertex, contact).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Violation3<F> {
+    /// Index into the vertex list.
+    pub vertex: usize,
+    /// 0-based contact.
+    pub contact: usize,
+    /// The inequality reported: a separation if α_n < 0, else the slip inequality (the
+    /// circle, the frictionless equality, or the most violated pyramid face).
+    pub inequality: Violated,
+    /// The inequality's slack when it is in the field (< 0): α_n (separation);
+    /// μ²α_n² − (α_u²|u|² + α_v²|v|²)/|n|² (circle); the face's h·X/|n| (pyramid, when
+    /// |u|/|n| and |v|/|n| are in F); the largest |α_u| or |α_v|, negated (frictionless).
+    pub slack: Option<F>,
+    /// The contact's total force f0_i + y_i, α coordinates.
+    pub force: [F; 3],
+}
+
+/// The verdict on every set vertex and contact.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Evaluation3<F> {
+    /// The worst violation: a separation before a slip, then the more negative slack (the
+    /// first in vertex, contact order on ties or when slacks are not in the field).
+    pub worst: Option<Violation3<F>>,
+    /// The worst violation per contact.
+    pub per_contact: Vec<Option<Violation3<F>>>,
+    /// How many (vertex, contact, inequality) triples fail (each pyramid face counts).
+    pub violations: usize,
+}
+
+fn worse<F: OrderedField>(a: &Violation3<F>, b: &Violation3<F>) -> bool {
+    match (a.inequality.is_separation(), b.inequality.is_separation()) {
+        (true, false) => return true,
+        (false, true) => return false,
+        _ => {}
+    }
+    match (&a.slack, &b.slack) {
+        (Some(x), Some(y)) => x < y,
+        _ => false,
+    }
+}
+
+/// Every inequality of `p` that α fails, with its slack when in F (`ratios` = |u|/|n|,
+/// |v|/|n| for pyramid slacks).
+fn failures<F: OrderedField>(
+    p: &Prepared<F>,
+    ratios: Option<&[F; 2]>,
+    a: &[F; 3],
+) -> Vec<(Violated, Option<F>)> {
+    let mut out = Vec::new();
+    if a[2].is_negative() {
+        out.push((Violated::Normal, Some(a[2].clone())));
+    }
+    match &p.cone {
+        Cone::Frictionless => {
+            if !a[0].is_zero() || !a[1].is_zero() {
+                let m = if a[0].abs() > a[1].abs() {
+                    a[0].abs()
+                } else {
+                    a[1].abs()
+                };
+                out.push((Violated::Frictionless, Some(-m)));
+            }
+        }
+        Cone::Circular { mu } => {
+            let s = p.circular_slack(mu, a);
+            // With α_n < 0 the point may be in the mirrored cone (slack ≥ 0): it still
+            // separates, which is reported above.
+            if s.is_negative() {
+                out.push((Violated::Circular, Some(s)));
+            }
+        }
+        Cone::Pyramid { sides, .. } => {
+            for k in 0..p.faces.len() {
+                if p.face_sign(k, a) == Ordering::Less {
+                    out.push((
+                        Violated::Face {
+                            face: k as u32,
+                            sides: *sides,
+                        },
+                        ratios.map(|r| p.face_slack(k, r, a)),
+                    ));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Evaluates every cone at every set vertex with preload `f0`. O(V·k) cone evaluations.
+pub fn evaluate<F: OrderedField>(
+    prepared: &[Prepared<F>],
+    field_radicand: Option<u64>,
+    vertices: &[SetVertex<F>],
+    f0: &[[F; 3]],
+) -> Evaluation3<F> {
+    let k = prepared.len();
+    let ratios: Vec<Option<[F; 2]>> = prepared
+        .iter()
+        .map(|p| match p.cone {
+            Cone::Pyramid { .. } => p.face_ratios(field_radicand),
+            _ => None,
+        })
+        .collect();
+    let mut per_contact: Vec<Option<Violation3<F>>> = vec![None; k];
+    let mut violations = 0;
+    for (idx, v) in vertices.iter().enumerate() {
+        for i in 0..k {
+            let force = add3(&f0[i], &alpha_of(&v.y, i));
+            let fails = failures(&prepared[i], ratios[i].as_ref(), &force);
+            violations += fails.len();
+            // This pair's reported inequality: the first failure if it is a separation,
+            // else the one with the most negative slack.
+            let mut best: Option<Violation3<F>> = None;
+            for (q, s) in fails {
+                let cand = Violation3 {
+                    vertex: idx,
+                    contact: i,
+                    inequality: q,
+                    slack: s,
+                    force: force.clone(),
+                };
+                if best.as_ref().is_none() || worse(&cand, best.as_ref().expect("some")) {
+                    best = Some(cand);
+                }
+            }
+            if let Some(b) = best {
+                if per_contact[i].as_ref().is_none()
+                    || worse(&b, per_contact[i].as_ref().expect("some"))
+                {
+                    per_contact[i] = Some(b);
+                }
+            }
+        }
+    }
+    let mut worst: Option<Violation3<F>> = None;
+    for v in per_contact.iter().flatten() {
+        if worst.as_ref().is_none() || worse(v, worst.as_ref().expect("some")) {
+            worst = Some(v.clone());
+        }
+    }
+    Evaluation3 {
+        worst,
+        per_contact,
+        violations,
+    }
+}
+
+/// The scales λ ≥ 0 with which λ·f0 passes: [least, greatest] (greatest `None`: unbounded).
+#[derive(Clone, Debug)]
+pub struct PreloadScale3<F> {
+    pub least: Root<F>,
+    pub greatest: Option<Root<F>>,
+}
+
+/// Why the preload scale cannot be computed (it is well defined; its value is not in the
+/// field's terms).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ScaleError {
+    /// A pyramid contact (0-based) whose |u|/|n| or |v|/|n| is not in the field: the face
+    /// slacks, linear in λ, have coefficients outside F.
+    PyramidRatio { contact: usize },
+}
+
+/// A closed interval of reals with endpoints a + b√d (`None`: infinite).
+#[derive(Clone, Debug)]
+struct Span<F> {
+    lo: Option<Root<F>>,
+    hi: Option<Root<F>>,
+}
+
+impl<F: OrderedField> Span<F> {
+    fn all() -> Self {
+        Span { lo: None, hi: None }
+    }
+    fn is_empty(&self) -> bool {
+        matches!((&self.lo, &self.hi), (Some(l), Some(h)) if l > h)
+    }
+    fn meet(&self, o: &Span<F>) -> Span<F> {
+        let lo = match (&self.lo, &o.lo) {
+            (Some(a), Some(b)) => Some(if a >= b { a.clone() } else { b.clone() }),
+            (a, b) => a.clone().or(b.clone()),
+        };
+        let hi = match (&self.hi, &o.hi) {
+            (Some(a), Some(b)) => Some(if a <= b { a.clone() } else { b.clone() }),
+            (a, b) => a.clone().or(b.clone()),
+        };
+        Span { lo, hi }
+    }
+    /// The smallest span containing both (both nonempty).
+    fn hull(&self, o: &Span<F>) -> Span<F> {
+        let lo = match (&self.lo, &o.lo) {
+            (Some(a), Some(b)) => Some(if a <= b { a.clone() } else { b.clone() }),
+            _ => None,
+        };
+        let hi = match (&self.hi, &o.hi) {
+            (Some(a), Some(b)) => Some(if a >= b { a.clone() } else { b.clone() }),
+            _ => None,
+        };
+        Span { lo, hi }
+    }
+}
+
+/// {λ : aλ + b ≥ 0}, or `None` when empty.
+fn linear_span<F: OrderedField>(a: &F, b: &F) -> Option<Span<F>> {
+    if a.is_zero() {
+        return (!b.is_negative()).then(Span::all);
+    }
+    let r = Root::of(-b.clone() / a);
+    Some(if a.is_positive() {
+        Span {
+            lo: Some(r),
+            hi: None,
+        }
+    } else {
+        Span {
+            lo: None,
+            hi: Some(r),
+        }
+    })
+}
+
+/// {λ : λa + b in the closed circular cone of μ}, a closed interval (the cone is convex)
+/// or `None` when empty.
+///
+/// With T(x, z) = (x_u z_u|u|² + x_v z_v|v|²)/|n|², the slip slack at λa + b is
+/// q(λ) = Aλ² + 2Bλ + C, A = μ²a_n² − T(a, a), B = μ²a_n b_n − T(a, b),
+/// C = μ²b_n² − T(b, b), with roots (−B ± √Δ)/A, Δ = B² − AC. {q ≥ 0} is the line's
+/// intersection with the double cone (both nappes): for A > 0 (a inside a nappe) ℝ when
+/// Δ ≤ 0, else (−∞, r₁] ∪ [r₂, ∞); for A < 0 empty when Δ < 0, else [r₁, r₂]; for A = 0 a
+/// half-line from −C/(2B) (or ℝ or ∅ when B = 0). Intersected with {λa_n + b_n ≥ 0} (the
+/// nappe of f_n ≥ 0) at most one piece remains (the result is convex).
+fn circular_span<F: OrderedField>(
+    p: &Prepared<F>,
+    mu: &F,
+    a: &[F; 3],
+    b: &[F; 3],
+) -> Option<Span<F>> {
+    let h = linear_span(&a[2], &b[2])?;
+    let mu2 = mu.clone() * mu;
+    let [ru, rv] = &p.ratios_squared;
+    let t = |x: &[F; 3], z: &[F; 3]| x[0].clone() * &z[0] * ru + x[1].clone() * &z[1] * rv;
+    let qa = mu2.clone() * &a[2] * &a[2] - t(a, a);
+    let qb = mu2.clone() * &a[2] * &b[2] - t(a, b);
+    let qc = mu2 * &b[2] * &b[2] - t(b, b);
+    let disc = qb.clone() * &qb - qa.clone() * &qc;
+    let pieces: Vec<Span<F>> = match qa.sign() {
+        Ordering::Greater | Ordering::Less if disc.is_negative() => {
+            if qa.is_positive() {
+                vec![Span::all()]
+            } else {
+                vec![]
+            }
+        }
+        Ordering::Greater if disc.is_zero() => vec![Span::all()],
+        Ordering::Greater | Ordering::Less => {
+            let mid = -qb.clone() / &qa;
+            let w = F::one() / &qa;
+            // r_minus = mid − w√Δ, r_plus = mid + w√Δ; r_minus < r_plus iff A > 0.
+            let r_minus = Root {
+                a: mid.clone(),
+                b: -w.clone(),
+                d: disc.clone(),
+            };
+            let r_plus = Root {
+                a: mid,
+                b: w,
+                d: disc,
+            };
+            if qa.is_positive() {
+                vec![
+                    Span {
+                        lo: None,
+                        hi: Some(r_minus),
+                    },
+                    Span {
+                        lo: Some(r_plus),
+                        hi: None,
+                    },
+                ]
+            } else {
+                vec![Span {
+                    lo: Some(r_plus),
+                    hi: Some(r_minus),
+                }]
+            }
+        }
+        Ordering::Equal => {
+            let two_b = F::from_i64(2) * &qb;
+            linear_span(&two_b, &qc).into_iter().collect()
+        }
+    };
+    let mut out: Option<Span<F>> = None;
+    for piece in pieces {
+        let m = piece.meet(&h);
+        if m.is_empty() {
+            continue;
+        }
+        // Two nonempty pieces would make the set non-convex: impossible for a convex cone.
+        debug_assert!(out.is_none(), "the line meets the cone in one interval");
+        out = Some(match out {
+            None => m,
+            Some(o) => o.hull(&m),
+        });
+    }
+    out
+}
+
+/// The scales λ ≥ 0 such that λ·f0 + y lies in every closed cone for every set vertex y;
+/// `Ok(None)` when no λ ≥ 0 works.
+///
+/// Linear cones (pyramid faces, α_n ≥ 0): the slack at λf0 + y is λ·slack(f0) + slack(y),
+/// as planar (values need |u|/|n|, |v|/|n| in F, else [`ScaleError::PyramidRatio`] — unless
+/// the contact has no preload, when only y's verdict matters). A frictionless contact's tangential equality λf0_u + y_u = 0 (y_u = 0)
+/// forces λ = 0 when f0_u ≠ 0. Circular cones: [`circular_span`] per vertex. The least λ is
+/// the largest left endpoint (and 0), the greatest the smallest right endpoint.
+pub fn preload_scale<F: OrderedField>(
+    prepared: &[Prepared<F>],
+    field_radicand: Option<u64>,
+    vertices: &[SetVertex<F>],
+    f0: &[[F; 3]],
+) -> Result<Option<PreloadScale3<F>>, ScaleError> {
+    let zero = F::zero();
+    let mut span = Span {
+        lo: Some(Root::of(zero.clone())),
+        hi: None,
+    };
+    for (i, p) in prepared.iter().enumerate() {
+        let a = &f0[i];
+        let unloaded = a.iter().all(|x| x.is_zero());
+        // Face slacks as values need |u|/|n|, |v|/|n| ∈ F; without a preload at this
+        // contact only their signs at y matter (λ does not act), which are exact anyway.
+        let ratios = match p.cone {
+            Cone::Pyramid { .. } if !unloaded => Some(
+                p.face_ratios(field_radicand)
+                    .ok_or(ScaleError::PyramidRatio { contact: i })?,
+            ),
+            _ => None,
+        };
+        if matches!(p.cone, Cone::Frictionless) && (!a[0].is_zero() || !a[1].is_zero()) {
+            span = span.meet(&Span {
+                lo: None,
+                hi: Some(Root::of(zero.clone())),
+            });
+        }
+        for v in vertices {
+            let b = alpha_of(&v.y, i);
+            let s = match &p.cone {
+                Cone::Circular { mu } => circular_span(p, mu, a, &b),
+                Cone::Frictionless => linear_span(&a[2], &b[2]),
+                Cone::Pyramid { .. } if unloaded => (p.violation(&b).is_none()).then(Span::all),
+                Cone::Pyramid { .. } => {
+                    let r = ratios.as_ref().expect("pyramid ratios");
+                    let mut s = linear_span(&a[2], &b[2]);
+                    for k in 0..p.faces.len() {
+                        s = match (
+                            s,
+                            linear_span(&p.face_slack(k, r, a), &p.face_slack(k, r, &b)),
+                        ) {
+                            (Some(x), Some(y)) => Some(x.meet(&y)),
+                            _ => None,
+                        };
+                    }
+                    s
+                }
+            };
+            let Some(s) = s else {
+                return Ok(None);
+            };
+            span = span.meet(&s);
+            if span.is_empty() {
+                return Ok(None);
+            }
+        }
+    }
+    Ok(Some(PreloadScale3 {
+        least: span.lo.expect("bounded below by 0"),
+        greatest: span.hi,
+    }))
+}
+
+/// A value a + b√d in the report grammar: in F when it lies there (printed as F prints),
+/// else over Q as `a+b*sqrt(D)` (D square-free, [`RationalSurd`]); `None` when F = Q(√d)
+/// and the value is outside it (a nested or second radical).
+pub fn root_text<F: OrderedField>(r: &Root<F>, field_radicand: Option<u64>) -> Option<String> {
+    if let Some(x) = r.in_field(field_radicand) {
+        return Some(x.exact_string());
+    }
+    if field_radicand.is_some() {
+        return None;
+    }
+    r.over_q().map(|s: RationalSurd| s.text())
+}
+
+/// The 3-D analogue of the paper's rule (18) (Lemma 5.1) for one contact, squared.
+///
+/// Planar (18): f0_n > 2·max(−m, M)/((1 − s)μ), s = |f0_t|/(μ f0_n); the proof's version
+/// f0_n > (2/(1 − s))·max(−m, M/μ). The proof carries over to a circular cone word for word
+/// with |f_t| the Euclidean norm of the tangential force (a norm: the triangle inequality
+/// |f0_t + y_t| ≤ |f0_t| + |y_t| is all it uses), in α units: |f_t|/|n| =
+/// √((α_u²|u|² + α_v²|v|²)/|n|²). M = max |Δf_t|/|n| and s are square roots of field values
+/// (M² = `max_tangential_squared`, s² = σ = T(f0)/(μ² f0_n²)), so the thresholds are given
+/// squared (f0_n > 0, so f0_n > θ ⇔ f0_n² > θ²):
+/// θ² = 4·max(−m, M)²/((1 − s)²μ²) and θ² = 4·max(m², M²/μ²)/(1 − s)² (m² only when
+/// m < 0), with 1/(1 − s)² = (1 + σ + 2√σ)/(1 − σ)²: values a + b√σ.
+#[derive(Clone, Debug)]
+pub struct Lemma51Squared<F> {
+    /// σ = s²; `None` when undefined (μ = 0, frictionless or pyramid contact, or f0_n ≤ 0).
+    pub s_squared: Option<F>,
+    /// Rule (18) as printed, squared; `None` when σ is undefined or ≥ 1.
+    pub printed_squared: Option<Root<F>>,
+    /// As the proof derives it, squared; same conditions.
+    pub as_proved_squared: Option<Root<F>>,
+}
+
+/// The squared rule (18) per contact ([`Lemma51Squared`]); `preload` `None`: s = 0.
+pub fn lemma_5_1_squared<F: OrderedField>(
+    prepared: &[Prepared<F>],
+    extremes: &[Extremes3<F>],
+    preload: Option<&[[F; 3]]>,
+) -> Vec<Lemma51Squared<F>> {
+    prepared
+        .iter()
+        .zip(extremes)
+        .enumerate()
+        .map(|(i, (p, e))| {
+            let none = Lemma51Squared {
+                s_squared: None,
+                printed_squared: None,
+                as_proved_squared: None,
+            };
+            // For circular cones only: the proof bounds |f_t| by the Euclidean norm, which an
+            // inscribed pyramid does not bound by μ f_n.
+            let Cone::Circular { mu } = &p.cone else {
+                return none;
+            };
+            if !mu.is_positive() {
+                return none;
+            }
+            let mu2 = mu.clone() * mu;
+            let sigma = match preload {
+                None => F::zero(),
+                Some(f0) => {
+                    let a = &f0[i];
+                    if !a[2].is_positive() {
+                        return none;
+                    }
+                    p.tangential_squared(a) / &(mu2.clone() * &a[2] * &a[2])
+                }
+            };
+            if sigma >= F::one() {
+                return Lemma51Squared {
+                    s_squared: Some(sigma),
+                    printed_squared: None,
+                    as_proved_squared: None,
+                };
+            }
+            let m2 = if e.min_normal.is_negative() {
+                e.min_normal.clone() * &e.min_normal
+            } else {
+                F::zero()
+            };
+            let big2 = &e.max_tangential_squared;
+            let max2 = |x: &F, y: &F| if x > y { x.clone() } else { y.clone() };
+            let four = F::from_i64(4);
+            // 1/(1 − s)² = (1 + σ)/(1 − σ)² + (2/(1 − σ)²)√σ.
+            let om = F::one() - &sigma;
+            let om2 = om.clone() * &om;
+            let scaled = |k: F| Root {
+                a: k.clone() * &(F::one() + &sigma) / &om2,
+                b: k * &F::from_i64(2) / &om2,
+                d: sigma.clone(),
+            };
+            let printed = scaled(four.clone() * &max2(&m2, big2) / &mu2);
+            let as_proved = scaled(four * &max2(&m2, &(big2.clone() / &mu2)));
+            Lemma51Squared {
+                s_squared: Some(sigma),
+                printed_squared: Some(printed),
+                as_proved_squared: Some(as_proved),
+            }
+        })
+        .collect()
+}
+
+/// The complete 3-D sign-off.
+#[derive(Clone, Debug)]
+pub struct Signoff3<F> {
+    pub vertices: Vec<SetVertex<F>>,
+    pub extremes: Vec<Extremes3<F>>,
+    pub evaluation: Evaluation3<F>,
+    /// `Ok(None)`: no λ ≥ 0 passes.
+    pub preload_scale: Result<Option<PreloadScale3<F>>, ScaleError>,
+    pub lemma_5_1: Vec<Lemma51Squared<F>>,
+}
+
+impl<F: OrderedField> Signoff3<F> {
+    pub fn passes(&self) -> bool {
+        self.evaluation.worst.is_none()
+    }
+}
+
+/// Runs the whole sign-off: set vertices, extremes, verdict, preload scale, rule (18).
+pub fn sign_off3<F: OrderedField>(s: &Setup3<F>) -> Result<Signoff3<F>, Unbalanced> {
+    let vertices = set_vertices(&s.grasp, &s.wrenches)?;
+    let prepared = s.prepared();
+    let f0 = s.preload_or_zero();
+    let ext = extremes(&prepared, &vertices);
+    let evaluation = evaluate(&prepared, s.field_radicand, &vertices, &f0);
+    let preload_scale = preload_scale(&prepared, s.field_radicand, &vertices, &f0);
+    let lemma = lemma_5_1_squared(&prepared, &ext, s.preload.as_deref());
+    Ok(Signoff3 {
+        vertices,
+        extremes: ext,
+        evaluation,
+        preload_scale,
+        lemma_5_1: lemma,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use polybound_exact::Rational;
+
+    fn r(v: i64) -> Rational {
+        Rational::from_i64(v)
+    }
+    fn unit() -> Frame<Rational> {
+        Frame {
+            u: [r(1), r(0), r(0)],
+            v: [r(0), r(1), r(0)],
+            n: [r(0), r(0), r(1)],
+        }
+    }
+    fn circ(mu: i64) -> Prepared<Rational> {
+        Prepared::new(&Cone::Circular { mu: r(mu) }, &unit())
+    }
+    fn vertex(y: [i64; 3]) -> SetVertex<Rational> {
+        SetVertex {
+            wrench: 0,
+            basis: vec![],
+            y: y.iter().map(|&v| r(v)).collect(),
+        }
+    }
+    fn scale(
+        p: &Prepared<Rational>,
+        f0: [i64; 3],
+        ys: &[[i64; 3]],
+    ) -> Option<(String, Option<String>)> {
+        let vs: Vec<_> = ys.iter().map(|&y| vertex(y)).collect();
+        let f0 = [[r(f0[0]), r(f0[1]), r(f0[2])]];
+        preload_scale(std::slice::from_ref(p), None, &vs, &f0)
+            .unwrap()
+            .map(|s| {
+                (
+                    root_text(&s.least, None).unwrap(),
+                    s.greatest.map(|g| root_text(&g, None).unwrap()),
+                )
+            })
+    }
+
+    #[test]
+    fn circular_scales_by_hand() {
+        let p = circ(1);
+        // f = λ(0,0,1) + y, μ = 1: y = (2,0,0) needs λ ≥ 2; y = (3,4,−1) needs λ − 1 ≥ 5;
+        // y = (1,1,0) needs λ ≥ √2; the largest of these is 6.
+        assert_eq!(scale(&p, [0, 0, 1], &[[2, 0, 0]]), Some(("2".into(), None)));
+        assert_eq!(
+            scale(&p, [0, 0, 1], &[[3, 4, -1]]),
+            Some(("6".into(), None))
+        );
+        assert_eq!(
+            scale(&p, [0, 0, 1], &[[1, 1, 0]]),
+            Some(("sqrt(2)".into(), None))
+        );
+        assert_eq!(
+            scale(&p, [0, 0, 1], &[[1, 1, 0], [3, 4, -1], [2, 0, 0]]),
+            Some(("6".into(), None))
+        );
+        // f = λ(1,0,2) + (0,3,0), μ = 1: λ² + 9 ≤ 4λ² ⇔ λ ≥ √3.
+        assert_eq!(
+            scale(&p, [1, 0, 2], &[[0, 3, 0]]),
+            Some(("sqrt(3)".into(), None))
+        );
+        // f = λ(1,0,2) + (1,0,0): (λ+1)² ≤ 4λ² ⇔ λ ≥ 1 (the other root −1/3 is on the
+        // mirrored nappe).
+        assert_eq!(scale(&p, [1, 0, 2], &[[1, 0, 0]]), Some(("1".into(), None)));
+        // A preload outside the cone, (2,0,1): f = (2λ, 0, λ+1) needs 2λ ≤ λ+1: [0, 1].
+        assert_eq!(
+            scale(&p, [2, 0, 1], &[[0, 0, 1]]),
+            Some(("0".into(), Some("1".into())))
+        );
+        // … and with y = 0 only λ = 0 (λa is outside for every λ > 0).
+        assert_eq!(
+            scale(&p, [2, 0, 1], &[[0, 0, 0]]),
+            Some(("0".into(), Some("0".into())))
+        );
+        // … and with y = (0,0,−1) nothing: λ = 0 separates, λ > 0 slips.
+        assert_eq!(scale(&p, [2, 0, 1], &[[0, 0, -1]]), None);
+        // On the boundary, a = (1,0,1): f = (λ, 1, λ): λ² + 1 ≤ λ²: never.
+        assert_eq!(scale(&p, [1, 0, 1], &[[0, 1, 0]]), None);
+        // … f = (λ, 0, λ + 1): λ² ≤ (λ+1)² ⇔ λ ≥ −1/2: every λ ≥ 0.
+        assert_eq!(scale(&p, [1, 0, 1], &[[0, 0, 1]]), Some(("0".into(), None)));
+        // No preload: 0 when y passes, nothing otherwise.
+        assert_eq!(scale(&p, [0, 0, 0], &[[1, 0, 1]]), Some(("0".into(), None)));
+        assert_eq!(scale(&p, [0, 0, 0], &[[2, 0, 1]]), None);
+        // μ = 2, f = λ(0,0,1) + (1,1,1): 2 ≤ 4(λ+1)² ⇔ λ ≥ √2/2 − 1 < 0: 0.
+        assert_eq!(
+            scale(&circ(2), [0, 0, 1], &[[1, 1, 1]]),
+            Some(("0".into(), None))
+        );
+        // μ = 2, f = λ(0,0,1) + (3,0,−1): 9 ≤ 4(λ−1)² ⇔ λ ≥ 5/2.
+        assert_eq!(
+            scale(&circ(2), [0, 0, 1], &[[3, 0, -1]]),
+            Some(("5/2".into(), None))
+        );
+        // μ = 3, f = λ(1,0,1) + (0,1,0): λ² + 1 ≤ 9λ² ⇔ λ ≥ 1/√8 = (1/4)√2.
+        assert_eq!(
+            scale(&circ(3), [1, 0, 1], &[[0, 1, 0]]),
+            Some(("1/4*sqrt(2)".into(), None))
+        );
+    }
+
+    #[test]
+    fn frictionless_and_pyramid_scales_by_hand() {
+        let fr = Prepared::new(&Cone::<Rational>::Frictionless, &unit());
+        assert_eq!(
+            scale(&fr, [0, 0, 2], &[[0, 0, -3]]),
+            Some(("3/2".into(), None))
+        );
+        // A tangential preload on a frictionless contact passes only at λ = 0.
+        assert_eq!(
+            scale(&fr, [1, 0, 2], &[[0, 0, 3]]),
+            Some(("0".into(), Some("0".into())))
+        );
+        // The square pyramid (N = 4): generators μ(±1, 0, ·), μ(0, ±1, ·) + n, so its faces
+        // are ±α_u ± α_v ≤ μα_n (face 1: h = (s0 − s1, c1 − c0, μ(c0 s1 − s0 c1)) =
+        // (−1, −1, μ)). μ = 1, f = λ(0,0,1) + (1,1,0) needs 2 ≤ λ (the circle needed √2).
+        let py = Prepared::new(&Cone::Pyramid { mu: r(1), sides: 4 }, &unit());
+        assert_eq!(
+            scale(&py, [0, 0, 1], &[[1, 1, 0]]),
+            Some(("2".into(), None))
+        );
+        assert_eq!(
+            scale(&py, [0, 0, 1], &[[1, 0, 0]]),
+            Some(("1".into(), None))
+        );
+    }
+
+    #[test]
+    fn rule_18_squared_by_hand() {
+        let p = [circ(2)];
+        let e = [Extremes3 {
+            min_normal: r(-1),
+            min_normal_at: 0,
+            max_tangential_squared: r(9),
+            max_tangential_squared_at: 0,
+        }];
+        // μ = 2, M = 3, m = −1, no preload: printed 2·3/2 = 3 → 9; proved 2·max(1, 3/2) = 3
+        // → 9.
+        let l = &lemma_5_1_squared(&p, &e, None)[0];
+        assert_eq!(l.s_squared, Some(r(0)));
+        assert_eq!(
+            root_text(l.printed_squared.as_ref().unwrap(), None).unwrap(),
+            "9"
+        );
+        assert_eq!(
+            root_text(l.as_proved_squared.as_ref().unwrap(), None).unwrap(),
+            "9"
+        );
+        // Preload (1, 0, 1): s = 1/2 exactly (σ = 1/4): thresholds double → 36.
+        let f0 = [[r(1), r(0), r(1)]];
+        let l = &lemma_5_1_squared(&p, &e, Some(&f0))[0];
+        assert_eq!(l.s_squared, Some(Rational::new(1.into(), 4.into())));
+        assert_eq!(
+            root_text(l.printed_squared.as_ref().unwrap(), None).unwrap(),
+            "36"
+        );
+        // Preload (1, 1, 1): σ = 2/4 = 1/2, s = √2/2, θ² = 9/(1 − √2/2)² = 9·(6 + 4√2)
+        // = 54 + 36√2.
+        let f0 = [[r(1), r(1), r(1)]];
+        let l = &lemma_5_1_squared(&p, &e, Some(&f0))[0];
+        assert_eq!(
+            root_text(l.printed_squared.as_ref().unwrap(), None).unwrap(),
+            "54+36*sqrt(2)"
+        );
+        // m dominates: m = −4, M = 1, μ = 2: printed (2·4/2)² = 16, proved (2·4)² = 64.
+        let e2 = [Extremes3 {
+            min_normal: r(-4),
+            min_normal_at: 0,
+            max_tangential_squared: r(1),
+            max_tangential_squared_at: 0,
+        }];
+        let l = &lemma_5_1_squared(&p, &e2, None)[0];
+        assert_eq!(
+            root_text(l.printed_squared.as_ref().unwrap(), None).unwrap(),
+            "16"
+        );
+        assert_eq!(
+            root_text(l.as_proved_squared.as_ref().unwrap(), None).unwrap(),
+            "64"
+        );
+        // s ≥ 1 and f0_n ≤ 0: no threshold.
+        let f0 = [[r(2), r(0), r(1)]];
+        assert!(lemma_5_1_squared(&p, &e, Some(&f0))[0]
+            .printed_squared
+            .is_none());
+        let f0 = [[r(0), r(0), r(0)]];
+        assert!(lemma_5_1_squared(&p, &e, Some(&f0))[0].s_squared.is_none());
+    }
+
+    #[test]
+    fn separations_come_before_slips() {
+        let p = [circ(1)];
+        let vs = [vertex([10, 0, 1]), vertex([0, 0, -1])];
+        let e = evaluate(&p, None, &vs, &[[r(0), r(0), r(0)]]);
+        let w = e.worst.unwrap();
+        assert_eq!((w.vertex, w.inequality), (1, Violated::Normal));
+        assert_eq!(w.slack, Some(r(-1)));
+        // vertex 0 slips (slack 1 − 100), vertex 1 separates; (0,0,−1) is in the mirrored
+        // nappe, so its circle holds: 2 triples.
+        assert_eq!(e.violations, 2);
+    }
+}
