@@ -188,3 +188,43 @@ fn size_guard_refuses_a_report_that_cannot_fit() {
     assert_eq!(v["contacts"], 200);
     assert_eq!(v["min"].as_array().unwrap().len(), 400);
 }
+
+/// The readable report holds every piece's vertex list; with little memory available
+/// (`POLYBOUND_AVAILABLE_MEMORY`) it is refused from the exact count of those entries,
+/// while `--json`, written piece by piece, still answers — byte for byte what the readable
+/// route's data would print, as tested in crates/core/tests/bound_stream.rs.
+#[test]
+fn readable_report_is_refused_from_its_entry_count_and_json_streams() {
+    let p = "fixtures/paper/example3.json";
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_polybound"))
+        .args(["bound", p])
+        .env("POLYBOUND_AVAILABLE_MEMORY", "40000")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    // Example 3 (k = 3, in Q(√3)), half of 40 000 bytes = 20 000 allowed, 139 bytes per
+    // held value in the readable report: the C(6, 3) = 20 bases × 6 values fit (16 680), the
+    // bound #topes × #bases ≤ 32 × 20 entries does not, so the entries are counted: the 6
+    // pieces list 36 vertices in all (tests/snapshots' Example 3 report), 36 × 6 × 139 =
+    // 30 024 bytes > 20 000.
+    assert!(
+        err.contains("example3.json: contacts: the readable report would hold 36 vertex entries"),
+        "{err}"
+    );
+    assert!(
+        err.contains("pass --json (written piece by piece)"),
+        "{err}"
+    );
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_polybound"))
+        .args(["bound", p, "--json"])
+        .env("POLYBOUND_AVAILABLE_MEMORY", "2000000")
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -294,8 +294,63 @@ mod summary {
         EveryPiece,
     }
 
-    /// Available memory: `MemAvailable` of /proc/meminfo, or 4 GiB where there is none.
+    /// The in-memory report (readable text, `--algorithm simplex`) holds every piece's
+    /// vertex list: Σ_pieces |vertices| entries of 2k values. Bounded by #topes × #bases
+    /// (2 + 2k(2k − 1) topes, C(2k, 3) bases); where that bound does not fit, the entries
+    /// are counted exactly by the lean route (`geometry::lean`, which holds the vertices
+    /// once) before the report is built, so a report beyond memory exits 2 instead of being
+    /// killed by the system (k = 30: > 24 GB).
+    fn every_piece_guard(a: &BoundArgs, g: &Grasp<Quadratic>, limit: u64) -> Result<(), String> {
+        let k = g.contacts.len() as u64;
+        let n = 2 * k;
+        let bases = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
+        let topes = 2 + n * n.saturating_sub(1);
+        let need = |entries: u64| {
+            entries
+                .saturating_mul(n)
+                .saturating_mul(BYTES_PER_COORDINATE)
+        };
+        if need(topes.saturating_mul(bases)) <= limit {
+            return Ok(());
+        }
+        let Ok((w, _)) = wrench(a, g) else {
+            return Ok(()); // the full route reports the error itself
+        };
+        fn entries<F: OrderedField>(g: &Grasp<Quadratic>, w: &[Quadratic; 3]) -> Option<u64> {
+            let (gm, wf) = in_field::<F>(g, w);
+            polybound_geometry::lean::lean_bound(&gm, &wf)
+                .ok()
+                .map(|b| b.entry_count() as u64)
+        }
+        let count = match g.radicand {
+            None => entries::<Rational>(g, &w),
+            Some(_) => entries::<Quadratic>(g, &w),
+        };
+        let Some(count) = count else {
+            return Ok(()); // unbalanced: the full route reports it
+        };
+        if need(count) <= limit {
+            return Ok(());
+        }
+        let mib = |b: u64| b >> 20;
+        Err(format!(
+            "{}: contacts: the readable report would hold {count} vertex entries (every piece lists its vertices) with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {BYTES_PER_COORDINATE} bytes), more than half of the {} MiB available; pass --json (written piece by piece) or --summary for counts and extremes",
+            a.common.file.display(),
+            mib(need(count)),
+            mib(available()),
+        ))
+    }
+
+    /// Available memory: `POLYBOUND_AVAILABLE_MEMORY` (bytes) when set — a cap for shared
+    /// machines and job arrays, and how the tests reach the guard — else `MemAvailable` of
+    /// /proc/meminfo, or 4 GiB where there is none.
     fn available() -> u64 {
+        if let Some(b) = std::env::var("POLYBOUND_AVAILABLE_MEMORY")
+            .ok()
+            .and_then(|v| v.trim().parse::<u64>().ok())
+        {
+            return b;
+        }
         std::fs::read_to_string("/proc/meminfo")
             .ok()
             .and_then(|t| {
@@ -312,6 +367,15 @@ mod summary {
     /// the number of bases, where that path does not apply). The guard fires above half
     /// of the available memory.
     pub fn size_guard(a: &BoundArgs, g: &Grasp<Quadratic>, held: Held) -> Result<(), String> {
+        vertices_guard(a, g, held)?;
+        if held == Held::EveryPiece && !polybound_core::stiffness::is_known(g) {
+            every_piece_guard(a, g, available() / 2)?;
+        }
+        Ok(())
+    }
+
+    /// The distinct vertices alone, at `held`'s bytes per value, must fit.
+    fn vertices_guard(a: &BoundArgs, g: &Grasp<Quadratic>, held: Held) -> Result<(), String> {
         let n = 2 * g.contacts.len() as u64;
         let bases = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
         let limit = available() / 2;

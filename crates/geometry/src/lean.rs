@@ -55,6 +55,15 @@ impl<F: OrderedField> LeanBound<F> {
             .map(move |i| &self.vertices[i])
     }
 
+    /// Σ over the pieces of their vertex counts: the vertex entries an in-memory report
+    /// holds. O(#pieces · #vertices · k/64).
+    pub fn entry_count(&self) -> usize {
+        self.pieces
+            .iter()
+            .map(|p| self.index.members(&p.tope).len())
+            .sum()
+    }
+
     /// The piece with its vertex list, as [`crate::bound`] gives it.
     pub fn piece(&self, p: &LeanPiece) -> Piece<F> {
         Piece {

@@ -46,6 +46,8 @@ proptest! {
                 prop_assert_eq!(full.interior_quadrants, lean.interior_quadrants);
                 prop_assert_eq!(&full.vertices, &lean.vertices);
                 prop_assert_eq!(&full.min_norm_solution, &lean.min_norm_solution);
+                let entries: usize = full.pieces.iter().map(|p| p.vertices.len()).sum();
+                prop_assert_eq!(lean.entry_count(), entries);
                 let pieces: Vec<_> = lean.pieces.iter().map(|p| lean.piece(p)).collect();
                 prop_assert_eq!(full.pieces, pieces);
             }
