@@ -89,6 +89,16 @@ fn every_fixture_certificate_verifies() {
         if f.contains("signoff/") {
             assert_eq!(c["verdict"], expect, "{f}");
         }
+        // The readable line says what was re-derived, and no least preload scale (a 3-D
+        // certificate carries none).
+        let path = dir.join(format!("c{i}.json"));
+        let o = run(&["verify", path.to_str().unwrap()]);
+        let text = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            text.contains("extremes and verdict re-derived (three-dimensional)"),
+            "{text}"
+        );
+        assert!(!text.contains("min_preload_scale"), "{text}");
     }
 }
 

@@ -23,7 +23,8 @@ pub fn run(a: VerifyArgs) -> Result<u8, String> {
         .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     // A three-dimensional certificate (`"dimension": 3`, docs/spatial.md) goes to the
     // verifier's own 3-D re-check; every other text takes the planar path unchanged.
-    let verdict = if polybound_verify::spatial::is_spatial(&text) {
+    let spatial = polybound_verify::spatial::is_spatial(&text);
+    let verdict = if spatial {
         polybound_verify::spatial::verify3(&text)
     } else {
         verify(&text)
@@ -49,13 +50,21 @@ pub fn run(a: VerifyArgs) -> Result<u8, String> {
     } else {
         match &verdict {
             Verdict::Valid(s) => crate::cmd::emitln(&format!(
-                "{}: valid certificate: verdict {}, {} vertices at {} wrench vertex(es) re-solved from their bases, completeness proved by solving all {} nonsingular bases; extremes, verdict and min_preload_scale ({}) re-derived",
+                "{}: valid certificate: verdict {}, {} vertices at {} wrench vertex(es) re-solved from their bases, completeness proved by solving all {} nonsingular bases; {}",
                 path.display(),
                 s.verdict,
                 s.vertices,
                 s.wrench_vertices,
                 s.bases,
-                s.min_preload_scale.as_deref().unwrap_or("null")
+                if spatial {
+                    // A 3-D certificate carries no least preload scale (docs/spatial.md).
+                    "extremes and verdict re-derived (three-dimensional)".to_string()
+                } else {
+                    format!(
+                        "extremes, verdict and min_preload_scale ({}) re-derived",
+                        s.min_preload_scale.as_deref().unwrap_or("null")
+                    )
+                }
             )),
             Verdict::Invalid(r) => crate::cmd::emitln(&format!("{}: INVALID certificate: {r}", path.display())),
         }
