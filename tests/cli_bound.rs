@@ -269,9 +269,12 @@ fn timeout_ends_work_with_exit_2() {
     let path = dir.join("big-grasp.json");
     std::fs::write(&path, text).unwrap();
     let start = std::time::Instant::now();
+    // A memory cap far above the report's size keeps the size guard (which counts the
+    // vertices, fast at k = 150) from answering first: the work itself must hit the budget.
     let o = Command::new(env!("CARGO_BIN_EXE_polybound"))
         .args(["bound", "--timeout", "0.2"])
         .arg(&path)
+        .env("POLYBOUND_AVAILABLE_MEMORY", "1000000000000000000")
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
