@@ -241,6 +241,8 @@ fn help_teaches() {
         "--algorithm",
         "--wrench-vertex",
         "FILE",
+        "POLYBOUND_AVAILABLE_MEMORY",
+        "docs/spatial.md",
     ] {
         assert!(h.contains(needle), "bound --help lacks {needle}:\n{h}");
     }

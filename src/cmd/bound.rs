@@ -33,7 +33,10 @@ pub struct BoundArgs {
     #[arg(long, conflicts_with = "wrench_vertex")]
     pub whole_set: bool,
     /// Counts and extremes only (topes, vertices, least and greatest value of every
-    /// coordinate over P̄): no pieces or vertex list, so it runs in O(k) memory.
+    /// coordinate over P̄): no pieces or vertex list, so it runs in O(k) memory. Without
+    /// it, `--json` is written piece by piece (the vertices held once), and a report that
+    /// would not fit in half of the available memory exits 2 before any work
+    /// (POLYBOUND_AVAILABLE_MEMORY=BYTES overrides /proc/meminfo's MemAvailable).
     #[arg(long, conflicts_with = "whole_set")]
     pub summary: bool,
 }

@@ -36,7 +36,7 @@ impl EngineArg {
 
 #[derive(clap::Args, Debug)]
 pub struct Common {
-    /// The grasp file (JSON, see SPEC.md).
+    /// The grasp file (JSON, see SPEC.md; three-dimensional files: docs/spatial.md).
     pub file: PathBuf,
     /// Print the machine report (JSON) on stdout instead of the readable one.
     #[arg(long)]
