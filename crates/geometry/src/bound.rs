@@ -113,9 +113,9 @@ pub fn bound<F: OrderedField>(
     })
 }
 
-/// A nonempty U ∩ K̄_X, described by either route.
+/// A nonempty U ∩ K̄_X, described by either route (the planar and the 3-D engine alike).
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub(crate) struct TopePiece<F> {
+pub struct TopePiece<F> {
     pub signs: SignVector,
     pub dimension: usize,
     pub facets: Vec<usize>,
@@ -124,7 +124,7 @@ pub(crate) struct TopePiece<F> {
 
 /// Distinct relative-interior sign vectors name distinct sets; a set is contained in another
 /// iff its sign vector conforms to the other's. Keep the maximal ones, sorted by sign string.
-pub(crate) fn maximal_pieces<F: OrderedField>(candidates: Vec<TopePiece<F>>) -> Vec<Piece<F>> {
+pub fn maximal_pieces<F: OrderedField>(candidates: Vec<TopePiece<F>>) -> Vec<Piece<F>> {
     let mut by_signs: BTreeMap<String, TopePiece<F>> = BTreeMap::new();
     for c in candidates {
         by_signs.entry(c.signs.to_string()).or_insert(c);

@@ -40,19 +40,9 @@ pub use polybound_geometry::Algorithm;
 use polybound_geometry::SignVector;
 use polybound_simplex::{minimize_standard, Outcome};
 use std::collections::BTreeMap;
-use std::fmt;
 
-/// One maximal piece U ∩ K̄_X.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Piece<F> {
-    /// Signs of the relative interior (0 where the piece lies in y_j = 0).
-    pub signs: SignVector,
-    pub dimension: usize,
-    /// Coordinates j (0-based) whose face {y_j = 0} is nonempty and of dimension one less.
-    pub facets: Vec<usize>,
-    /// Sorted lexicographically.
-    pub vertices: Vec<Vec<F>>,
-}
+/// One maximal piece U ∩ K̄_X: the planar engine's type (signs over all 3k coordinates).
+pub use polybound_geometry::Piece;
 
 /// The bound for one wrench.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -72,32 +62,12 @@ pub struct Bound3<F> {
     pub min_norm_solution: Vec<F>,
 }
 
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum BoundError3 {
-    /// w is outside the range of Ḡ: no contact forces balance it.
-    Unbalanced { rank: usize },
-}
+/// w is outside the range of Ḡ: the planar engine's error, same message.
+pub use polybound_geometry::BoundError as BoundError3;
 
-impl fmt::Display for BoundError3 {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            BoundError3::Unbalanced { rank } => write!(
-                f,
-                "the contacts cannot balance this wrench: the grasp matrix has rank {rank} and the wrench is outside its range"
-            ),
-        }
-    }
-}
-impl std::error::Error for BoundError3 {}
-
-/// A nonempty U ∩ K̄_X described by either route.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub(crate) struct TopePiece<F> {
-    pub signs: SignVector,
-    pub dimension: usize,
-    pub facets: Vec<usize>,
-    pub vertices: Vec<Vec<F>>,
-}
+/// A nonempty U ∩ K̄_X described by either route, and the maximal ones among them: the
+/// planar engine's (pieces keyed by their relative-interior signs, sorted by sign string).
+pub(crate) use polybound_geometry::bound::{maximal_pieces, TopePiece};
 
 /// Computes P̄ for the wrench `w` by the chosen route.
 pub fn bound3<F: OrderedField>(
@@ -208,26 +178,6 @@ fn pieces_by_basis<F: OrderedField>(
                 facets,
                 vertices: vs.into_iter().cloned().collect(),
             }
-        })
-        .collect()
-}
-
-/// Distinct relative-interior sign vectors name distinct sets; a set is contained in
-/// another iff its sign vector conforms to the other's. Keep the maximal ones.
-pub(crate) fn maximal_pieces<F: OrderedField>(candidates: Vec<TopePiece<F>>) -> Vec<Piece<F>> {
-    let mut by_signs: BTreeMap<SignVector, TopePiece<F>> = BTreeMap::new();
-    for c in candidates {
-        by_signs.entry(c.signs.clone()).or_insert(c);
-    }
-    let all: Vec<SignVector> = by_signs.keys().cloned().collect();
-    by_signs
-        .into_values()
-        .filter(|p| !all.iter().any(|s| *s != p.signs && p.signs.conforms_to(s)))
-        .map(|p| Piece {
-            signs: p.signs,
-            dimension: p.dimension,
-            facets: p.facets,
-            vertices: p.vertices,
         })
         .collect()
 }
