@@ -349,14 +349,27 @@ struct Prep {
     /// slack at f0 alone, exact.
     a: Vec<[Rational; 3]>,
     base_fails: Vec<u8>,
-    /// Per contact: c.bits + [`vb_bound`] ≤ 124 for its three inequalities, so the slacks of
-    /// every basic solution are computed in unchecked `i128` without a per-vertex bit count.
-    unchecked: Vec<bool>,
-    /// Per contact: c.bits ≤ 60 for its three inequalities (64-bit products in the slacks
-    /// of vertices whose values are below 2⁶³).
-    narrow_ineq: Vec<bool>,
     /// Every scaled entry of Ḡ and of the wrench vertices is below 2³¹ in magnitude.
     narrow: bool,
+    /// What the first pass reads per touched contact, packed together ([`ContactPrep`]).
+    hot: Vec<ContactPrep>,
+}
+
+/// The per-contact data the first pass reads for every touched contact, in one 80-byte
+/// record (`Prep`'s `ineq` as i64, its `a_sign` and `base_fails`, and two bit-size flags):
+/// at k = 200 the table is 16 KB, where separate vectors spread it over ~60 KB.
+#[derive(Clone, Copy, Debug)]
+struct ContactPrep {
+    /// (p64, kn64, kt64) per inequality (exact when `narrow_ineq`, the only case they are read).
+    k64: [[i64; 3]; 3],
+    /// c.bits ≤ 60 for the three inequalities (64-bit products in the slacks of vertices
+    /// whose values are below 2⁶³).
+    narrow_ineq: bool,
+    /// c.bits + [`vb_bound`] ≤ 124 for the three inequalities, so the slacks of every basic
+    /// solution are computed in unchecked `i128` without a per-vertex bit count.
+    unchecked: bool,
+    a_sign: [Ordering; 3],
+    base_fails: u8,
 }
 
 fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
@@ -459,15 +472,25 @@ fn prepare(s: &Setup<Rational>) -> Option<Prep> {
         .chain(&ws)
         .flatten()
         .all(|x| x.unsigned_abs() < 1 << 31);
-    let unchecked = ineq
+    let unchecked: Vec<bool> = ineq
         .iter()
         .map(|row: &[Ineq; 3]| row.iter().all(|c| c.bits + vb <= 124))
         .collect();
-    let narrow_ineq = ineq
+    let narrow_ineq: Vec<bool> = ineq
         .iter()
         .map(|row: &[Ineq; 3]| row.iter().all(|c| c.bits <= 60))
         .collect();
+    let hot = (0..k)
+        .map(|i| ContactPrep {
+            k64: ineq[i].map(|c: Ineq| [c.p64, c.kn64, c.kt64]),
+            narrow_ineq: narrow_ineq[i],
+            unchecked: unchecked[i],
+            a_sign: a_sign[i],
+            base_fails: base_fails[i],
+        })
+        .collect();
     Some(Prep {
+        hot,
         k,
         cols,
         scale,
@@ -478,8 +501,6 @@ fn prepare(s: &Setup<Rational>) -> Option<Prep> {
         a_sign,
         a: a_all,
         base_fails,
-        unchecked,
-        narrow_ineq,
         narrow,
     })
 }
@@ -753,6 +774,31 @@ fn key(v: &Sv) -> (u32, u8, [u32; 3], [(i128, i128); 3]) {
 
 type DegSet = HashMap<(u32, u8, [u32; 3], [(i128, i128); 3]), Sv>;
 
+/// The hot per-contact running results of [`State`], packed in one 112-byte record so that a
+/// touched contact costs one or two cache lines (k = 200: 22 KB, within L1); the vertices
+/// attaining them, read only on a tie or an update, are kept apart in [`State::at`].
+/// A denominator 0 means "none yet" (real denominators are > 0).
+#[derive(Clone, Copy, Debug, Default)]
+struct Hot {
+    /// (num, den) of the least nonzero y_n.
+    min_num: i128,
+    min_den: i128,
+    /// (|num|, den) of the greatest nonzero |y_t|.
+    max_num: i128,
+    max_den: i128,
+    /// Worst violation from a touching vertex: slack numerator X over D, its class
+    /// (0 separation, 1 slip) and inequality.
+    worst_x: i128,
+    worst_d: i128,
+    worst_class: u8,
+    worst_q: u8,
+}
+
+/// Where in [`State::at`] each extreme's vertex is.
+const AT_MIN: usize = 0;
+const AT_MAX: usize = 1;
+const AT_WORST: usize = 2;
+
 /// The running results over the vertices seen so far.
 #[derive(Clone, Debug)]
 struct State {
@@ -761,17 +807,23 @@ struct State {
     fail_delta: i64,
     coord: Excluding,
     contact: Excluding,
-    /// (num, den, vertex) of the least nonzero y_n per contact.
-    min_n: Vec<Option<(i128, i128, Sv)>>,
-    /// (|num|, den, vertex) of the greatest nonzero |y_t| per contact.
-    max_t: Vec<Option<(i128, i128, Sv)>>,
-    /// Worst violation from a touching vertex per contact: (separation? 0 : 1, X, D, q, vertex).
-    worst: Vec<Option<(u8, i128, i128, u8, Sv)>>,
+    hot: Vec<Hot>,
+    /// Per contact, the vertices attaining min_n, max_t and worst ([`AT_MIN`], …).
+    at: Vec<[Sv; 3]>,
     /// Per (contact, inequality): max of −L/D (a > 0) or min of L/D (a < 0), L = kn N_n + kt N_t.
     ratio: Vec<[Option<(i128, i128)>; 3]>,
     infeasible: bool,
     overflow: bool,
 }
+
+const NO_SV: Sv = Sv {
+    r: 0,
+    len: 0,
+    idx: [0; 3],
+    ord: 0,
+    num: [0; 3],
+    den: 0,
+};
 
 impl State {
     fn new(k: usize) -> Self {
@@ -780,13 +832,44 @@ impl State {
             fail_delta: 0,
             coord: Excluding::empty(false),
             contact: Excluding::empty(true),
-            min_n: vec![None; k],
-            max_t: vec![None; k],
-            worst: vec![None; k],
+            hot: vec![Hot::default(); k],
+            at: vec![[NO_SV; 3]; k],
             ratio: vec![[None; 3]; k],
             infeasible: false,
             overflow: false,
         }
+    }
+
+    /// (num, den, vertex) of the least nonzero y_n of contact i.
+    fn min_n(&self, i: usize) -> Option<(i128, i128, Sv)> {
+        let h = &self.hot[i];
+        (h.min_den != 0).then(|| (h.min_num, h.min_den, self.at[i][AT_MIN]))
+    }
+
+    /// (|num|, den, vertex) of the greatest nonzero |y_t| of contact i.
+    fn max_t(&self, i: usize) -> Option<(i128, i128, Sv)> {
+        let h = &self.hot[i];
+        (h.max_den != 0).then(|| (h.max_num, h.max_den, self.at[i][AT_MAX]))
+    }
+
+    /// (class, X, D, inequality, vertex) of contact i's worst violation by a touching vertex.
+    fn worst(&self, i: usize) -> Option<(u8, i128, i128, u8, Sv)> {
+        let h = &self.hot[i];
+        (h.worst_d != 0).then(|| {
+            (
+                h.worst_class,
+                h.worst_x,
+                h.worst_d,
+                h.worst_q,
+                self.at[i][AT_WORST],
+            )
+        })
+    }
+
+    fn set_worst(&mut self, i: usize, w: (u8, i128, i128, u8, Sv)) {
+        let h = &mut self.hot[i];
+        (h.worst_class, h.worst_x, h.worst_d, h.worst_q) = (w.0, w.1, w.2, w.3);
+        self.at[i][AT_WORST] = w.4;
     }
 
     fn add(&mut self, p: &Prep, v: &Sv) {
@@ -808,40 +891,42 @@ impl State {
                 let odd = -((j & 1) as i128);
                 (v.num[t - 1] & !odd, v.num[t - 1] & odd)
             };
+            let cp = &p.hot[iu];
+            let h = &mut self.hot[iu];
             // `nn != 0 &&` after the comparison (computed either way, without branches on
             // the narrow path): the rarely true outcome is the one branched on.
-            {
-                let better = match &self.min_n[iu] {
-                    None => nn != 0,
-                    Some((a, b, w)) => match cmp_frac(nn, v.den, *a, *b) {
-                        Ordering::Less => nn != 0,
-                        Ordering::Equal => nn != 0 && cmp_sv(v, w) == Ordering::Less,
-                        Ordering::Greater => false,
-                    },
-                };
-                if better {
-                    self.min_n[iu] = Some((nn, v.den, *v));
+            let better = if h.min_den == 0 {
+                nn != 0
+            } else {
+                match cmp_frac(nn, v.den, h.min_num, h.min_den) {
+                    Ordering::Less => nn != 0,
+                    Ordering::Equal => nn != 0 && cmp_sv(v, &self.at[iu][AT_MIN]) == Ordering::Less,
+                    Ordering::Greater => false,
                 }
+            };
+            if better {
+                (h.min_num, h.min_den) = (nn, v.den);
+                self.at[iu][AT_MIN] = *v;
             }
-            {
-                let better = match &self.max_t[iu] {
-                    None => nt != 0,
-                    Some((a, b, w)) => match cmp_frac(nt.abs(), v.den, *a, *b) {
-                        Ordering::Greater => nt != 0,
-                        Ordering::Equal => nt != 0 && cmp_sv(v, w) == Ordering::Less,
-                        Ordering::Less => false,
-                    },
-                };
-                if better {
-                    self.max_t[iu] = Some((nt.abs(), v.den, *v));
+            let better = if h.max_den == 0 {
+                nt != 0
+            } else {
+                match cmp_frac(nt.abs(), v.den, h.max_num, h.max_den) {
+                    Ordering::Greater => nt != 0,
+                    Ordering::Equal => nt != 0 && cmp_sv(v, &self.at[iu][AT_MAX]) == Ordering::Less,
+                    Ordering::Less => false,
                 }
+            };
+            if better {
+                (h.max_num, h.max_den) = (nt.abs(), v.den);
+                self.at[iu][AT_MAX] = *v;
             }
             let mut fails = 0i64;
             let fit = |x: i128| x as i64 as i128 == x;
             // cb ≤ 60 and nn, nt, den below 2⁶³: each product below 2¹²³, one 64-bit
             // multiplication each.
-            let narrow = p.narrow_ineq[iu] && fit(nn) && fit(nt) && fit(v.den);
-            let vb = if narrow || p.unchecked[iu] {
+            let narrow = cp.narrow_ineq && fit(nn) && fit(nt) && fit(v.den);
+            let vb = if narrow || cp.unchecked {
                 0
             } else {
                 bits(nn).max(bits(nt)).max(bits(v.den))
@@ -849,42 +934,49 @@ impl State {
             // Without preload on the normal inequality (a = 0, so p = 0 and kt = 0), its slack
             // is kn·nn with kn > 0: it fails iff nn < 0, and its worst violation is the
             // least y_n (the same order and tie-break as `min_n`), set by `finish`.
-            let zero_normal = p.a_sign[iu][0] == Ordering::Equal;
-            let normal_fails = zero_normal && matches!(self.min_n[iu], Some((a, _, _)) if a < 0);
-            for (qi, c) in p.ineq[iu].iter().enumerate() {
+            let zero_normal = cp.a_sign[0] == Ordering::Equal;
+            let normal_fails = zero_normal && h.min_den != 0 && h.min_num < 0;
+            // Kept in a register and written once: `self.infeasible` is behind `&mut self`.
+            let mut infeasible = false;
+            for qi in 0..3 {
                 if qi == 0 && zero_normal {
-                    self.infeasible |= nn < 0;
+                    infeasible |= nn < 0;
                     fails += (nn < 0) as i64;
                     continue;
                 }
                 // |kn·nn + kt·nt + p·den| < 3·2^(cb+vb) ≤ 2^126: no overflow possible.
                 let (l, x) = if narrow {
-                    let l = c.kn64.mul(nn as i64) + c.kt64.mul(nt as i64);
+                    let [p64, kn64, kt64] = cp.k64[qi];
+                    let l = kn64.mul(nn as i64) + kt64.mul(nt as i64);
                     (
                         l,
-                        if c.p64 == 0 {
+                        if p64 == 0 {
                             l
                         } else {
-                            c.p64.mul(v.den as i64) + l
+                            p64.mul(v.den as i64) + l
                         },
                     )
-                } else if c.bits + vb <= 124 {
-                    let l = c.kn * nn + c.kt * nt;
-                    (l, c.p * v.den + l)
                 } else {
-                    let l =
-                        c.kn.checked_mul(nn)
-                            .and_then(|x| c.kt.checked_mul(nt).and_then(|y| x.checked_add(y)));
-                    let x = l.and_then(|l| c.p.checked_mul(v.den).and_then(|pd| pd.checked_add(l)));
-                    let (Some(l), Some(x)) = (l, x) else {
-                        self.overflow = true;
-                        return;
-                    };
-                    (l, x)
+                    let c = &p.ineq[iu][qi];
+                    if c.bits + vb <= 124 {
+                        let l = c.kn * nn + c.kt * nt;
+                        (l, c.p * v.den + l)
+                    } else {
+                        let l =
+                            c.kn.checked_mul(nn)
+                                .and_then(|x| c.kt.checked_mul(nt).and_then(|y| x.checked_add(y)));
+                        let x =
+                            l.and_then(|l| c.p.checked_mul(v.den).and_then(|pd| pd.checked_add(l)));
+                        let (Some(l), Some(x)) = (l, x) else {
+                            self.overflow = true;
+                            return;
+                        };
+                        (l, x)
+                    }
                 };
                 // preload scale
-                match p.a_sign[iu][qi] {
-                    Ordering::Equal => self.infeasible |= l < 0,
+                match cp.a_sign[qi] {
+                    Ordering::Equal => infeasible |= l < 0,
                     Ordering::Greater => {
                         let cand = (-l, v.den);
                         let slot = &mut self.ratio[iu][qi];
@@ -908,12 +1000,29 @@ impl State {
                 // A normal violation at this contact outranks any friction one.
                 if x < 0 && !normal_fails {
                     let class = if qi == 0 { 0u8 } else { 1 };
-                    if worst_better(class, x, v.den, qi as u8, v, &self.worst[iu]) {
-                        self.worst[iu] = Some((class, x, v.den, qi as u8, *v));
+                    let h = &self.hot[iu];
+                    let better = h.worst_d == 0
+                        || worst_better(
+                            class,
+                            x,
+                            v.den,
+                            qi as u8,
+                            v,
+                            &Some((
+                                h.worst_class,
+                                h.worst_x,
+                                h.worst_d,
+                                h.worst_q,
+                                self.at[iu][AT_WORST],
+                            )),
+                        );
+                    if better {
+                        self.set_worst(iu, (class, x, v.den, qi as u8, *v));
                     }
                 }
             }
-            self.fail_delta += fails - p.base_fails[iu] as i64;
+            self.fail_delta += fails - cp.base_fails as i64;
+            self.infeasible |= infeasible;
         }
     }
 
@@ -925,13 +1034,13 @@ impl State {
             if p.a_sign[i][0] != Ordering::Equal {
                 continue;
             }
-            if let Some((nn, den, v)) = self.min_n[i] {
+            if let Some((nn, den, v)) = self.min_n(i) {
                 if nn < 0 {
                     let Some(x) = p.ineq[i][0].kn.checked_mul(nn) else {
                         self.overflow = true;
                         return;
                     };
-                    self.worst[i] = Some((0, x, den, 0, v));
+                    self.set_worst(i, (0, x, den, 0, v));
                 }
             }
         }
@@ -944,36 +1053,38 @@ impl State {
         self.contact = self.contact.merge(o.contact);
         self.infeasible |= o.infeasible;
         self.overflow |= o.overflow;
-        for i in 0..self.min_n.len() {
-            if let Some((a, b, w)) = o.min_n[i] {
-                let better = match &self.min_n[i] {
+        for i in 0..self.hot.len() {
+            if let Some((a, b, w)) = o.min_n(i) {
+                let better = match self.min_n(i) {
                     None => true,
-                    Some((a2, b2, w2)) => match cmp_frac(a, b, *a2, *b2) {
+                    Some((a2, b2, w2)) => match cmp_frac(a, b, a2, b2) {
                         Ordering::Less => true,
-                        Ordering::Equal => cmp_sv(&w, w2) == Ordering::Less,
+                        Ordering::Equal => cmp_sv(&w, &w2) == Ordering::Less,
                         _ => false,
                     },
                 };
                 if better {
-                    self.min_n[i] = o.min_n[i];
+                    (self.hot[i].min_num, self.hot[i].min_den) = (a, b);
+                    self.at[i][AT_MIN] = w;
                 }
             }
-            if let Some((a, b, w)) = o.max_t[i] {
-                let better = match &self.max_t[i] {
+            if let Some((a, b, w)) = o.max_t(i) {
+                let better = match self.max_t(i) {
                     None => true,
-                    Some((a2, b2, w2)) => match cmp_frac(a, b, *a2, *b2) {
+                    Some((a2, b2, w2)) => match cmp_frac(a, b, a2, b2) {
                         Ordering::Greater => true,
-                        Ordering::Equal => cmp_sv(&w, w2) == Ordering::Less,
+                        Ordering::Equal => cmp_sv(&w, &w2) == Ordering::Less,
                         _ => false,
                     },
                 };
                 if better {
-                    self.max_t[i] = o.max_t[i];
+                    (self.hot[i].max_num, self.hot[i].max_den) = (a, b);
+                    self.at[i][AT_MAX] = w;
                 }
             }
-            if let Some(c) = o.worst[i] {
-                if worst_better(c.0, c.1, c.2, c.3, &c.4, &self.worst[i]) {
-                    self.worst[i] = Some(c);
+            if let Some(c) = o.worst(i) {
+                if worst_better(c.0, c.1, c.2, c.3, &c.4, &self.worst(i)) {
+                    self.set_worst(i, c);
                 }
             }
             for q in 0..3 {
@@ -1087,13 +1198,13 @@ pub fn fast_sign_off_with(s: &Setup<Rational>, opts: FastOptions) -> Option<Fast
     for i in 0..k {
         let (jt, jn) = (2 * i, 2 * i + 1);
         let zn = state.coord.missing(jn as u32);
-        let mn = match (state.min_n[i], zn) {
+        let mn = match (state.min_n(i), zn) {
             (Some((a, b, v)), _) if a < 0 => (val(jn, a, b), v),
             (_, Some(z)) => (<Rational as OrderedField>::zero(), z),
             (Some((a, b, v)), None) => (val(jn, a, b), v),
             (None, None) => return None,
         };
-        let mt = match state.max_t[i] {
+        let mt = match state.max_t(i) {
             Some((a, b, v)) => (val(jt, a, b), v),
             None => (<Rational as OrderedField>::zero(), state.coord.g?),
         };
@@ -1105,7 +1216,8 @@ pub fn fast_sign_off_with(s: &Setup<Rational>, opts: FastOptions) -> Option<Fast
     // vertex not touching the contact.
     let mut per_raw: Vec<Option<(u8, Rational, u8, Sv)>> = Vec::with_capacity(k);
     for i in 0..k {
-        let touch = state.worst[i]
+        let touch = state
+            .worst(i)
             .map(|(c, x, d, q, v)| (c, BigRational::new(big(x), &p.q[i] * big(d)), q, v));
         let alone = state.contact.missing(i as u32).and_then(|z| {
             let mut best: Option<(u8, Rational, u8, Sv)> = None;
