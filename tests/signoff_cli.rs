@@ -511,3 +511,56 @@ fn errors_name_the_file_and_field() {
     );
     assert!(!cert.exists());
 }
+
+/// Runs the binary with a memory cap (`POLYBOUND_AVAILABLE_MEMORY`, bytes).
+fn run_capped(args: &[&str], bytes: u64) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(root())
+        .env("POLYBOUND_AVAILABLE_MEMORY", bytes.to_string())
+        .output()
+        .expect("the binary runs")
+}
+
+/// A vertex list beyond memory is refused (exit 2, one message) before it is built: with
+/// `--certificate` (which lists every vertex) and on the generic route (a Q(√2) file), where
+/// the streaming fast path does not apply. A rational file's vertices are counted exactly
+/// (the report's own vertex_count); otherwise bounded by C(2k, 3) bases per wrench vertex.
+#[test]
+fn vertex_lists_beyond_memory_exit_2() {
+    let out = tempdir("memory-guard").join("cert.json");
+    let out = out.to_str().unwrap();
+    // Rational: the milling fixture, counted exactly.
+    let milling = "fixtures/signoff/milling-fixture-clamp-1kN-fails.json";
+    let (report, _) = check_json(milling);
+    let v = report["vertex_count"].as_u64().unwrap();
+    let o = run_capped(&["check", milling, "--certificate", out], 100);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.starts_with(&format!(
+            "polybound: {milling}: contacts: the certificate lists every vertex: {v} vertices of P̄ with 8 coordinates each, at least "
+        )),
+        "{e}"
+    );
+    assert!(e.contains("more than half of the 100 bytes available; drop --certificate"));
+    assert_eq!(e.lines().count(), 1);
+    assert!(!Path::new(out).exists(), "nothing written");
+    // Q(√2), two contacts: not counted, bounded by C(4, 3) = 4 bases and one wrench vertex.
+    let qsqrt2 = "fixtures/signoff/example1-grasp-mu-half-no-preload-exists.json";
+    let o = run_capped(&["check", qsqrt2], 100);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.starts_with(&format!(
+            "polybound: {qsqrt2}: contacts: this file takes the generic route, which lists every vertex (the streaming fast path covers rational files with entries below 2^40 and no stiffness knowledge): up to 4 vertices of P̄ with 4 coordinates each, at least "
+        )),
+        "{e}"
+    );
+    // With room, both run as before.
+    let o = run_capped(&["check", milling, "--certificate", out], 1 << 40);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(Path::new(out).exists());
+    let o = run_capped(&["check", qsqrt2], 1 << 40);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+}

@@ -109,6 +109,7 @@ fn stream_json(
 /// report.
 mod summary {
     use super::BoundArgs;
+    use crate::cmd::available_memory as available;
     use crate::cmd::core_err;
     use polybound_core::bound::chosen_wrenches;
     use polybound_core::{grasp_matrix, Engine};
@@ -342,26 +343,6 @@ mod summary {
             mib(need(count)),
             mib(available()),
         ))
-    }
-
-    /// Available memory: `POLYBOUND_AVAILABLE_MEMORY` (bytes) when set — a cap for shared
-    /// machines and job arrays, and how the tests reach the guard — else `MemAvailable` of
-    /// /proc/meminfo, or 4 GiB where there is none.
-    fn available() -> u64 {
-        if let Some(b) = std::env::var("POLYBOUND_AVAILABLE_MEMORY")
-            .ok()
-            .and_then(|v| v.trim().parse::<u64>().ok())
-        {
-            return b;
-        }
-        std::fs::read_to_string("/proc/meminfo")
-            .ok()
-            .and_then(|t| {
-                t.lines()
-                    .find(|l| l.starts_with("MemAvailable:"))
-                    .and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
-            })
-            .map_or(4 << 30, |kb| kb * 1024)
     }
 
     /// Refuses (exit 2) a full report that would not fit in memory, before building it:

@@ -92,6 +92,74 @@ fn with_witness_placeholder(
     r
 }
 
+/// Bytes the generic route holds per vertex coordinate, at the least: the exact value in
+/// the vertex list (`Rational`: two `BigInt`s).
+const BYTES_PER_COORDINATE: u64 = std::mem::size_of::<Rational>() as u64;
+/// With `--certificate`, also the certificate's string for the value (a `String` with at
+/// least one byte of text on the heap) and at least two bytes of its JSON text (`"0"` is 3).
+const BYTES_PER_CERTIFIED_COORDINATE: u64 =
+    BYTES_PER_COORDINATE + std::mem::size_of::<String>() as u64 + 1 + 2;
+
+/// Refuses (exit 2), before it is built, a generic-route sign-off whose vertex list would
+/// not fit in memory: the streaming fast path holds no list, but `--certificate` (which
+/// lists every vertex), Q(√d) files and grasps outside the fast path's bit bounds do.
+/// V vertices × 2k coordinates × bytes per coordinate is a lower bound on what the route
+/// holds, with V counted exactly by the fast path's summary where it applies, else bounded
+/// by C(2k, 3) bases per wrench vertex. Fires above half of [`super::available_memory`].
+fn size_guard(a: &CheckArgs, g: &Grasp<polybound_exact::Quadratic>) -> Result<(), String> {
+    let n = 2 * g.contacts.len() as u64;
+    let bases = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
+    let wrench_vertices = g.wrench.vertices().len() as u64;
+    let per = if a.certificate.is_some() {
+        BYTES_PER_CERTIFIED_COORDINATE
+    } else {
+        BYTES_PER_COORDINATE
+    };
+    let need = |v: u64| v.saturating_mul(n).saturating_mul(per);
+    let limit = super::available_memory() / 2;
+    if need(bases.saturating_mul(wrench_vertices)) <= limit {
+        return Ok(());
+    }
+    let counted = (g.radicand.is_none() && !polybound_core::stiffness::is_known(g))
+        .then(|| polybound_core::check::setup::<Rational>(g, "check").ok())
+        .flatten()
+        .and_then(|s| {
+            let opts = FastOptions {
+                witness: false,
+                positions: false,
+            };
+            fast_sign_off_with(&s, opts).map(|f| f.vertex_count as u64)
+        });
+    let (count, exact) = match counted {
+        Some(c) => (c, true),
+        None => (bases.saturating_mul(wrench_vertices), false),
+    };
+    if need(count) <= limit {
+        return Ok(());
+    }
+    let size = |b: u64| match b >> 20 {
+        0 => format!("{b} bytes"),
+        m => format!("{m} MiB"),
+    };
+    let what = if a.certificate.is_some() {
+        "the certificate lists every vertex"
+    } else {
+        "this file takes the generic route, which lists every vertex (the streaming fast path covers rational files with entries below 2^40 and no stiffness knowledge)"
+    };
+    let advice = if a.certificate.is_some() {
+        "drop --certificate (the report alone is computed streaming), or certify a smaller grasp"
+    } else {
+        "check a smaller grasp, or give the file's data as rationals"
+    };
+    Err(format!(
+        "{}: contacts: {what}: {}{count} vertices of P̄ with {n} coordinates each, at least {} in memory ({count} × {n} × {per} bytes), more than half of the {} available; {advice}",
+        a.common.file.display(),
+        if exact { "" } else { "up to " },
+        size(need(count)),
+        size(limit * 2),
+    ))
+}
+
 pub fn run(a: CheckArgs) -> Result<u8, String> {
     if a.batch {
         return batch::run(&a.common.file, a.common.engine.engine());
@@ -126,6 +194,7 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
             return Ok(finish(&a, &g, &r, &r));
         }
     }
+    size_guard(&a, &g)?;
     let opts = CheckOptions { engine };
     let out = check_report(&g, &opts).map_err(core_err(file))?;
     if let Some(path) = &a.certificate {

@@ -56,6 +56,27 @@ pub const MAX_CERTIFICATE_BYTES: u64 = 1 << 30;
 /// and meets `MAX_FILE_BYTES` on its own): 1 GiB, some 10⁵ layouts of 10 kB.
 pub const MAX_BATCH_FILE_BYTES: u64 = 1 << 30;
 
+/// Available memory: `POLYBOUND_AVAILABLE_MEMORY` (bytes) when set — a cap for shared
+/// machines and job arrays, and how the tests reach the guards — else `MemAvailable` of
+/// /proc/meminfo, or 4 GiB where there is none. The size guards of `bound` and `check` refuse
+/// (exit 2) a report that would need more than half of it, before building it.
+pub fn available_memory() -> u64 {
+    if let Some(b) = std::env::var("POLYBOUND_AVAILABLE_MEMORY")
+        .ok()
+        .and_then(|v| v.trim().parse::<u64>().ok())
+    {
+        return b;
+    }
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("MemAvailable:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
+        })
+        .map_or(4 << 30, |kb| kb * 1024)
+}
+
 /// Refuses, from its size alone and before reading it, a file beyond `limit` bytes.
 pub fn refuse_beyond(path: &Path, limit: u64, what: &str) -> Result<(), String> {
     let meta =
