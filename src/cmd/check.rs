@@ -21,7 +21,9 @@ pub struct CheckArgs {
     #[command(flatten)]
     pub common: Common,
     /// Also write a certificate (every vertex with its basis, the extremes, the verdict) that
-    /// `polybound verify` re-checks independently.
+    /// `polybound verify` re-checks independently. It lists C(2k, 3) vertices or so per
+    /// wrench vertex: a list beyond half of the available memory (POLYBOUND_AVAILABLE_MEMORY
+    /// bytes, else the system's) is refused with exit 2 before any work.
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Print counts and extremes only (verdict, vertex and violation counts, m and M per
