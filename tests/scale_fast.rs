@@ -440,3 +440,49 @@ fn witness_equals_the_reference_witness() {
     }
     assert!(compared > 200, "only {compared} vertices compared");
 }
+
+/// The stiffness witness at many contacts: on the benchmark grasps of k = 30 and 50 the
+/// failing vertex sits in a thin cell (margins ~10⁻⁶ of the largest |ḡ_j·p|), so ε must go
+/// below 10⁻¹² (the first cap, which reported "found": false there): 10⁻¹⁴ and 10⁻¹³. The
+/// fast path's witness equals the reference search (every tope written out, the primal LP,
+/// eq. (25) from scratch per ε), and its Σ's response, recomputed by `response`, is within
+/// the tolerance of the vertex.
+#[test]
+fn stiffness_witness_is_found_at_many_contacts() {
+    use polybound_crosscheck::cases::benchmark_grasp;
+    use polybound_geometry::response::response;
+    use polybound_signoff::witness::stiffness_witness_reference;
+    for (k, exponent) in [(30usize, 14u32), (50, 13)] {
+        let (g, w): (GraspMatrix<Rational>, [Rational; 3]) =
+            benchmark_grasp(k).exact().expect("rational");
+        let s = polybound_signoff::Setup {
+            grasp: g.clone(),
+            friction: vec![Rational::new(1.into(), 2.into()); k],
+            preload: None,
+            wrench_vertices: vec![w.clone()],
+        };
+        let f = polybound_signoff::fast::fast_sign_off(&s).expect("the fast path applies");
+        let worst = f
+            .signoff
+            .evaluation
+            .worst
+            .as_ref()
+            .expect("the grasp fails");
+        let y = &f.signoff.vertices[worst.vertex].y;
+        let found = f.signoff.stiffness_witness.as_ref().expect("a witness");
+        assert!(found.found(), "k = {k}: no stiffness found");
+        assert_eq!(found.epsilon_exponent, Some(exponent), "k = {k}");
+        assert!(exponent > 12);
+        assert_eq!(found, &stiffness_witness_reference(&g, y, &w), "k = {k}");
+        let sigma: Vec<Rational> = found.stiffness.clone().unwrap();
+        let r = response(&g, &sigma, &w).expect("nonsingular");
+        let dist = r
+            .iter()
+            .zip(y)
+            .map(|(a, b)| (a.clone() - b).abs())
+            .max()
+            .unwrap();
+        assert!(dist <= found.tolerance, "k = {k}");
+        assert_eq!(Some(&dist), found.distance.as_ref());
+    }
+}

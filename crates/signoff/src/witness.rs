@@ -18,8 +18,13 @@ use polybound_geometry::response::response;
 use polybound_geometry::topes::{first_conforming_tope, interior_point, interior_point_lp, topes};
 use polybound_geometry::{GraspMatrix, SignVector};
 
-/// How small ε may get (10^−MAX_EPSILON_EXPONENT).
-pub const MAX_EPSILON_EXPONENT: u32 = 12;
+/// How small ε may get (10^−MAX_EPSILON_EXPONENT). The response converges to y as ε → 0
+/// (exactly: no rounding stops it), but how small ε must be grows with the conditioning of
+/// the vertex's basis and of its cell: the benchmark grasps (`benchmark_grasp(k)`, μ = 1/2)
+/// need 10⁻⁹ at k = 10, 10⁻¹¹ at k = 20, 10⁻¹⁴ at k = 30, 10⁻¹³ at k = 50, 10⁻¹⁸ at k = 100
+/// and 10⁻²⁰ at k = 200 (12, the first cap, left k ≥ 30 without a witness). A rejected ε
+/// costs one 3 × 3 solve and a few coordinates, so the cap is generous.
+pub const MAX_EPSILON_EXPONENT: u32 = 60;
 
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct StiffnessWitness<F> {
@@ -265,16 +270,31 @@ impl<F: OrderedField> SplitGram<F> {
             let dist = max_abs(resp.iter().zip(y).map(|(a, b)| a.clone() - b));
             return (dist <= *tol).then_some(resp);
         };
-        let mut resp = Vec::with_capacity(y.len());
-        for ((c, s), yj) in g.columns.iter().zip(sigma).zip(y) {
-            let r = -(s.clone()
-                * &(c[0].clone() * &q[0] + c[1].clone() * &q[1] + c[2].clone() * &q[2]));
-            if (r.clone() - yj).abs() > *tol {
+        let r = |j: usize| {
+            let c = &g.columns[j];
+            -(sigma[j].clone()
+                * &(c[0].clone() * &q[0] + c[1].clone() * &q[1] + c[2].clone() * &q[2]))
+        };
+        // The support first: while ε is too large, those are the coordinates out of the
+        // tolerance (off the support the response is O(ε)), so a rejected ε costs O(1)
+        // coordinates instead of a scan up to the first support index. Same answer: every
+        // coordinate is tested before a response is returned.
+        let mut resp: Vec<Option<F>> = vec![None; y.len()];
+        let order = (0..y.len())
+            .filter(|&j| !y[j].is_zero())
+            .chain((0..y.len()).filter(|&j| y[j].is_zero()));
+        for j in order {
+            let rj = r(j);
+            if (rj.clone() - &y[j]).abs() > *tol {
                 return None;
             }
-            resp.push(r);
+            resp[j] = Some(rj);
         }
-        Some(resp)
+        Some(
+            resp.into_iter()
+                .map(|x| x.expect("every coordinate"))
+                .collect(),
+        )
     }
 
     /// q with Ḡ diag(σ) Ḡᵀ q = w, if that matrix is nonsingular.
