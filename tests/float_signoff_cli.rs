@@ -34,7 +34,7 @@ fn stderr(o: &Output) -> String {
 }
 
 fn tempdir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
         "polybound-float-signoff-{name}-{}",
         std::process::id()
     ));

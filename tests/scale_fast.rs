@@ -148,7 +148,8 @@ fn grasp_of(rng: &mut Rng, k: usize, grid: bool, wide: bool, boxed: bool, preloa
 }
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("polybound-scale-{name}-{}", std::process::id()));
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("polybound-scale-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d

@@ -86,7 +86,8 @@ fn file(rng: &mut Rng, k: usize, family: u8) -> String {
 
 #[test]
 fn summary_equals_the_full_report() {
-    let d = std::env::temp_dir().join(format!("polybound-scale-summary-{}", std::process::id()));
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("polybound-scale-summary-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     let mut rng = Rng(5);
     let mut compared = 0;
@@ -138,7 +139,8 @@ fn summary_equals_the_full_report() {
 /// `--summary`, which answers.
 #[test]
 fn size_guard_refuses_a_report_that_cannot_fit() {
-    let d = std::env::temp_dir().join(format!("polybound-scale-guard-{}", std::process::id()));
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("polybound-scale-guard-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     let mut rng = Rng(9);
     let contacts: Vec<String> = (0..200)

@@ -150,7 +150,8 @@ fn synthesised_preloads_pass_check() {
 }
 
 fn tempdir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("polybound-signoff-{name}-{}", std::process::id()));
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("polybound-signoff-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     d
 }

@@ -35,7 +35,7 @@ fn json(o: &Output) -> serde_json::Value {
 
 /// A scratch directory of this test process.
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
         "polybound-spatial-check-{}-{name}",
         std::process::id()
     ));

@@ -22,7 +22,7 @@ fn run(args: &[&str]) -> Output {
 }
 
 fn scratch(test: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
         "polybound-spatial-preload-{}-{test}",
         std::process::id()
     ));

@@ -29,7 +29,7 @@ fn stdout(o: &Output) -> String {
 
 /// A directory of this test's own (tests run in parallel: no sharing).
 fn scratch(test: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
+    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
         "polybound-spatial-verify-{}-{test}",
         std::process::id()
     ));

@@ -37,7 +37,8 @@ fn json(o: &Output) -> Value {
 
 /// A scratch file with `text`, unique per test and name.
 fn scratch(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("polybound-stiffness-cli-{}", std::process::id()));
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("polybound-stiffness-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();
@@ -439,12 +440,14 @@ fn unsupported_combinations_are_refused() {
     let o = run(&["bound", f, "--whole-set"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("stiffness_ratio"), "{}", stderr(&o));
-    let cert = std::env::temp_dir().join("polybound-stiffness-cli-cert.json");
+    let cert = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("polybound-stiffness-cli-cert.json");
     let o = run(&["check", f, "--certificate", cert.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--certificate"), "{}", stderr(&o));
     assert!(!cert.exists(), "no certificate may be written");
-    let svg = std::env::temp_dir().join("polybound-stiffness-cli-plot.svg");
+    let svg = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("polybound-stiffness-cli-plot.svg");
     let o = run(&["plot", f, "-o", svg.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("stiffness_ratio"), "{}", stderr(&o));
