@@ -19,6 +19,11 @@
 //!   reports are `String`-valued) each double is its shortest round-trip decimal
 //!   ([`decimal`]): a value in the input grammar that reads back as the same double, bit
 //!   for bit. The binary's text reports use these strings.
+//! - [`float_check`] runs the streaming sign-off (`polybound_float::signoff_fast`) first,
+//!   which gives the materialised route's report bit for bit or declines; only then the
+//!   materialised route (`signoff::sign_off`), refused by [`float_check_within`] when its
+//!   vertex list would exceed a byte limit. Report vertex indices come from the streaming
+//!   path's `index` ([`report_indexed`]).
 //! - There is no float certificate: `CheckOutput::certificate` of a float check is a
 //!   placeholder whose `format` is [`NO_CERTIFICATE`] (and which `verify` rejects); the
 //!   binary refuses `check --engine float --certificate`.
@@ -40,12 +45,24 @@ use polybound_model::{coordinate_labels, Grasp, WrenchSet};
 /// The `format` of the placeholder certificate of a float check (never written).
 pub const NO_CERTIFICATE: &str = "none: the float engine writes no certificate";
 
+/// How small the float witness's ε may get (10^−this), for the text report.
+pub use polybound_float::signoff::MAX_EPSILON_EXPONENT as FLOAT_MAX_EPSILON_EXPONENT;
+
 /// The float sign-off and its report.
+///
+/// From the streaming path (`polybound_float::signoff_fast`) `signoff.vertices` holds only
+/// the vertices the report names; `vertex_index[i]` is the 0-based position of
+/// `signoff.vertices[i]` in the full list of `vertex_count` vertices (from the materialised
+/// route: 0, 1, 2, …).
 #[derive(Clone, Debug)]
 pub struct FloatCheck {
     pub report: CheckReport<f64>,
     pub signoff: FloatSignoff,
     pub setup: FloatSetup,
+    pub vertex_index: Vec<usize>,
+    pub vertex_count: usize,
+    /// Whether the streaming path answered (else the materialised route did).
+    pub streamed: bool,
 }
 
 /// A double as the shortest decimal that reads back as the same double (Rust's round-trip
@@ -179,30 +196,90 @@ fn verdict(pass: bool) -> String {
     if pass { "pass" } else { "fail" }.to_string()
 }
 
-/// The f64 sign-off of the file, as `CheckReport<f64>`.
+/// The f64 sign-off of the file, as `CheckReport<f64>`: [`float_check_within`] without a
+/// memory limit.
 pub fn float_check(g: &Grasp<Quadratic>) -> Result<FloatCheck, CoreError> {
+    float_check_within(g, u64::MAX)
+}
+
+/// A lower bound on the bytes of the materialised route's vertex list: C(2k, 3) basic
+/// solutions of 2k doubles per wrench vertex (saturating).
+pub fn materialised_bytes(s: &FloatSetup) -> u64 {
+    let n = 2 * s.contacts() as u128;
+    let bases = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
+    let bytes = bases * n * 8 * s.wrench_vertices.len() as u128;
+    u64::try_from(bytes).unwrap_or(u64::MAX)
+}
+
+/// The f64 sign-off by the streaming path (`polybound_float::signoff_fast`), which gives
+/// the materialised route's report bit for bit wherever it answers; where it declines, by
+/// the materialised route (`signoff::sign_off`) — unless that would need more than
+/// `limit_bytes` for its vertex list ([`materialised_bytes`]): then an error suggesting the
+/// exact engine, which streams, instead of an allocation the kernel kills.
+pub fn float_check_within(g: &Grasp<Quadratic>, limit_bytes: u64) -> Result<FloatCheck, CoreError> {
     let s = float_setup(g, "check")?;
-    let r = fs::sign_off(&s, &tolerances()).map_err(|e| signoff_error(g, e))?;
-    let report = report(&s, &r);
+    let tol = tolerances();
+    let fast =
+        polybound_float::signoff_fast::fast_sign_off(&s, &tol).map_err(|e| signoff_error(g, e))?;
+    let (r, vertex_index, vertex_count, streamed) = match fast {
+        Some(f) => (f.signoff, f.index, f.vertex_count, true),
+        None => {
+            let need = materialised_bytes(&s);
+            if need > limit_bytes {
+                // the need rounded up, the limit down: never "1 MiB, more than 1 MiB"
+                return Err(CoreError::at(
+                    "",
+                    format!(
+                        "the float engine's streaming path cannot decide this file (a near-tie inside its tolerances, or a rank-2 grasp), and its fallback would need {} MiB for the vertex list, more than the limit of {} MiB: use --engine exact, which streams",
+                        need.div_ceil(1 << 20),
+                        limit_bytes >> 20
+                    ),
+                ));
+            }
+            let r = fs::sign_off(&s, &tol).map_err(|e| signoff_error(g, e))?;
+            let n = r.vertices.len();
+            (r, (0..n).collect(), n, false)
+        }
+    };
+    let report = report_indexed(&s, &r, &vertex_index, vertex_count);
     ensure_finite(&report)?;
     Ok(FloatCheck {
         report,
         signoff: r,
         setup: s,
+        vertex_index,
+        vertex_count,
+        streamed,
     })
 }
 
-fn attained(r: &FloatSignoff, idx: usize) -> AttainedAt<f64> {
+/// Where a vertex is attained; `index` maps positions in `r.vertices` to positions in the
+/// full list.
+fn attained(r: &FloatSignoff, index: &[usize], idx: usize) -> AttainedAt<f64> {
     let v = &r.vertices[idx];
     AttainedAt {
-        vertex: idx + 1,
+        vertex: index[idx] + 1,
         wrench_vertex: v.wrench_vertex + 1,
         force_change: v.y.clone(),
     }
 }
 
-/// The SPEC report of a float sign-off (the exact `check::report`, value for value).
+/// The SPEC report of a float sign-off whose `vertices` is the full list (the exact
+/// `check::report`, value for value).
 pub fn report(s: &FloatSetup, r: &FloatSignoff) -> CheckReport<f64> {
+    let n = r.vertices.len();
+    report_indexed(s, r, &(0..n).collect::<Vec<_>>(), n)
+}
+
+/// [`report`] for a sign-off whose `vertices` are the named ones only: `index[i]` is the
+/// 0-based position of `r.vertices[i]` in the full list of `vertex_count` vertices (the
+/// streaming path's `FastFloatSignoff`).
+pub fn report_indexed(
+    s: &FloatSetup,
+    r: &FloatSignoff,
+    index: &[usize],
+    vertex_count: usize,
+) -> CheckReport<f64> {
     let k = s.contacts();
     let f0 = s.preload_or_zero();
     let contacts = (0..k)
@@ -217,8 +294,8 @@ pub fn report(s: &FloatSetup, r: &FloatSignoff) -> CheckReport<f64> {
                 verdict: verdict(r.evaluation.per_contact[i].is_none()),
                 friction: s.friction[i],
                 preload: f0[i].to_vec(),
-                min_normal_change_at: attained(r, e.min_normal_at),
-                max_tangential_change_at: attained(r, e.max_tangential_at),
+                min_normal_change_at: attained(r, index, e.min_normal_at),
+                max_tangential_change_at: attained(r, index, e.max_tangential_at),
                 lemma_5_1_s: l.s,
                 lemma_5_1_preload_as_proved: l.as_proved,
             }
@@ -245,7 +322,7 @@ pub fn report(s: &FloatSetup, r: &FloatSignoff) -> CheckReport<f64> {
             wrench_vertex: vx.wrench_vertex + 1,
             wrench: s.wrench_vertices[vx.wrench_vertex].to_vec(),
             force_change: vx.y.clone(),
-            vertex: v.vertex + 1,
+            vertex: index[v.vertex] + 1,
             contact: i + 1,
             inequality: v.inequality.text().to_string(),
             meaning: v.inequality.meaning().to_string(),
@@ -275,7 +352,7 @@ pub fn report(s: &FloatSetup, r: &FloatSignoff) -> CheckReport<f64> {
         preload_given: s.preload.is_some(),
         max_preload_scale: r.preload_scale.as_ref().and_then(|p| p.greatest),
         wrench_vertices: s.wrench_vertices.iter().map(|w| w.to_vec()).collect(),
-        vertex_count: r.vertices.len(),
+        vertex_count,
         violations: r.evaluation.violations,
     }
 }
@@ -631,6 +708,99 @@ mod tests {
 
     fn to_f64(s: &str) -> f64 {
         floats::to_f64(&parse_number(s).unwrap().value)
+    }
+
+    /// The report of the materialised route, by `report` on `signoff::sign_off`.
+    fn materialised_report(g: &Grasp<Quadratic>) -> CheckReport<f64> {
+        let s = float_setup(g, "check").unwrap();
+        report(&s, &fs::sign_off(&s, &tolerances()).unwrap())
+    }
+
+    /// `float_check` answers through the streaming path on every planar fixture without
+    /// stiffness knowledge, and its report (1-based vertex indices from `vertex_index`,
+    /// the full vertex count) serialises exactly as the materialised route's; a memory
+    /// limit of 0 changes nothing when the streaming path answers.
+    #[test]
+    fn float_check_reports_equal_the_materialised_route_on_fixtures() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
+        let mut seen = 0;
+        for dir in ["paper", "signoff"] {
+            let mut files: Vec<_> = std::fs::read_dir(root.join(dir))
+                .unwrap()
+                .map(|e| e.unwrap().path())
+                .collect();
+            files.sort();
+            for f in files {
+                let g = parse_grasp(&std::fs::read_to_string(&f).unwrap()).unwrap();
+                let Ok(c) = float_check_within(&g, 0) else {
+                    // no friction in the file: refused by `float_setup`, as before
+                    assert!(float_setup(&g, "check").is_err(), "{}", f.display());
+                    continue;
+                };
+                assert!(c.streamed, "{}", f.display());
+                let want = serde_json::to_string(&materialised_report(&g)).unwrap();
+                assert_eq!(
+                    serde_json::to_string(&c.report).unwrap(),
+                    want,
+                    "{}",
+                    f.display()
+                );
+                seen += 1;
+            }
+        }
+        assert!(seen >= 7, "{seen}");
+    }
+
+    /// All contacts at one point: rank 2, which the streaming path leaves to the
+    /// materialised route. Within the limit it answers as before; above it, an error naming
+    /// the MiB and the exact engine (C(6, 3) = 20 bases × 6 × 8 bytes = 960 bytes here).
+    #[test]
+    fn float_check_within_refuses_a_fallback_beyond_its_limit() {
+        let text = r#"{"contacts": [
+            {"position": ["0", "0"], "normal": ["1", "0"]},
+            {"position": ["0", "0"], "normal": ["0", "1"]},
+            {"position": ["0", "0"], "normal": ["-1", "-1"]}],
+            "wrench": ["0", "1", "0"], "friction": "1/2"}"#;
+        let g = parse_grasp(text).unwrap();
+        let s = float_setup(&g, "check").unwrap();
+        assert_eq!(materialised_bytes(&s), 960);
+        let c = float_check_within(&g, 960).unwrap();
+        assert!(!c.streamed);
+        assert_eq!(
+            serde_json::to_string(&c.report).unwrap(),
+            serde_json::to_string(&materialised_report(&g)).unwrap()
+        );
+        let e = float_check_within(&g, 959).unwrap_err().to_string();
+        assert!(
+            e.contains("1 MiB for the vertex list") && e.contains("--engine exact"),
+            "{e}"
+        );
+        assert!(float_check(&g).is_ok());
+    }
+
+    /// The bound saturates instead of overflowing (k = 10⁶ contacts, 3 wrench vertices).
+    #[test]
+    fn materialised_bytes_saturates() {
+        let s = FloatSetup {
+            grasp: FloatGrasp {
+                positions: vec![[0.0, 0.0]; 1_000_000],
+                normals: vec![[1.0, 0.0]; 1_000_000],
+            },
+            friction: vec![],
+            preload: None,
+            wrench_vertices: vec![[0.0; 3]; 3],
+        };
+        assert_eq!(materialised_bytes(&s), u64::MAX);
+        // k = 50, one wrench: C(100, 3) = 161 700 bases × 100 × 8 bytes
+        let s50 = FloatSetup {
+            grasp: FloatGrasp {
+                positions: vec![[0.0, 0.0]; 50],
+                normals: vec![[1.0, 0.0]; 50],
+            },
+            wrench_vertices: vec![[0.0; 3]],
+            ..s
+        };
+        assert_eq!(materialised_bytes(&s50), 161_700 * 800);
     }
 
     #[test]

@@ -56,6 +56,7 @@ mod basis;
 mod pieces;
 mod prepare;
 pub mod signoff;
+pub mod signoff_fast;
 pub mod simplex;
 pub mod spatial;
 mod svd;
