@@ -5,7 +5,7 @@
 //! `--batch DIR_OR_JSONL` checks many grasps on all cores, one JSON line each (docs/scale.md).
 
 use super::{core_err, Common};
-use polybound_core::float_signoff::{check_report_strings, float_check};
+use polybound_core::float_signoff::{check_report_strings, float_check_within};
 use polybound_core::{check_report, CheckOptions, Engine};
 use polybound_exact::Rational;
 use polybound_exact::{approx_decimal, parse_number};
@@ -187,7 +187,9 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
     }
     if engine == Engine::Float {
         // JSON: each value a string, the double as p/q (cmd::report_json); text: short decimals.
-        let fc = float_check(&g).map_err(core_err(file))?;
+        // The streaming f64 path holds no vertex list; its fallback does, so it gets the
+        // same memory budget as the exact engine's guard.
+        let fc = float_check_within(&g, super::available_memory() / 2).map_err(core_err(file))?;
         let readable = check_report_strings(&fc.report);
         return Ok(finish(&a, &g, &fc.report, &readable));
     }
@@ -517,7 +519,11 @@ pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> S
             let _ = writeln!(
                 s,
                 "  no stiffness within 1 % of this vertex was found (ε down to 1e-{})",
-                polybound_signoff::witness::MAX_EPSILON_EXPONENT
+                if float {
+                    polybound_core::float_signoff::FLOAT_MAX_EPSILON_EXPONENT
+                } else {
+                    polybound_signoff::witness::MAX_EPSILON_EXPONENT
+                }
             );
         }
     }
@@ -527,7 +533,7 @@ pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> S
 /// `check --batch`: many grasps on all cores, one JSON line each.
 pub mod batch {
     use super::fast_report;
-    use polybound_core::float_signoff::float_check;
+    use polybound_core::float_signoff::float_check_within;
     use polybound_core::{check_report, CheckOptions, Engine};
     use rayon::prelude::*;
     use std::io::{IsTerminal, Write};
@@ -594,7 +600,10 @@ pub mod batch {
                 }
             };
             if engine == Engine::Float {
-                return float_check(&g)
+                // Grasps run side by side: each fallback gets its share of the budget.
+                let share =
+                    crate::cmd::available_memory() / 2 / rayon::current_num_threads() as u64;
+                return float_check_within(&g, share)
                     .map(|c| {
                         let r = c.report;
                         let mut scale = serde_json::Value::from(r.min_preload_scale);

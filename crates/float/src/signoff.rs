@@ -69,7 +69,7 @@ use std::fmt;
 
 /// How small the stiffness witness's ε may get (10^−MAX_EPSILON_EXPONENT), as in the exact
 /// code.
-pub const MAX_EPSILON_EXPONENT: u32 = 12;
+pub const MAX_EPSILON_EXPONENT: u32 = 60;
 
 /// Everything a sign-off needs, in f64.
 #[derive(Clone, Debug, PartialEq)]
@@ -892,6 +892,114 @@ fn interior_point(
     x: &[f64],
     tol: &Tolerances,
 ) -> Result<Option<V3>, SignoffError> {
+    if let Some(answer) = interior_point_by_dual(prep, x, tol)? {
+        return Ok(answer);
+    }
+    interior_point_primal(prep, x, tol)
+}
+
+/// [`interior_point`] by its dual, as the exact code does: min h·y s.t. Mᵀy = (0, 0, 0, 1),
+/// y ≥ 0 has 4 rows where the primal has 2k + 7, so the tableau is 4 × (2k + 7) instead
+/// of (2k + 7) × (2k + 11) (k = 200: the primal stalled at its iteration cap). The optimal
+/// value is t*. When exactly four y's are clearly positive, complementary slackness makes
+/// their primal rows tight: (p, t) solves that 4 × 4 system, which is accepted only if it
+/// satisfies every primal row to within ε (relative). `Ok(None)` when the dual is
+/// degenerate or the check fails: the caller solves the primal.
+fn interior_point_by_dual(
+    prep: &Prepared,
+    x: &[f64],
+    tol: &Tolerances,
+) -> Result<Option<Option<V3>>, SignoffError> {
+    // Primal rows M·(p, t) ≤ h.
+    let mut rows: Vec<[f64; 4]> = prep
+        .cols
+        .iter()
+        .zip(x)
+        .map(|(g, s)| [-s * g[0], -s * g[1], -s * g[2], 1.0])
+        .collect();
+    let mut h = vec![0.0; rows.len()];
+    for i in 0..3 {
+        for sign in [1.0, -1.0] {
+            let mut r = [0.0; 4];
+            r[i] = sign;
+            rows.push(r);
+            h.push(1.0);
+        }
+    }
+    rows.push([0.0, 0.0, 0.0, 1.0]);
+    h.push(1.0);
+    let lp = StandardLp {
+        a: (0..4)
+            .map(|i| rows.iter().map(|r| r[i]).collect())
+            .collect(),
+        b: vec![0.0, 0.0, 0.0, 1.0],
+        c: h.clone(),
+    };
+    let LpOutcome::Optimal { x: dual, value } = minimize(&lp, tol)? else {
+        return Ok(None);
+    };
+    if value <= tol.rel {
+        // t* ≤ ε: the primal gives up too (it needs t > ε); confirm there.
+        return Ok(None);
+    }
+    let basis: Vec<usize> = (0..dual.len()).filter(|&j| dual[j] > tol.rel).collect();
+    if basis.len() != 4 {
+        return Ok(None);
+    }
+    let m: Vec<[f64; 4]> = basis.iter().map(|&j| rows[j]).collect();
+    let rhs: Vec<f64> = basis.iter().map(|&j| h[j]).collect();
+    let Some(z) = solve4(m, rhs) else {
+        return Ok(None);
+    };
+    let feasible = rows.iter().zip(&h).all(|(r, hj)| {
+        let lhs = r[0] * z[0] + r[1] * z[1] + r[2] * z[2] + r[3] * z[3];
+        lhs <= hj + tol.rel * (1.0 + hj.abs())
+    });
+    if !feasible || !(z[3] > tol.rel) {
+        return Ok(None);
+    }
+    Ok(Some(Some([z[0], z[1], z[2]])))
+}
+
+/// A 4 × 4 system by Gaussian elimination with partial pivoting; `None` when a pivot is
+/// below 1e-12 of the largest entry (numerically singular) or a value is not finite.
+fn solve4(mut m: Vec<[f64; 4]>, mut r: Vec<f64>) -> Option<[f64; 4]> {
+    let scale = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+    if !(scale > 0.0) {
+        return None;
+    }
+    for c in 0..4 {
+        let p = (c..4).max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))?;
+        if !(m[p][c].abs() > 1e-12 * scale) {
+            return None;
+        }
+        m.swap(c, p);
+        r.swap(c, p);
+        for i in c + 1..4 {
+            let f = m[i][c] / m[c][c];
+            for d in c..4 {
+                m[i][d] -= f * m[c][d];
+            }
+            r[i] -= f * r[c];
+        }
+    }
+    let mut z = [0.0; 4];
+    for c in (0..4).rev() {
+        let mut v = r[c];
+        for d in c + 1..4 {
+            v -= m[c][d] * z[d];
+        }
+        z[c] = v / m[c][c];
+    }
+    z.iter().all(|v| v.is_finite()).then_some(z)
+}
+
+/// [`interior_point`] by the primal LP (2k + 7 rows).
+fn interior_point_primal(
+    prep: &Prepared,
+    x: &[f64],
+    tol: &Tolerances,
+) -> Result<Option<V3>, SignoffError> {
     // variables p0 p1 p2 (free), t (free)
     let mut lp = GeneralLp::new(4, true);
     for (g, s) in prep.cols.iter().zip(x) {
@@ -1022,16 +1130,8 @@ pub fn stiffness_witness(
     if y.len() != prep.cols.len() || !y.iter().all(|v| v.is_finite()) {
         return Err(FloatError::InvalidInput("the witness vertex".into()).into());
     }
-    let conforms = |x: &str| {
-        y.iter().zip(x.bytes()).all(|(&v, s)| match s {
-            b'+' => v >= 0.0,
-            _ => v <= 0.0,
-        })
-    };
-    let Some(x) = topes::enumerate_topes(&prep.cols, eps)
-        .into_iter()
-        .find(|x| conforms(x))
-    else {
+    // The first conforming tope of the sorted list, without writing the list out.
+    let Some(x) = topes::first_conforming_tope(&prep.cols, eps, y) else {
         return Ok(out);
     };
     let signs: Vec<f64> = x
@@ -1360,6 +1460,116 @@ mod tests {
         kept.into_iter()
             .map(|(y, idx)| (solutions[idx].basis.clone(), y))
             .collect()
+    }
+
+    /// Random grasps of k contacts (positions and normals in [−1, 1]², seeded).
+    fn random_grasp(k: usize, seed: u64) -> FloatGrasp {
+        let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        let mut r = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut g = FloatGrasp {
+            positions: Vec::new(),
+            normals: Vec::new(),
+        };
+        for _ in 0..k {
+            g.positions.push([r(), r()]);
+            let n = loop {
+                let n = [r(), r()];
+                if n[0].abs().max(n[1].abs()) > 0.1 {
+                    break n;
+                }
+            };
+            g.normals.push(n);
+        }
+        g
+    }
+
+    /// The first conforming tope without the list equals the first of the sorted list
+    /// that conforms (the old route): on random grasps, for sign patterns of 0–3 nonzeros
+    /// (basic solutions have ≤ 3) and for every tope itself as a pattern.
+    #[test]
+    fn first_conforming_tope_equals_the_sorted_list_search() {
+        let tol = Tolerances::default();
+        let mut checked = 0;
+        for seed in 0..12u64 {
+            let k = 3 + (seed as usize % 6);
+            let prep = prepare::prepare(&random_grasp(k, seed), None).unwrap();
+            let eps = prepare::check_tolerances(&tol).unwrap();
+            let all = topes::enumerate_topes(&prep.cols, eps);
+            let n = prep.cols.len();
+            let conforms = |x: &str, y: &[f64]| {
+                y.iter().zip(x.bytes()).all(|(&v, s)| match s {
+                    b'+' => v >= 0.0,
+                    _ => v <= 0.0,
+                })
+            };
+            let mut patterns: Vec<Vec<f64>> = vec![vec![0.0; n]];
+            for a in 0..n {
+                for b in (a + 1..n).step_by(2) {
+                    let mut y = vec![0.0; n];
+                    y[a] = if (a + seed as usize) % 2 == 0 {
+                        1.5
+                    } else {
+                        -0.5
+                    };
+                    y[b] = if b % 3 == 0 { -2.0 } else { 0.25 };
+                    if let Some(c) = (b + 1..n).nth(seed as usize % 3) {
+                        y[c] = -1.0;
+                    }
+                    patterns.push(y);
+                }
+            }
+            for x in &all {
+                patterns.push(
+                    x.bytes()
+                        .map(|s| if s == b'+' { 1.0 } else { -1.0 })
+                        .collect(),
+                );
+            }
+            for y in &patterns {
+                let expected = all.iter().find(|x| conforms(x, y)).cloned();
+                assert_eq!(topes::first_conforming_tope(&prep.cols, eps, y), expected);
+                checked += 1;
+            }
+        }
+        assert!(checked > 500, "{checked}");
+    }
+
+    /// The interior point by the 4-row dual is the primal LP's optimum (unique where the
+    /// dual is nondegenerate) to within 1e-9, on every tope of random grasps, and it answers
+    /// on most of them (where it does not, the primal decides).
+    #[test]
+    fn interior_point_by_dual_equals_the_primal() {
+        let tol = Tolerances::default();
+        let (mut answered, mut total) = (0, 0);
+        for seed in 0..10u64 {
+            let k = 3 + (seed as usize % 8);
+            let prep = prepare::prepare(&random_grasp(k, 100 + seed), None).unwrap();
+            let eps = prepare::check_tolerances(&tol).unwrap();
+            for x in topes::enumerate_topes(&prep.cols, eps) {
+                let signs: Vec<f64> = x
+                    .bytes()
+                    .map(|s| if s == b'+' { -1.0 } else { 1.0 })
+                    .collect();
+                let primal = interior_point_primal(&prep, &signs, &tol).unwrap();
+                total += 1;
+                if let Some(dual) = interior_point_by_dual(&prep, &signs, &tol).unwrap() {
+                    answered += 1;
+                    let (p, d) = (
+                        primal.expect("a tope has an interior"),
+                        dual.expect("a tope"),
+                    );
+                    for i in 0..3 {
+                        assert!((p[i] - d[i]).abs() <= 1e-9, "{p:?} vs {d:?}");
+                    }
+                }
+            }
+        }
+        assert!(answered * 10 >= total * 8, "{answered} of {total}");
     }
 
     fn bits(v: &[(Vec<usize>, Vec<f64>)]) -> Vec<(Vec<usize>, Vec<u64>)> {

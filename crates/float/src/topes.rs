@@ -43,6 +43,81 @@ fn lexicographic_signs(cols: &[V3], frame: [V3; 3], eps: f64) -> String {
         .collect()
 }
 
+/// The sign of unit column g at U + δe + δ²f, as in [`lexicographic_signs`].
+fn sign_at(g: V3, frame: &[V3; 3], eps: f64) -> u8 {
+    let components = frame.map(|x| dot(g, x));
+    let decided = components.iter().find(|d| d.abs() > eps);
+    let fallback = components.iter().max_by(|a, b| a.abs().total_cmp(&b.abs()));
+    sign_char(*decided.or(fallback).unwrap_or(&1.0)) as u8
+}
+
+/// The first tope of [`enumerate_topes`]'s sorted list that `y` conforms to (y_j > 0 needs
+/// `+`, y_j < 0 needs `-`), without writing the list out: the same candidates, each
+/// rejected on the support of y first (|support| signs) and then compared with the best so
+/// far sign by sign, stopping at the first difference. O(k²) candidates, O(|support|)
+/// each plus the length of the common prefix with the best: the whole list (O(k³) signs
+/// and a set of O(k²) strings) is never built.
+pub(crate) fn first_conforming_tope(cols: &[V3], eps: f64, y: &[f64]) -> Option<String> {
+    let n = cols.len();
+    let support: Vec<(usize, u8)> = y
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| **v != 0.0)
+        .map(|(j, v)| (j, if *v > 0.0 { b'+' } else { b'-' }))
+        .collect();
+    let mut best: Option<Vec<u8>> = None;
+    let mut consider = |frame: [V3; 3]| {
+        if support
+            .iter()
+            .any(|&(j, want)| sign_at(cols[j], &frame, eps) != want)
+        {
+            return;
+        }
+        match &mut best {
+            None => best = Some(cols.iter().map(|&g| sign_at(g, &frame, eps)).collect()),
+            Some(b) => {
+                for c in 0..n {
+                    let s = sign_at(cols[c], &frame, eps);
+                    if s != b[c] {
+                        if s < b[c] {
+                            b[c] = s;
+                            for d in c + 1..n {
+                                b[d] = sign_at(cols[d], &frame, eps);
+                            }
+                        }
+                        return;
+                    }
+                }
+            }
+        }
+    };
+    for i in 0..n {
+        for j in i + 1..n {
+            let u = cross(cols[i], cols[j]);
+            if norm(u) <= eps {
+                continue;
+            }
+            let Some(u) = unit(u) else { continue };
+            for su in [1.0, -1.0] {
+                let ray = scale(u, su);
+                for l in [i, j] {
+                    let Some(edge) = unit(cross(ray, cols[l])) else {
+                        continue;
+                    };
+                    for se in [1.0, -1.0] {
+                        let e = scale(edge, se);
+                        let side = cross(ray, e);
+                        for sf in [1.0, -1.0] {
+                            consider([ray, e, scale(side, sf)]);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    best.map(|b| String::from_utf8(b).expect("signs are ASCII"))
+}
+
 /// All topes over `+-`, sorted and distinct, for unit columns. O(n² pairs × 16
 /// candidates × n columns) = O(k³).
 pub(crate) fn enumerate_topes(cols: &[V3], eps: f64) -> Vec<String> {
