@@ -4,7 +4,8 @@
 //!
 //! `cargo bench --bench scale` — criterion for k = 10 and 50 (check summary, with positions)
 //! and k = 10, 50, 100, 200 (the full failing report with its stiffness witness: issue 7's
-//! targets are k = 50 under 50 ms and k = 200 under 1 s); single timed iterations for
+//! targets are k = 50 under 50 ms and k = 200 under 1 s; and the float mirror's streaming
+//! sign-off of the same report, `check/float/K`, for the exact/float ratio); single timed iterations for
 //! k = 10…200 (check) and the tope sweep over k = 10…400 (the count alone, O(k² log k), and
 //! every tope written out), printed as markdown tables with t ∝ k^p fitted by least squares
 //! on log–log; the paper's algorithm against the default for k = 2…4 (5 with
@@ -17,6 +18,9 @@
 use criterion::Criterion;
 use polybound_crosscheck::cases::benchmark_grasp;
 use polybound_crosscheck::exact::Rational;
+use polybound_crosscheck::float::signoff::FloatSetup;
+use polybound_crosscheck::float::signoff_fast::fast_sign_off as float_fast_sign_off;
+use polybound_crosscheck::float::Tolerances;
 use polybound_crosscheck::geometry::topes::{tope_count, topes};
 use polybound_crosscheck::geometry::{bound, Algorithm, GraspMatrix};
 use polybound_signoff::fast::{fast_sign_off_with, FastOptions};
@@ -31,6 +35,16 @@ fn setup(k: usize) -> Setup<Rational> {
     Setup {
         grasp: g,
         friction: vec![half; k],
+        preload: None,
+        wrench_vertices: vec![w],
+    }
+}
+
+fn float_setup(k: usize) -> FloatSetup {
+    let (grasp, w) = benchmark_grasp(k).float();
+    FloatSetup {
+        grasp,
+        friction: vec![0.5; k],
         preload: None,
         wrench_vertices: vec![w],
     }
@@ -115,6 +129,19 @@ fn main() {
             b.iter(|| {
                 fast_sign_off_with(black_box(&s), full)
                     .unwrap()
+                    .vertex_count
+            })
+        });
+        // The float mirror's streaming sign-off on the same grasp (rounded to f64), the
+        // same full report (witness and vertex positions): issue 7 asks for exact within 5×
+        // of it at k = 50.
+        let fs = float_setup(k);
+        let tol = Tolerances::default();
+        c.bench_function(&format!("check/float/{k}"), |b| {
+            b.iter(|| {
+                float_fast_sign_off(black_box(&fs), &tol)
+                    .unwrap()
+                    .expect("the streaming path answers on the benchmark grasps")
                     .vertex_count
             })
         });
