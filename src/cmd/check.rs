@@ -5,7 +5,7 @@
 //! `--batch DIR_OR_JSONL` checks many grasps on all cores, one JSON line each (docs/scale.md).
 
 use super::{core_err, Common};
-use polybound_core::float_signoff::{check_report_strings, float_check_within};
+use polybound_core::float_signoff::{check_report_strings, float_check_with};
 use polybound_core::{check_report, CheckOptions, Engine};
 use polybound_exact::Rational;
 use polybound_exact::{approx_decimal, parse_number};
@@ -189,7 +189,8 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
         // JSON: each value a string, the double as p/q (cmd::report_json); text: short decimals.
         // The streaming f64 path holds no vertex list; its fallback does, so it gets the
         // same memory budget as the exact engine's guard.
-        let fc = float_check_within(&g, super::available_memory() / 2).map_err(core_err(file))?;
+        let fc = float_check_with(&g, super::available_memory() / 2, !a.summary)
+            .map_err(core_err(file))?;
         let readable = check_report_strings(&fc.report);
         return Ok(finish(&a, &g, &fc.report, &readable));
     }
@@ -533,7 +534,7 @@ pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> S
 /// `check --batch`: many grasps on all cores, one JSON line each.
 pub mod batch {
     use super::fast_report;
-    use polybound_core::float_signoff::float_check_within;
+    use polybound_core::float_signoff::float_check_with;
     use polybound_core::{check_report, CheckOptions, Engine};
     use rayon::prelude::*;
     use std::io::{IsTerminal, Write};
@@ -603,7 +604,7 @@ pub mod batch {
                 // Grasps run side by side: each fallback gets its share of the budget.
                 let share =
                     crate::cmd::available_memory() / 2 / rayon::current_num_threads() as u64;
-                return float_check_within(&g, share)
+                return float_check_with(&g, share, false)
                     .map(|c| {
                         let r = c.report;
                         let mut scale = serde_json::Value::from(r.min_preload_scale);

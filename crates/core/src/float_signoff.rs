@@ -217,10 +217,25 @@ pub fn materialised_bytes(s: &FloatSetup) -> u64 {
 /// `limit_bytes` for its vertex list ([`materialised_bytes`]): then an error suggesting the
 /// exact engine, which streams, instead of an allocation the kernel kills.
 pub fn float_check_within(g: &Grasp<Quadratic>, limit_bytes: u64) -> Result<FloatCheck, CoreError> {
+    float_check_with(g, limit_bytes, true)
+}
+
+/// [`float_check_within`]; without `full` the streaming path skips the stiffness witness and
+/// the vertex positions (`check --summary` and `--batch` print neither: the report then has
+/// no witness stiffness and vertex indices 1). The materialised fallback computes them anyway.
+pub fn float_check_with(
+    g: &Grasp<Quadratic>,
+    limit_bytes: u64,
+    full: bool,
+) -> Result<FloatCheck, CoreError> {
     let s = float_setup(g, "check")?;
     let tol = tolerances();
-    let fast =
-        polybound_float::signoff_fast::fast_sign_off(&s, &tol).map_err(|e| signoff_error(g, e))?;
+    let opts = polybound_float::signoff_fast::FloatFastOptions {
+        witness: full,
+        positions: full,
+    };
+    let fast = polybound_float::signoff_fast::fast_sign_off_with(&s, &tol, opts)
+        .map_err(|e| signoff_error(g, e))?;
     let (r, vertex_index, vertex_count, streamed) = match fast {
         Some(f) => (f.signoff, f.index, f.vertex_count, true),
         None => {

@@ -760,6 +760,35 @@ pub fn fast_sign_off(
     s: &FloatSetup,
     tol: &Tolerances,
 ) -> Result<Option<FastFloatSignoff>, SignoffError> {
+    fast_sign_off_with(s, tol, FloatFastOptions::default())
+}
+
+/// What [`fast_sign_off_with`] computes besides the verdict, extremes, counts and scales
+/// (`check --summary` and `check --batch` print neither).
+#[derive(Clone, Copy, Debug)]
+pub struct FloatFastOptions {
+    /// The stiffness witness of a failure (else `stiffness_witness` is `None`).
+    pub witness: bool,
+    /// The named vertices' positions in the full list, a third enumeration (else `index`
+    /// is all zeros).
+    pub positions: bool,
+}
+
+impl Default for FloatFastOptions {
+    fn default() -> Self {
+        FloatFastOptions {
+            witness: true,
+            positions: true,
+        }
+    }
+}
+
+/// [`fast_sign_off`] computing only what `opts` asks for besides the verdict.
+pub fn fast_sign_off_with(
+    s: &FloatSetup,
+    tol: &Tolerances,
+    opts: FloatFastOptions,
+) -> Result<Option<FastFloatSignoff>, SignoffError> {
     let eps = fs::validate(s, tol)?;
     if !(eps <= 0.25) {
         return Ok(None);
@@ -1001,6 +1030,7 @@ pub fn fast_sign_off(
         evaluation
             .worst
             .as_ref()
+            .filter(|_| opts.witness)
             .map(|v| {
                 let vx = &vertices[v.vertex];
                 fs::stiffness_witness(&s.grasp, &vx.y, s.wrench_vertices[vx.wrench_vertex], tol)
@@ -1009,6 +1039,9 @@ pub fn fast_sign_off(
     };
     let positions = || {
         let mut before = vec![0usize; targets.len() + 1];
+        if !opts.positions {
+            return before;
+        }
         for r in 0..d.ws.len() {
             for (a, b) in before.iter_mut().zip(count_before(d, r, &targets)) {
                 *a += b;

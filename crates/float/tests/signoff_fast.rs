@@ -444,3 +444,49 @@ fn stress_equals_the_materialised_route() {
     );
     assert!(answered >= 300, "{answered} answered");
 }
+
+/// Without the witness and the positions (`check --summary`, `--batch`) the streaming path
+/// gives the full run's verdict, extremes, evaluation, counts, scales and rule (18) — only
+/// the witness is `None` and the indices 0 — on generic grasps and grids, passing and
+/// failing.
+#[test]
+fn summary_options_change_only_the_witness_and_the_positions() {
+    use polybound_float::signoff_fast::{fast_sign_off_with, FloatFastOptions};
+    let tol = Tolerances::default();
+    let lean = FloatFastOptions {
+        witness: false,
+        positions: false,
+    };
+    let mut rng = Rng(0x5eed_0007);
+    let (mut compared, mut failing) = (0, 0);
+    for case in 0..30 {
+        let s = setup(&mut rng, 3 + case % 12, case % 3 == 2);
+        let (Ok(Some(full)), Ok(Some(summary))) =
+            (fast_sign_off(&s, &tol), fast_sign_off_with(&s, &tol, lean))
+        else {
+            continue;
+        };
+        compared += 1;
+        let (f, m) = (&full.signoff, &summary.signoff);
+        assert_eq!(text(&f.extremes), text(&m.extremes), "case {case}");
+        assert_eq!(text(&f.evaluation), text(&m.evaluation), "case {case}");
+        assert_eq!(
+            text(&f.preload_scale),
+            text(&m.preload_scale),
+            "case {case}"
+        );
+        assert_eq!(text(&f.lemma_5_1), text(&m.lemma_5_1), "case {case}");
+        assert_eq!(text(&f.vertices), text(&m.vertices), "case {case}");
+        assert_eq!(full.vertex_count, summary.vertex_count);
+        assert!(m.stiffness_witness.is_none());
+        assert!(summary.index.iter().all(|&i| i == 0));
+        if f.evaluation.worst.is_some() {
+            failing += 1;
+            assert!(f.stiffness_witness.is_some(), "case {case}");
+        }
+    }
+    assert!(
+        compared >= 25 && failing > 0,
+        "{compared} compared, {failing} failing"
+    );
+}
