@@ -607,7 +607,13 @@ pub fn extremes(vertices: &[FloatVertex], k: usize) -> Vec<FloatExtremes> {
 
 /// Is a violation (q, slack, tolerance τ) worse than `w` (tolerance τ_w)? Separations come
 /// first, then a slack smaller by more than max(τ, τ_w).
-fn precedes(q: Inequality, slack: f64, tau: f64, w: &FloatViolation, tau_w: f64) -> bool {
+pub(crate) fn precedes(
+    q: Inequality,
+    slack: f64,
+    tau: f64,
+    w: &FloatViolation,
+    tau_w: f64,
+) -> bool {
     let sep = |x: Inequality| x == Inequality::Normal;
     match (sep(q), sep(w.inequality)) {
         (true, false) => true,
@@ -653,6 +659,20 @@ pub fn evaluate(
             }
         }
     }
+    FloatEvaluation {
+        worst: overall_worst(&per_contact, tol),
+        per_contact,
+        violations,
+    }
+}
+
+/// The worst of the per-contact worst violations: separations first, then a slack smaller
+/// by more than the larger τ; within that of each other, with the same inequality, the
+/// earlier vertex.
+pub(crate) fn overall_worst(
+    per_contact: &[Option<FloatViolation>],
+    tol: &SlackTolerances,
+) -> Option<FloatViolation> {
     let mut worst: Option<FloatViolation> = None;
     for v in per_contact.iter().flatten() {
         let better = match &worst {
@@ -674,11 +694,7 @@ pub fn evaluate(
             worst = Some(v.clone());
         }
     }
-    FloatEvaluation {
-        worst,
-        per_contact,
-        violations,
-    }
+    worst
 }
 
 /// The scales λ ≥ 0 with which λ·f0 + y passes for every vertex y, or `None`

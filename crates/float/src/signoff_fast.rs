@@ -959,30 +959,9 @@ pub fn fast_sign_off_with(
             })
         })
         .collect();
-    // The overall worst: the route's loop over the per-contact results.
-    let mut worst: Option<FloatViolation> = None;
-    for v in per_contact.iter().flatten() {
-        let better = match &worst {
-            None => true,
-            Some(w) => {
-                let tie = tolerances.slack[v.contact].max(tolerances.slack[w.contact]);
-                precedes(
-                    v.inequality,
-                    v.slack,
-                    tolerances.slack[v.contact],
-                    w,
-                    tolerances.slack[w.contact],
-                ) || (v.inequality == w.inequality
-                    && (v.slack - w.slack).abs() <= tie
-                    && v.vertex < w.vertex)
-            }
-        };
-        if better {
-            worst = Some(v.clone());
-        }
-    }
+    // The overall worst: the route's own loop over the per-contact results.
     let evaluation = FloatEvaluation {
-        worst,
+        worst: fs::overall_worst(&per_contact, &tolerances),
         per_contact,
         violations: state.fails + base_fails,
     };
@@ -1075,16 +1054,6 @@ pub fn fast_sign_off_with(
         index,
         vertex_count,
     }))
-}
-
-/// `signoff::precedes`: separations first, then a slack smaller by more than max(τ, τ_w).
-fn precedes(q: Inequality, slack: f64, tau: f64, w: &FloatViolation, tau_w: f64) -> bool {
-    let sep = |x: Inequality| x == Inequality::Normal;
-    match (sep(q), sep(w.inequality)) {
-        (true, false) => true,
-        (false, true) => false,
-        _ => slack < w.slack - tau.max(tau_w),
-    }
 }
 
 /// For every nondegenerate solution v of wrench vertex r, adds 1 to `acc[#targets ≤ v]`

@@ -34,16 +34,11 @@ fn sign_char(x: f64) -> char {
 /// practice; it keeps the function total. O(columns).
 fn lexicographic_signs(cols: &[V3], frame: [V3; 3], eps: f64) -> String {
     cols.iter()
-        .map(|&g| {
-            let components = frame.map(|x| dot(g, x));
-            let decided = components.iter().find(|d| d.abs() > eps);
-            let fallback = components.iter().max_by(|a, b| a.abs().total_cmp(&b.abs()));
-            sign_char(*decided.or(fallback).unwrap_or(&1.0))
-        })
+        .map(|&g| sign_at(g, &frame, eps) as char)
         .collect()
 }
 
-/// The sign of unit column g at U + δe + δ²f, as in [`lexicographic_signs`].
+/// The sign (`+` or `-`) of unit column g at U + δe + δ²f.
 fn sign_at(g: V3, frame: &[V3; 3], eps: f64) -> u8 {
     let components = frame.map(|x| dot(g, x));
     let decided = components.iter().find(|d| d.abs() > eps);
@@ -91,38 +86,24 @@ pub(crate) fn first_conforming_tope(cols: &[V3], eps: f64, y: &[f64]) -> Option<
             }
         }
     };
-    for i in 0..n {
-        for j in i + 1..n {
-            let u = cross(cols[i], cols[j]);
-            if norm(u) <= eps {
-                continue;
-            }
-            let Some(u) = unit(u) else { continue };
-            for su in [1.0, -1.0] {
-                let ray = scale(u, su);
-                for l in [i, j] {
-                    let Some(edge) = unit(cross(ray, cols[l])) else {
-                        continue;
-                    };
-                    for se in [1.0, -1.0] {
-                        let e = scale(edge, se);
-                        let side = cross(ray, e);
-                        for sf in [1.0, -1.0] {
-                            consider([ray, e, scale(side, sf)]);
-                        }
-                    }
-                }
-            }
-        }
-    }
+    candidate_frames(cols, eps, &mut consider);
     best.map(|b| String::from_utf8(b).expect("signs are ASCII"))
 }
 
 /// All topes over `+-`, sorted and distinct, for unit columns. O(n² pairs × 16
 /// candidates × n columns) = O(k³).
 pub(crate) fn enumerate_topes(cols: &[V3], eps: f64) -> Vec<String> {
-    let n = cols.len();
     let mut topes = BTreeSet::new();
+    candidate_frames(cols, eps, |frame| {
+        topes.insert(lexicographic_signs(cols, frame, eps));
+    });
+    topes.into_iter().collect()
+}
+
+/// Every candidate frame (U, e, f) of the module doc: per pair {i, j} of non-parallel
+/// planes, both signs of U, l ∈ {i, j}, both signs of e and of f. O(n²) frames.
+fn candidate_frames(cols: &[V3], eps: f64, mut visit: impl FnMut([V3; 3])) {
+    let n = cols.len();
     for i in 0..n {
         for j in i + 1..n {
             let u = cross(cols[i], cols[j]);
@@ -141,13 +122,11 @@ pub(crate) fn enumerate_topes(cols: &[V3], eps: f64) -> Vec<String> {
                         let e = scale(edge, se);
                         let side = cross(ray, e);
                         for sf in [1.0, -1.0] {
-                            let frame = [ray, e, scale(side, sf)];
-                            topes.insert(lexicographic_signs(cols, frame, eps));
+                            visit([ray, e, scale(side, sf)]);
                         }
                     }
                 }
             }
         }
     }
-    topes.into_iter().collect()
 }

@@ -1000,23 +1000,7 @@ impl State {
                 // A normal violation at this contact outranks any friction one.
                 if x < 0 && !normal_fails {
                     let class = if qi == 0 { 0u8 } else { 1 };
-                    let h = &self.hot[iu];
-                    let better = h.worst_d == 0
-                        || worst_better(
-                            class,
-                            x,
-                            v.den,
-                            qi as u8,
-                            v,
-                            &Some((
-                                h.worst_class,
-                                h.worst_x,
-                                h.worst_d,
-                                h.worst_q,
-                                self.at[iu][AT_WORST],
-                            )),
-                        );
-                    if better {
+                    if worst_better(class, x, v.den, qi as u8, v, &self.worst(iu)) {
                         self.set_worst(iu, (class, x, v.den, qi as u8, *v));
                     }
                 }
