@@ -1,0 +1,555 @@
+//! Every basic solution of Ḡ y = −w, streamed: the bases in lexicographic order through
+//! shared prefix forms, each decided by the f64 filter with a proven error bound or, where
+//! it cannot decide, by the exact solver (docs/kernel.md, "The basis stream").
+//!
+//! # The filter
+//! Every determinant the enumeration computes (D = det Ḡ_{R,B}, the Cramer numerators N_i
+//! with column i replaced by −w) is a chain of dot products of lengths 2, …, r over the
+//! approximate entries ([`crate::forms`]). With each entry within δ·m of the exact one
+//! (m ≥ |entry| its magnitude bound) and Higham's bound γ_l = l·u/(1 − l·u) for a dot
+//! product of length l, induction over the levels gives
+//!   |computed − exact| ≤ ((1 + δ)^r · Π_{l=2}^{r} (1 + γ_l) − 1) · perm(M_B),
+//! where perm(M_B) ≤ Π_{j ∈ B} s_j, s_j = Σ_rows m_ij (the permanent of the magnitude
+//! bounds is at most the product of their column sums). [`Stream::err`] uses
+//! C_r = 1.01·(r·δ + u·(r(r+1)/2 − 1)), which exceeds the bracket by far more than the
+//! second-order terms and the rounding of the product Π s_j itself. When every entry is an
+//! integer exact in f64 (δ = 0) and Π s_j ≤ 2⁵³, every partial sum and product of the chain
+//! is an integer of at most that size, so the computed value is exact: the bound is 0.
+//!
+//! A basis is decided by the filter when |D| and every |N_i| exceed their bounds (signs and
+//! nonzero pattern are then certain); otherwise the exact solver recomputes it. The
+//! coordinates are then enclosed: y_i = κ_i·N_i/D in interval arithmetic.
+//!
+//! # Cost
+//! Per prefix of length l: (l + 1) wedges of C(r, l)·l multiplications; per basis: r² for
+//! the determinants, r + 1 for the bounds, one reciprocal and 2r interval products. No
+//! allocation per basis; the exact solver allocates only for BigInt grasps.
+
+use crate::exact::{solver, Solver};
+use crate::forms::{Tables, MAX_COMPONENTS, MAX_RANK};
+use crate::interval::{down, up, Interval};
+use crate::prepare::{Prepared, EXACT_F64, U};
+use rayon::prelude::*;
+use std::cmp::Ordering;
+use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
+
+/// A basic solution: wrench vertex `r`, its nonzero coordinates `idx[..len]` (increasing)
+/// with enclosures `y`, the basis (increasing, `rank` columns) and for each support entry
+/// its position in the basis.
+#[derive(Clone, Copy, Debug)]
+pub struct Sv<const W: usize> {
+    pub r: u32,
+    pub len: u8,
+    pub rank: u8,
+    pub idx: [u32; W],
+    pub pos: [u8; W],
+    pub basis: [u32; W],
+    /// Enclosures of N_i/D on the support (y_j = κ_j·N_j/D, κ_j = [`Stream::kappa`] > 0):
+    /// the same order as y_j among solutions, for each coordinate.
+    pub y: [Interval; W],
+    /// `num[t]` and `den` are the exact N and D (integers of at most 2⁵³, D > 0): the filter
+    /// computed them without rounding.
+    pub exact: bool,
+    pub num: [f64; W],
+    pub den: f64,
+    /// (r, bucket) packed as r·2³² + bucket: with a the first support index, `a` if
+    /// y_a < 0, `2n − a` if y_a > 0, `n` for y = 0 — a coarsening of the list order
+    /// (wrench vertex, then lexicographic): a smaller `ord` comes first.
+    pub ord: u64,
+}
+
+impl<const W: usize> Sv<W> {
+    pub fn support(&self) -> &[u32] {
+        &self.idx[..self.len as usize]
+    }
+    pub fn basis(&self) -> &[u32] {
+        &self.basis[..self.rank as usize]
+    }
+    /// The enclosure of N_j/D (0 off the support).
+    pub fn quotient(&self, j: u32) -> Interval {
+        match self.support().iter().position(|&x| x == j) {
+            Some(t) => self.y[t],
+            None => Interval::ZERO,
+        }
+    }
+}
+
+/// How often the filter could not decide (statistics for reports and benchmarks).
+#[derive(Debug, Default)]
+pub struct Stats {
+    /// Bases whose signs needed the exact solver.
+    pub exact_solves: AtomicU64,
+    /// Comparisons of coordinates that needed the exact solver.
+    pub exact_comparisons: AtomicU64,
+    /// Other decisions (slacks, scales) that needed exact values.
+    pub exact_values: AtomicU64,
+}
+
+impl Stats {
+    pub fn bump(c: &AtomicU64) {
+        c.fetch_add(1, AtomicOrdering::Relaxed);
+    }
+    pub fn get(c: &AtomicU64) -> u64 {
+        c.load(AtomicOrdering::Relaxed)
+    }
+}
+
+/// The prepared grasp with its enumeration tables and exact solver.
+pub struct Stream<const W: usize> {
+    pub prep: Prepared<W>,
+    tables: Tables,
+    leaf: Vec<(bool, u8)>,
+    pub(crate) solver: Box<dyn Solver<W>>,
+    c_err: f64,
+    pub stats: Stats,
+}
+
+/// Forms of a prefix: [0] = Λ_l, [i] = Λ_l with its i-th column replaced by −w.
+#[derive(Clone, Copy)]
+struct Level {
+    forms: [[f64; MAX_COMPONENTS]; MAX_RANK + 1],
+    /// Π s_j over the prefix.
+    prod: f64,
+    /// Π s_j over the prefix with column i replaced by −w, i = 1..=l.
+    prod_w: [f64; MAX_RANK + 1],
+}
+
+const EMPTY: Level = Level {
+    forms: [[0.0; MAX_COMPONENTS]; MAX_RANK + 1],
+    prod: 1.0,
+    prod_w: [0.0; MAX_RANK + 1],
+};
+
+impl<const W: usize> Stream<W> {
+    pub fn new(prep: Prepared<W>) -> Self {
+        let r = prep.rank;
+        let tables = Tables::new(r);
+        let leaf = tables.leaf();
+        let solver = solver(&prep);
+        let sum_l = (r * (r + 1) / 2) as f64 - 1.0;
+        let c_err = 1.01 * (r as f64 * prep.delta + U * sum_l);
+        Stream {
+            prep,
+            tables,
+            leaf,
+            solver,
+            c_err,
+            stats: Stats::default(),
+        }
+    }
+
+    /// The error bound of a determinant whose columns' 1-norms multiply to `p` (module doc).
+    #[inline(always)]
+    fn err(&self, p: f64) -> f64 {
+        if self.prep.delta == 0.0 && p * (1.0 + 16.0 * U) <= EXACT_F64 {
+            0.0
+        } else {
+            self.c_err * p
+        }
+    }
+
+    /// Λ ∧ v at level l (v's first r entries).
+    #[inline(always)]
+    fn wedge(&self, l: usize, prev: &[f64; MAX_COMPONENTS], v: &[f64; W]) -> [f64; MAX_COMPONENTS] {
+        let mut out = [0.0; MAX_COMPONENTS];
+        for (c, terms) in self.tables.terms[l].iter().enumerate() {
+            let mut acc = 0.0;
+            for t in terms {
+                let p = v[t.row as usize] * prev[t.sub as usize];
+                acc = if t.neg { acc - p } else { acc + p };
+            }
+            out[c] = acc;
+        }
+        out
+    }
+
+    /// Folds every basic solution of wrench vertex `ri` (each basis once; a point produced
+    /// by several bases — a degenerate one — is passed once per basis), split over
+    /// threads by the first column of the basis.
+    pub fn fold<A: Send>(
+        &self,
+        ri: usize,
+        init: impl Fn() -> A + Sync + Send,
+        step: impl Fn(&mut A, &Sv<W>) + Sync + Send,
+        merge: impl Fn(A, A) -> A + Sync + Send,
+    ) -> A {
+        let r = self.prep.rank;
+        let nc = self.prep.candidates.len();
+        if nc < r {
+            return init();
+        }
+        (0..=nc - r)
+            .into_par_iter()
+            .fold(&init, |mut acc, i0| {
+                let mut basis = [0u32; W];
+                let mut levels = [EMPTY; MAX_RANK];
+                levels[0].forms[0][0] = 1.0;
+                self.descend(ri, 0, i0, i0 + 1, &mut levels, &mut basis, &mut acc, &step);
+                acc
+            })
+            .reduce(&init, &merge)
+    }
+
+    /// Sequential [`Stream::fold`] (for tests and small grasps).
+    pub fn for_each(&self, ri: usize, mut f: impl FnMut(&Sv<W>)) {
+        let r = self.prep.rank;
+        let nc = self.prep.candidates.len();
+        if nc < r {
+            return;
+        }
+        let step = |acc: &mut Vec<Sv<W>>, v: &Sv<W>| acc.push(*v);
+        for i0 in 0..=nc - r {
+            let mut basis = [0u32; W];
+            let mut levels = [EMPTY; MAX_RANK];
+            levels[0].forms[0][0] = 1.0;
+            let mut acc = Vec::new();
+            self.descend(ri, 0, i0, i0 + 1, &mut levels, &mut basis, &mut acc, &step);
+            acc.iter().for_each(&mut f);
+        }
+    }
+
+    /// Adds candidate `ci` as column l + 1 of the prefix (levels[l] holds level l), then
+    /// goes on to the leaves or the next column.
+    #[allow(clippy::too_many_arguments)]
+    fn descend<A>(
+        &self,
+        ri: usize,
+        l: usize,
+        ci: usize,
+        next: usize,
+        levels: &mut [Level; MAX_RANK],
+        basis: &mut [u32; W],
+        acc: &mut A,
+        step: &(impl Fn(&mut A, &Sv<W>) + Sync),
+    ) {
+        let r = self.prep.rank;
+        let p = &self.prep;
+        let j = p.candidates[ci] as usize;
+        basis[l] = j as u32;
+        if l + 1 == r {
+            // r = 1: the candidate is the whole basis.
+            self.leaves(ri, 0, ci..ci + 1, levels, basis, acc, step);
+            return;
+        }
+        let (cur, rest) = levels.split_at_mut(l + 1);
+        let prev = &cur[l];
+        let lv = &mut rest[0];
+        let v = &p.col_f[j];
+        let mw = &p.mw_f[ri];
+        for i in 1..=l {
+            lv.forms[i] = self.wedge(l + 1, &prev.forms[i], v);
+            lv.prod_w[i] = prev.prod_w[i] * p.col_s[j];
+        }
+        lv.forms[l + 1] = self.wedge(l + 1, &prev.forms[0], mw);
+        lv.prod_w[l + 1] = prev.prod * p.mw_s[ri];
+        lv.forms[0] = self.wedge(l + 1, &prev.forms[0], v);
+        lv.prod = prev.prod * p.col_s[j];
+        let nc = p.candidates.len();
+        if l + 2 == r {
+            self.leaves(ri, l + 1, next..nc, levels, basis, acc, step);
+            return;
+        }
+        for c2 in next..=nc - (r - l - 1) {
+            self.descend(ri, l + 1, c2, c2 + 1, levels, basis, acc, step);
+        }
+    }
+
+    /// Every basis that completes the prefix of length l (levels[l]) with one candidate of
+    /// `range`.
+    #[allow(clippy::too_many_arguments)]
+    fn leaves<A>(
+        &self,
+        ri: usize,
+        l: usize,
+        range: std::ops::Range<usize>,
+        levels: &[Level; MAX_RANK],
+        basis: &mut [u32; W],
+        acc: &mut A,
+        step: &(impl Fn(&mut A, &Sv<W>) + Sync),
+    ) {
+        let r = self.prep.rank;
+        let p = &self.prep;
+        let lv = &levels[l];
+        // Leaf vectors: X_i · v is the determinant with v appended to form i.
+        let mut x = [[0.0f64; W]; MAX_RANK];
+        for i in 0..r {
+            for (t, &(neg, c)) in self.leaf.iter().enumerate() {
+                let f = lv.forms[i][c as usize];
+                x[i][t] = if neg { -f } else { f };
+            }
+        }
+        let mw = &p.mw_f[ri];
+        let dot = |a: &[f64; W], b: &[f64; W]| {
+            let mut s = 0.0;
+            for t in 0..r {
+                s += a[t] * b[t];
+            }
+            s
+        };
+        // The last column replaced by −w: constant over the leaves.
+        let n_last = dot(&x[0], mw);
+        let e_last = self.err(lv.prod * p.mw_s[ri]);
+        for ci in range {
+            let j = p.candidates[ci] as usize;
+            let v = &p.col_f[j];
+            basis[r - 1] = j as u32;
+            let s_c = p.col_s[j];
+            let d = dot(&x[0], v);
+            let ed = self.err(lv.prod * s_c);
+            if d == 0.0 && ed == 0.0 {
+                continue; // exactly singular
+            }
+            let mut num = [0.0f64; W];
+            let mut en = [0.0f64; W];
+            let mut decided = d.abs() > ed;
+            if decided {
+                for i in 1..r {
+                    num[i - 1] = dot(&x[i], v);
+                    en[i - 1] = self.err(lv.prod_w[i] * s_c);
+                    decided &= num[i - 1].abs() > en[i - 1] || (num[i - 1] == 0.0 && en[i - 1] == 0.0);
+                }
+                num[r - 1] = n_last;
+                en[r - 1] = e_last;
+                decided &= n_last.abs() > e_last || (n_last == 0.0 && e_last == 0.0);
+            }
+            let sv = if decided {
+                self.from_floats(ri, basis, d, ed, &num, &en)
+            } else {
+                Stats::bump(&self.stats.exact_solves);
+                match self.from_exact(ri, basis) {
+                    Some(sv) => sv,
+                    None => continue,
+                }
+            };
+            step(acc, &sv);
+        }
+    }
+
+    fn finish(&self, ri: usize, basis: &[u32; W], signs: &[Ordering; W], q: &[Interval; W]) -> Sv<W> {
+        let r = self.prep.rank;
+        let mut sv = Sv {
+            r: ri as u32,
+            len: 0,
+            rank: r as u8,
+            idx: [0; W],
+            pos: [0; W],
+            basis: *basis,
+            y: [Interval::ZERO; W],
+            exact: false,
+            num: [0.0; W],
+            den: 0.0,
+            ord: 0,
+        };
+        for i in 0..r {
+            if signs[i] != Ordering::Equal {
+                let t = sv.len as usize;
+                sv.idx[t] = basis[i];
+                sv.pos[t] = i as u8;
+                sv.y[t] = q[i];
+                sv.len += 1;
+            }
+        }
+        let first_negative = sv.len > 0 && signs[sv.pos[0] as usize] == Ordering::Less;
+        sv.ord = self.ord(ri, &sv, first_negative);
+        sv
+    }
+
+    /// A basis the filter decided: D ≠ 0 and each N_i zero or of certain sign. The
+    /// quotients N_i/D are enclosed with the signs known, so each needs two products.
+    #[inline(always)]
+    fn from_floats(
+        &self,
+        ri: usize,
+        basis: &[u32; W],
+        d: f64,
+        ed: f64,
+        num: &[f64; W],
+        en: &[f64; W],
+    ) -> Sv<W> {
+        let r = self.prep.rank;
+        let flip = d < 0.0;
+        let da = d.abs();
+        let (dlo, dhi) = if ed == 0.0 {
+            (da, da)
+        } else {
+            (down(da - ed), up(da + ed))
+        };
+        // 1/D ∈ [1/dhi, 1/dlo], rounded outward.
+        let (ilo, ihi) = (down(1.0 / dhi), up(1.0 / dlo));
+        let mut sv = Sv {
+            r: ri as u32,
+            len: 0,
+            rank: r as u8,
+            idx: [0; W],
+            pos: [0; W],
+            basis: *basis,
+            y: [Interval::ZERO; W],
+            exact: ed == 0.0,
+            num: [0.0; W],
+            den: da,
+            ord: 0,
+        };
+        let mut first_negative = false;
+        for i in 0..r {
+            let x = if flip { -num[i] } else { num[i] };
+            if x == 0.0 {
+                continue;
+            }
+            let e = en[i];
+            sv.exact &= e == 0.0;
+            let (xlo, xhi) = if e == 0.0 {
+                (x, x)
+            } else {
+                (down(x - e), up(x + e))
+            };
+            let q = if x > 0.0 {
+                Interval {
+                    lo: down(xlo * ilo),
+                    hi: up(xhi * ihi),
+                }
+            } else {
+                Interval {
+                    lo: down(xlo * ihi),
+                    hi: up(xhi * ilo),
+                }
+            };
+            let t = sv.len as usize;
+            if t == 0 {
+                first_negative = x < 0.0;
+            }
+            sv.idx[t] = basis[i];
+            sv.pos[t] = i as u8;
+            sv.y[t] = q;
+            sv.num[t] = x;
+            sv.len += 1;
+        }
+        sv.ord = self.ord(ri, &sv, first_negative);
+        sv
+    }
+
+    /// [`Sv::ord`].
+    #[inline(always)]
+    fn ord(&self, ri: usize, sv: &Sv<W>, first_negative: bool) -> u64 {
+        let n = self.prep.n as u64;
+        let bucket = match sv.len {
+            0 => n,
+            _ if first_negative => sv.idx[0] as u64,
+            _ => 2 * n - sv.idx[0] as u64,
+        };
+        ((ri as u64) << 32) | bucket
+    }
+
+    /// A basis decided by the exact solver; `None` when singular.
+    fn from_exact(&self, ri: usize, basis: &[u32; W]) -> Option<Sv<W>> {
+        let r = self.prep.rank;
+        let (signs, q) = self.solver.signs_and_quotients(ri, &basis[..r])?;
+        Some(self.finish(ri, basis, &signs, &q))
+    }
+}
+
+
+/// Exact predicates on basic solutions: the filter first, the exact solver where it cannot
+/// decide (counted in [`Stats`]).
+impl<const W: usize> Stream<W> {
+    /// y_j(u) vs y_j(v) for support entries `tu` of u and `tv` of v of the same coordinate.
+    #[inline]
+    pub fn cmp_value(&self, u: &Sv<W>, tu: usize, v: &Sv<W>, tv: usize) -> Ordering {
+        debug_assert_eq!(u.idx[tu], v.idx[tv]);
+        if let Some(o) = u.y[tu].cmp(v.y[tv]) {
+            return o;
+        }
+        self.exact_cmp(u, tu, v, tv, false)
+    }
+
+    /// |y_j(u)| vs |y_j(v)| (same coordinate).
+    #[inline]
+    pub fn cmp_abs_value(&self, u: &Sv<W>, tu: usize, v: &Sv<W>, tv: usize) -> Ordering {
+        if let Some(o) = u.y[tu].abs().cmp(v.y[tv].abs()) {
+            return o;
+        }
+        self.exact_cmp(u, tu, v, tv, true)
+    }
+
+    #[inline(never)]
+    fn exact_cmp(&self, u: &Sv<W>, tu: usize, v: &Sv<W>, tv: usize, abs: bool) -> Ordering {
+        if u.exact && v.exact {
+            // Integers below 2⁵³: the cross products are exact in i128.
+            let (mut a, mut b) = (u.num[tu] as i128, v.num[tv] as i128);
+            if abs {
+                (a, b) = (a.abs(), b.abs());
+            }
+            return (a * v.den as i128).cmp(&(b * u.den as i128));
+        }
+        Stats::bump(&self.stats.exact_comparisons);
+        self.solver.cmp(
+            (u.r as usize, u.basis(), u.pos[tu] as usize),
+            (v.r as usize, v.basis(), v.pos[tv] as usize),
+            abs,
+        )
+    }
+
+    /// κ_j = m_j / d, enclosed: y_j = κ_j · N_j / D.
+    #[inline]
+    pub fn kappa(&self, j: u32) -> Interval {
+        self.prep.kappa[j as usize]
+    }
+
+    /// The list order: wrench vertex, then lexicographic on the dense y (0 off the support).
+    pub fn cmp_list(&self, u: &Sv<W>, v: &Sv<W>) -> Ordering {
+        if u.r != v.r {
+            return u.r.cmp(&v.r);
+        }
+        let (mut p, mut q) = (0usize, 0usize);
+        let (lu, lv) = (u.len as usize, v.len as usize);
+        while p < lu || q < lv {
+            let ju = if p < lu { u.idx[p] } else { u32::MAX };
+            let jv = if q < lv { v.idx[q] } else { u32::MAX };
+            let o = if ju == jv {
+                let o = self.cmp_value(u, p, v, q);
+                p += 1;
+                q += 1;
+                o
+            } else if ju < jv {
+                p += 1;
+                // nonzero on the support: its sign is certain
+                u.y[p - 1].sign().expect("a support value")
+            } else {
+                q += 1;
+                v.y[q - 1].sign().expect("a support value").reverse()
+            };
+            if o != Ordering::Equal {
+                return o;
+            }
+        }
+        Ordering::Equal
+    }
+
+    /// The exact coordinates of a basic solution on its support, in the field F.
+    pub fn exact_values<F: polybound_exact::OrderedField>(&self, v: &Sv<W>) -> Vec<(u32, F)> {
+        Stats::bump(&self.stats.exact_values);
+        let s = self.solver.solve(v.r as usize, v.basis()).expect("a basis");
+        let d = self.prep.radicand;
+        let den: F = crate::exact::surd_value(&s.den, d);
+        (0..v.len as usize)
+            .map(|t| {
+                let j = v.idx[t];
+                let (m, w) = self.prep.kappa_exact(j as usize);
+                let kappa = F::from_rational(&polybound_exact::Rational::new(m, w));
+                let num: F = crate::exact::surd_value(&s.num[v.pos[t] as usize], d);
+                (j, kappa * &num / &den)
+            })
+            .collect()
+    }
+
+    /// The dense exact vector of a basic solution.
+    pub fn dense<F: polybound_exact::OrderedField>(&self, v: &Sv<W>) -> Vec<F> {
+        let mut y = vec![F::zero(); self.prep.n];
+        for (j, x) in self.exact_values::<F>(v) {
+            y[j as usize] = x;
+        }
+        y
+    }
+}
+
+#[cfg(test)]
+mod tests;
