@@ -166,6 +166,17 @@ pub fn evaluate<F: OrderedField>(
             }
         }
     }
+    Evaluation {
+        worst: overall_worst(&per_contact),
+        per_contact,
+        violations,
+    }
+}
+
+/// The worst of the contacts' worst violations: a separation before a slip, then the more
+/// negative slack; among equal slacks of the same inequality the earlier vertex, else the
+/// first contact.
+pub fn overall_worst<F: OrderedField>(per_contact: &[Option<Violation<F>>]) -> Option<Violation<F>> {
     let mut worst: Option<Violation<F>> = None;
     for v in per_contact.iter().flatten() {
         let better = match &worst {
@@ -179,11 +190,7 @@ pub fn evaluate<F: OrderedField>(
             worst = Some(v.clone());
         }
     }
-    Evaluation {
-        worst,
-        per_contact,
-        violations,
-    }
+    worst
 }
 
 /// The scales λ ≥ 0 with which λ·f0 passes: an interval [least, greatest] (greatest `None`

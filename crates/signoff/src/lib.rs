@@ -23,7 +23,11 @@
 
 pub mod cones;
 pub mod fast;
+pub mod planar;
+pub mod span;
+pub mod stream;
 pub mod stiffness;
+pub mod surd;
 pub mod synthesis;
 pub mod vertices;
 pub mod witness;

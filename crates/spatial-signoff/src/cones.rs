@@ -44,7 +44,7 @@
 //! pyramid; the pyramid's directions are computed once per N (O(N) fixed-point series of
 //! O(1) terms each) and cached.
 
-use crate::surd::{exact_sqrt_in, sign_two_surds};
+use polybound_signoff::surd::{exact_sqrt_in, sign_two_surds};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use polybound_exact::{OrderedField, Rational};

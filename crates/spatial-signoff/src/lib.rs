@@ -13,10 +13,11 @@
 
 pub mod cones;
 pub mod signoff;
-pub mod surd;
 pub mod synthesis;
 pub mod vertices;
 
 pub use cones::{violation, Cone, Frame, Prepared, Violated};
+/// Exact signs of sums of square roots and the values a + b√d (shared with the planar sign-off).
+pub use polybound_signoff::surd;
 pub use signoff::{sign_off3, Setup3, Signoff3};
 pub use vertices::{set_vertices, SetVertex, Unbalanced};

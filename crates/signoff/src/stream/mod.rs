@@ -1,0 +1,562 @@
+//! The streaming sign-off, one engine for planar and spatial grasps (docs/signoff.md,
+//! "The streaming route"; docs/kernel.md).
+//!
+//! The basic solutions y_B(w_r) of every wrench vertex come from the kernel's
+//! [`Stream`] (the filtered, exact basis enumeration, generic over the wrench dimension W)
+//! and are folded, as they are produced, into per-contact running results: the least
+//! Δα_n, the greatest tangential change (|Δα_t| planar, ρ_u Δα_u² + ρ_v Δα_v² spatial), the
+//! worst violation of each closed cone ([`ConeModel`]: the planar linear cone, circular,
+//! pyramid, frictionless), the number of failing (vertex, contact, inequality) triples, and
+//! the ends of the set of preload scales. No vertex list is held: only degenerate solutions
+//! (fewer nonzeros than the rank — the only ones several bases produce) are kept, to be
+//! counted once. The results are those of the materialised route on the list of distinct
+//! vertices ordered by wrench vertex and then lexicographically, ties broken as it breaks
+//! them ("the first vertex attaining"); a second enumeration gives the named vertices'
+//! positions in that list.
+//!
+//! Every decision is exact: the kernel's filter first, exact values where it cannot decide
+//! ([`StreamStats`] counts those). Work: one pass over the C(n, r) bases per wrench vertex
+//! (two with positions), O(1) per touched contact and inequality; memory O(k) besides the
+//! degenerate solutions.
+
+mod circle;
+mod cone;
+mod excluding;
+mod positions;
+mod state;
+mod summary;
+
+pub use cone::{slack, slack_sign, span, tangential, ConeModel};
+pub use summary::{summary, StreamSummary};
+
+use crate::span::Span;
+use crate::surd::Root;
+use circle::CircleConst;
+use cone::ConeFilter;
+use polybound_exact::OrderedField;
+use polybound_kernel::prepare::field_interval;
+use polybound_kernel::{Interval, NotPrepared, Prepared, Stats, Stream, Sv};
+use state::{ContactCtx, Ctx, State};
+use std::cmp::Ordering;
+use std::collections::HashMap;
+
+/// A grasp to sign off: Ḡ by columns (`per` coordinates per contact, normal last), which
+/// coordinates may be nonzero, a cone per contact, the preload (α per coordinate, `None`
+/// for none) and the wrench vertices.
+#[derive(Clone, Debug)]
+pub struct StreamSetup<F, const W: usize> {
+    pub columns: Vec<[F; W]>,
+    pub active: Vec<bool>,
+    pub per: usize,
+    pub cones: Vec<ConeModel<F>>,
+    pub preload: Option<Vec<F>>,
+    pub wrenches: Vec<[F; W]>,
+}
+
+/// What to compute besides the verdict and the values.
+#[derive(Clone, Copy, Debug)]
+pub struct StreamOptions {
+    /// The named vertices' positions in the full list (a second enumeration).
+    pub positions: bool,
+}
+
+/// A vertex a result names: wrench vertex, the first basis producing it, its exact
+/// coordinates, its 0-based position in the full list (0 without positions).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Named<F> {
+    pub wrench: usize,
+    pub basis: Vec<usize>,
+    pub y: Vec<F>,
+    pub index: usize,
+}
+
+/// Per contact: the least Δα_n and the greatest tangential change, with the named vertex
+/// (index into [`StreamSignoff::named`]) first attaining each.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StreamExtremes<F> {
+    pub min_normal: F,
+    pub min_normal_at: usize,
+    pub tangential: F,
+    pub tangential_at: usize,
+}
+
+/// A contact's worst violation: the named vertex, the inequality (0 = f_n ≥ 0, then the
+/// cone's own, [`ConeModel`]), its slack (`None` outside F) and the contact's total force.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StreamViolation<F> {
+    pub vertex: usize,
+    pub contact: usize,
+    pub inequality: usize,
+    pub slack: Option<F>,
+    pub force: Vec<F>,
+}
+
+/// How often the filter could not decide.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StreamStats {
+    /// Bases enumerated (nonsingular ones counted; over every pass).
+    pub exact_solves: u64,
+    pub exact_comparisons: u64,
+    pub exact_values: u64,
+}
+
+/// The streamed sign-off.
+#[derive(Clone, Debug)]
+pub struct StreamSignoff<F> {
+    /// The vertices the results name, in list order.
+    pub named: Vec<Named<F>>,
+    pub vertex_count: usize,
+    pub extremes: Vec<StreamExtremes<F>>,
+    pub per_contact: Vec<Option<StreamViolation<F>>>,
+    pub violations: usize,
+    /// The scales λ ≥ 0 with which λ·preload passes: [least, greatest]; `None` when none.
+    pub preload_scale: Option<(Root<F>, Option<Root<F>>)>,
+    pub stats: StreamStats,
+}
+
+/// Why the stream does not answer (the materialised route then does).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Declined {
+    /// Wrench vertex (0-based) outside the range of Ḡ.
+    Unbalanced(usize),
+    /// No basis (every column zero), or a case the stream leaves to the materialised route:
+    /// a preloaded pyramid whose √ρ is outside the field.
+    NotApplicable,
+}
+
+type DegMap<const W: usize> = HashMap<(u8, [u32; W]), Vec<Sv<W>>>;
+
+/// Adds a degenerate solution to the set: a point seen before keeps the first basis.
+fn deg_insert<const W: usize>(s: &Stream<W>, m: &mut DegMap<W>, v: Sv<W>) {
+    let list = m.entry((v.len, v.idx)).or_default();
+    for e in list.iter_mut() {
+        if s.cmp_list(e, &v) == Ordering::Equal {
+            if v.basis() < e.basis() {
+                *e = v;
+            }
+            return;
+        }
+    }
+    list.push(v);
+}
+
+/// The linear form of inequality q in the force (coefficients per coordinate), when it is
+/// linear.
+fn linear_form<F: OrderedField>(cone: &ConeModel<F>, q: usize, per: usize) -> Option<[Interval; 3]> {
+    let one = Interval::point(1.0);
+    let mut l = [Interval::ZERO; 3];
+    if q == 0 {
+        l[per - 1] = one;
+        return Some(l);
+    }
+    match cone {
+        ConeModel::Linear { mu } => {
+            l[0] = if q == 1 { -one } else { one };
+            l[1] = field_interval(mu);
+        }
+        ConeModel::Pyramid { faces, rho, .. } => {
+            let h = &faces[q - 1];
+            l[0] = field_interval(&h[0]) * field_interval(&rho[0]).sqrt();
+            l[1] = field_interval(&h[1]) * field_interval(&rho[1]).sqrt();
+            l[2] = field_interval(&h[2]);
+        }
+        ConeModel::Circular { .. } | ConeModel::Frictionless => return None,
+    }
+    Some(l)
+}
+
+fn contact_ctx<F: OrderedField>(cone: &ConeModel<F>, a: Vec<F>, kappa: [Interval; 3]) -> ContactCtx<F> {
+    let nq = cone.inequalities();
+    let per = a.len();
+    let mut ai = [Interval::ZERO; 3];
+    for (x, y) in ai.iter_mut().zip(&a) {
+        *x = field_interval(y);
+    }
+    let lin: Vec<Option<(Interval, [Interval; 3])>> = (0..nq)
+        .map(|q| {
+            linear_form(cone, q, per).map(|l| {
+                let mut s0 = Interval::ZERO;
+                let mut co = [Interval::ZERO; 3];
+                for c in 0..per {
+                    s0 = s0 + l[c] * ai[c];
+                    co[c] = l[c] * kappa[c];
+                }
+                (s0, co)
+            })
+        })
+        .collect();
+    let tcoef = match cone {
+        ConeModel::Circular { rho, .. } | ConeModel::Pyramid { rho, .. } => {
+            [field_interval(&rho[0]) * kappa[0].sqr(), field_interval(&rho[1]) * kappa[1].sqr()]
+        }
+        _ => [Interval::ZERO; 2],
+    };
+    let base: Vec<Option<F>> = (0..nq).map(|q| slack(cone, q, &a)).collect();
+    let base_sign: Vec<Ordering> = (0..nq).map(|q| slack_sign(cone, q, &a)).collect();
+    let base_fails = base_sign.iter().filter(|o| **o == Ordering::Less).count() as u32;
+    let inv_sa = base
+        .iter()
+        .map(|x| match x {
+            Some(x) if !x.is_zero() => field_interval(x).recip().expect("nonzero"),
+            _ => Interval::ZERO,
+        })
+        .collect();
+    let loaded = a.iter().any(|x| !x.is_zero());
+    let comparable = !matches!(cone, ConeModel::Pyramid { roots: None, .. });
+    let circle = match cone {
+        ConeModel::Circular { mu, rho } if loaded => {
+            let an = a[2].clone();
+            let qa = mu.clone() * mu * &an * &an - rho[0].clone() * &a[0] * &a[0] - rho[1].clone() * &a[1] * &a[1];
+            let inv = |x: &F| {
+                if x.is_zero() {
+                    Interval::ZERO
+                } else {
+                    field_interval(x).recip().expect("nonzero")
+                }
+            };
+            Some(CircleConst {
+                an_sign: an.sign(),
+                inv_an: inv(&an),
+                qa_sign: qa.sign(),
+                inv_qa: inv(&qa),
+                qa: field_interval(&qa),
+            })
+        }
+        _ => None,
+    };
+    let normal_unloaded = a[per - 1].is_zero();
+    ContactCtx {
+        normal_unloaded,
+        filter: ConeFilter::new(cone),
+        ai,
+        lin,
+        tcoef,
+        cone: cone.clone(),
+        a,
+        kappa,
+        loaded,
+        nq,
+        base_sign,
+        base_fails,
+        sa: base,
+        inv_sa,
+        comparable,
+        circle,
+    }
+}
+
+/// Signs `setup` off by the stream; [`Declined`] where it does not apply.
+pub fn sign_off<F: OrderedField, const W: usize>(
+    setup: &StreamSetup<F, W>,
+    opts: StreamOptions,
+) -> Result<StreamSignoff<F>, Declined> {
+    let per = setup.per;
+    let k = setup.cones.len();
+    let n = k * per;
+    let zero = vec![F::zero(); n];
+    let f0 = setup.preload.as_ref().unwrap_or(&zero);
+    for (i, c) in setup.cones.iter().enumerate() {
+        let loaded = f0[i * per..(i + 1) * per].iter().any(|x| !x.is_zero());
+        if loaded && matches!(c, ConeModel::Pyramid { roots: None, .. }) {
+            return Err(Declined::NotApplicable);
+        }
+    }
+    let prep = match Prepared::<W>::new(&setup.columns, &setup.active, &setup.wrenches) {
+        Ok(p) => p,
+        Err(NotPrepared::Unbalanced(r)) => return Err(Declined::Unbalanced(r)),
+        Err(NotPrepared::Empty) => return Err(Declined::NotApplicable),
+    };
+    let rank = prep.rank;
+    let s = Stream::new(prep);
+    let contacts: Vec<ContactCtx<F>> = (0..k)
+        .map(|i| {
+            let a = f0[i * per..(i + 1) * per].to_vec();
+            let mut kappa = [Interval::ZERO; 3];
+            for (c, x) in kappa.iter_mut().enumerate().take(per) {
+                *x = s.kappa((i * per + c) as u32);
+            }
+            contact_ctx(&setup.cones[i], a, kappa)
+        })
+        .collect();
+    assert_eq!(per, state::per_contact(W), "coordinates per contact");
+    let ctx = Ctx { s: &s, contacts };
+    let mut state: State<F, W> = State::new(k, per);
+    let mut degenerate: Vec<Vec<Sv<W>>> = Vec::new();
+    for ri in 0..setup.wrenches.len() {
+        let (st, deg) = s.fold(
+            ri,
+            || (State::new(k, per), DegMap::<W>::new()),
+            |acc, v| {
+                if (v.len as usize) < rank {
+                    deg_insert(&s, &mut acc.1, *v);
+                } else {
+                    acc.0.add(&ctx, v);
+                }
+            },
+            |mut x, y| {
+                x.0 = x.0.merge(&ctx, y.0);
+                for (_, list) in y.1 {
+                    for v in list {
+                        deg_insert(&s, &mut x.1, v);
+                    }
+                }
+                x
+            },
+        );
+        state = state.merge(&ctx, st);
+        let mut deg: Vec<Sv<W>> = deg.into_values().flatten().collect();
+        deg.sort_by(|a, b| s.cmp_list(a, b));
+        for v in &deg {
+            state.add(&ctx, v);
+        }
+        degenerate.push(deg);
+    }
+    if state.count == 0 {
+        return Err(Declined::NotApplicable);
+    }
+    finish(setup, &ctx, state, &degenerate, opts)
+}
+
+fn finish<F: OrderedField, const W: usize>(
+    setup: &StreamSetup<F, W>,
+    ctx: &Ctx<'_, F, W>,
+    mut state: State<F, W>,
+    degenerate: &[Vec<Sv<W>>],
+    opts: StreamOptions,
+) -> Result<StreamSignoff<F>, Declined> {
+    let s = ctx.s;
+    let per = Ctx::<F, W>::PER;
+    let k = setup.cones.len();
+    let least = state.coord.least().expect("a vertex");
+    let value = |v: &Sv<W>, t: usize| -> F {
+        let j = v.idx[t];
+        s.exact_values::<F>(v)
+            .into_iter()
+            .find(|(x, _)| *x == j)
+            .expect("on the support")
+            .1
+    };
+    // Extremes, as (value, vertex).
+    let mut targets: Vec<Sv<W>> = vec![least];
+    let mut ext_raw: Vec<((F, Sv<W>), (F, Sv<W>))> = Vec::with_capacity(k);
+    for i in 0..k {
+        let jn = (i * per + per - 1) as u32;
+        let zn = state.coord.missing(jn);
+        let pc = &state.per[i];
+        let mn = match (pc.min_n, zn) {
+            (Some(m), _) if m.sv.y[m.t as usize].sign() == Some(Ordering::Less) => (value(&m.sv, m.t as usize), m.sv),
+            (_, Some(z)) => (F::zero(), z),
+            (Some(m), None) => (value(&m.sv, m.t as usize), m.sv),
+            (None, None) => return Err(Declined::NotApplicable),
+        };
+        let mt = match &pc.max_t {
+            Some(m) => {
+                let y: Vec<F> = {
+                    let d = s.dense::<F>(&m.sv);
+                    d[i * per..(i + 1) * per].to_vec()
+                };
+                (tangential(&setup.cones[i], &y), m.sv)
+            }
+            None => (F::zero(), least),
+        };
+        targets.push(mn.1);
+        targets.push(mt.1);
+        ext_raw.push((mn, mt));
+    }
+    // Worst violation per contact: touching vertices against the preload alone at the first
+    // vertex not touching the contact.
+    let mut per_raw: Vec<Option<(u8, Option<F>, u8, Sv<W>)>> = Vec::with_capacity(k);
+    for i in 0..k {
+        let c = &ctx.contacts[i];
+        let separation = if c.normal_unloaded {
+            state.per[i]
+                .min_n
+                .filter(|m| m.sv.y[m.t as usize].sign() == Some(Ordering::Less))
+                .map(|m| (0u8, Some(value(&m.sv, m.t as usize) + &c.a[per - 1]), 0u8, m.sv))
+        } else {
+            None
+        };
+        let tracked = state.per[i].worst.take().map(|w| {
+            let f: Vec<F> = {
+                let d = s.dense::<F>(&w.sv);
+                d[i * per..(i + 1) * per].iter().zip(&c.a).map(|(y, a)| y.clone() + a).collect()
+            };
+            (w.class, slack(&c.cone, w.q as usize, &f), w.q, w.sv)
+        });
+        let touch = separation.or(tracked);
+        let alone = state.contact.missing(i as u32).and_then(|z| {
+            let mut best: Option<(u8, Option<F>, u8, Sv<W>)> = None;
+            for q in 0..c.nq {
+                if c.base_sign[q] == Ordering::Less {
+                    let cand = ((q > 0) as u8, c.sa[q].clone(), q as u8, z);
+                    let better = match &best {
+                        None => true,
+                        Some(b) => {
+                            cand.0 < b.0
+                                || (cand.0 == b.0 && c.comparable && matches!((&cand.1, &b.1), (Some(x), Some(y)) if x < y))
+                        }
+                    };
+                    if better {
+                        best = Some(cand);
+                    }
+                }
+            }
+            best
+        });
+        let pick = match (touch, alone) {
+            (Some(t), Some(a)) => {
+                let slack_o = if c.comparable {
+                    match (&t.1, &a.1) {
+                        (Some(x), Some(y)) => x.cmp(y),
+                        _ => Ordering::Equal,
+                    }
+                } else {
+                    Ordering::Equal
+                };
+                let o = t
+                    .0
+                    .cmp(&a.0)
+                    .then(slack_o)
+                    .then_with(|| s.cmp_list(&t.3, &a.3))
+                    .then(t.2.cmp(&a.2));
+                Some(if o == Ordering::Greater { a } else { t })
+            }
+            (t, a) => t.or(a),
+        };
+        if let Some(x) = &pick {
+            targets.push(x.3);
+        }
+        per_raw.push(pick);
+    }
+    targets.sort_by(|a, b| s.cmp_list(a, b));
+    targets.dedup_by(|a, b| s.cmp_list(a, b) == Ordering::Equal);
+    let pos = |v: &Sv<W>| {
+        targets
+            .binary_search_by(|t| s.cmp_list(t, v))
+            .expect("a target")
+    };
+    let index = if opts.positions {
+        positions::positions(s, &targets, degenerate)
+    } else {
+        vec![0; targets.len()]
+    };
+    let named: Vec<Named<F>> = targets
+        .iter()
+        .zip(&index)
+        .map(|(v, &ix)| Named {
+            wrench: v.r as usize,
+            basis: v.basis().iter().map(|&j| j as usize).collect(),
+            y: s.dense::<F>(v),
+            index: ix,
+        })
+        .collect();
+    let extremes = ext_raw
+        .into_iter()
+        .map(|((mn, vn), (mt, vt))| StreamExtremes {
+            min_normal: mn,
+            min_normal_at: pos(&vn),
+            tangential: mt,
+            tangential_at: pos(&vt),
+        })
+        .collect();
+    let per_contact: Vec<Option<StreamViolation<F>>> = per_raw
+        .into_iter()
+        .enumerate()
+        .map(|(i, x)| {
+            x.map(|(_, sl, q, v)| {
+                let vi = pos(&v);
+                let y = &named[vi].y;
+                let c = &ctx.contacts[i];
+                StreamViolation {
+                    vertex: vi,
+                    contact: i,
+                    inequality: q as usize,
+                    slack: sl,
+                    force: (0..per).map(|t| c.a[t].clone() + &y[i * per + t]).collect(),
+                }
+            })
+        })
+        .collect();
+    let base: i64 = ctx.contacts.iter().map(|c| c.base_fails as i64).sum();
+    let violations = (state.count as i64 * base + state.fail_delta) as usize;
+    let preload_scale = scale(ctx, &mut state);
+    Ok(StreamSignoff {
+        named,
+        vertex_count: state.count,
+        extremes,
+        per_contact,
+        violations,
+        preload_scale,
+        stats: StreamStats {
+            exact_solves: Stats::get(&s.stats.exact_solves),
+            exact_comparisons: Stats::get(&s.stats.exact_comparisons),
+            exact_values: Stats::get(&s.stats.exact_values),
+        },
+    })
+}
+
+/// The set of preload scales: λ ≥ 0 met with every vertex's set (the kept ends) and, where
+/// a contact carries its preload alone at some vertex, with that set.
+fn scale<F: OrderedField, const W: usize>(ctx: &Ctx<'_, F, W>, state: &mut State<F, W>) -> Option<(Root<F>, Option<Root<F>>)> {
+    if state.infeasible {
+        return None;
+    }
+    let mut set = Span {
+        lo: Some(Root::of(F::zero())),
+        hi: None,
+    };
+    let end = |e: &mut Option<state::End<F, W>>, lower: bool| -> Option<Root<F>> {
+        let e = e.as_mut()?;
+        Some(match e.exact.clone() {
+            Some(x) => x,
+            None => {
+                let i = e.contact as usize;
+                let c = &ctx.contacts[i];
+                let y: Vec<F> = {
+                    let d = ctx.s.dense::<F>(&e.sv);
+                    d[i * Ctx::<F, W>::PER..(i + 1) * Ctx::<F, W>::PER].to_vec()
+                };
+                let sp = span_of(c, e.q as usize, &y).expect("nonempty");
+                if lower { sp.lo } else { sp.hi }.expect("finite")
+            }
+        })
+    };
+    set = set.meet(&Span {
+        lo: end(&mut state.lo, true),
+        hi: end(&mut state.hi, false),
+    });
+    let zero: Vec<F> = vec![F::zero(); Ctx::<F, W>::PER];
+    for (i, c) in ctx.contacts.iter().enumerate() {
+        if !c.loaded {
+            continue;
+        }
+        if matches!(c.cone, ConeModel::Frictionless) && (!c.a[0].is_zero() || !c.a[1].is_zero()) {
+            set = set.meet(&Span {
+                lo: None,
+                hi: Some(Root::of(F::zero())),
+            });
+        }
+        if state.contact.missing(i as u32).is_some() {
+            for q in 0..c.nq {
+                if matches!(c.cone, ConeModel::Circular { .. }) && q == 0 {
+                    continue;
+                }
+                if matches!(c.cone, ConeModel::Frictionless) && q == 1 {
+                    continue;
+                }
+                match span_of(c, q, &zero) {
+                    None => return None,
+                    Some(sp) => set = set.meet(&sp),
+                }
+            }
+        }
+    }
+    if set.is_empty() {
+        return None;
+    }
+    Some((set.lo.expect("bounded below by 0"), set.hi))
+}
+
+fn span_of<F: OrderedField>(c: &ContactCtx<F>, q: usize, y: &[F]) -> Option<Span<F>> {
+    span(&c.cone, q, &c.a, y).expect("checked")
+}

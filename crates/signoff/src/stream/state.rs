@@ -1,0 +1,654 @@
+//! The running results of the streaming sign-off over the basic solutions seen so far, and
+//! how two of them merge (each thread folds its share, the shares merge in order).
+//!
+//! Every update is a decision about exact values: the filter first (intervals from the
+//! kernel's enclosures), exact values in the field where it cannot decide (counted). Ties
+//! are broken as the materialised route breaks them — by the list order of the vertices
+//! (wrench vertex, then lexicographic), then by the inequality — so the result does not
+//! depend on the order in which solutions arrive.
+//!
+//! Per touched contact a solution costs O(1) interval operations per inequality (O(N) for
+//! an N-sided pyramid); contacts a solution does not touch carry the preload alone, which
+//! [`super::Excluding`] and per-contact constants account for once.
+
+use super::cone::{slack, slack_sign, span, tangential, ConeFilter, ConeModel};
+use super::excluding::Excluding;
+use crate::surd::Root;
+use polybound_exact::OrderedField;
+use polybound_kernel::{Interval, Stream, Sv};
+use std::cmp::Ordering;
+
+/// A contact's constants.
+#[derive(Clone, Debug)]
+pub struct ContactCtx<F> {
+    pub cone: ConeModel<F>,
+    pub filter: ConeFilter,
+    /// The preload α (the contact's coordinates, normal last) and its enclosures.
+    pub a: Vec<F>,
+    pub ai: [Interval; 3],
+    /// κ of the contact's coordinates (y_j = κ_j · N_j/D).
+    pub kappa: [Interval; 3],
+    /// Per inequality that is linear in the force: slack(a + y) = s_a + Σ_c coef_c · N_c/D
+    /// (κ folded into coef), as (s_a, coef); `None` for the circle and the frictionless
+    /// contact's tangential equality (constant: y has no tangential part there).
+    pub lin: Vec<Option<(Interval, [Interval; 3])>>,
+    /// The tangential measure ρ_u y_u² + ρ_v y_v² as t_u (N_u/D)² + t_v (N_v/D)².
+    pub tcoef: [Interval; 2],
+    /// The preload is not 0 here (else λ does not act and only the verdict matters).
+    pub loaded: bool,
+    pub nq: usize,
+    /// Per inequality: the slack's sign at the preload alone, its value (linear ones) and
+    /// enclosures of the value and of its reciprocal.
+    pub base_sign: Vec<Ordering>,
+    pub base_fails: u32,
+    pub sa: Vec<Option<F>>,
+    pub inv_sa: Vec<Interval>,
+    /// Slack values may be compared (false for a pyramid whose √ρ is outside F).
+    pub comparable: bool,
+    /// The circle's constants (circular cones with a preload).
+    pub circle: Option<super::circle::CircleConst>,
+    /// No normal preload: f_n ≥ 0 fails exactly where y_n < 0, and its worst violation is
+    /// the least y_n — `min_n`, which then needs no separate tracking (and a contact whose
+    /// least y_n is negative needs no slip comparisons: a separation outranks them).
+    pub normal_unloaded: bool,
+}
+
+/// Everything the fold reads.
+pub struct Ctx<'a, F, const W: usize> {
+    pub s: &'a Stream<W>,
+    pub contacts: Vec<ContactCtx<F>>,
+}
+
+/// Coordinates per contact for wrench dimension W: 2 (t, n) in the plane (W = 3), 3
+/// (u, v, n) in space (W = 6) — a constant, so that the contact of a coordinate is a shift
+/// or a multiplication, not a division.
+pub const fn per_contact(w: usize) -> usize {
+    w / 3 + 1
+}
+
+impl<F: OrderedField, const W: usize> Ctx<'_, F, W> {
+    pub const PER: usize = per_contact(W);
+
+    /// The exact force change at contact i (its coordinates), from the solution's exact
+    /// values (computed once per solution and kept in `cache`).
+    fn exact_y(&self, v: &Sv<W>, i: usize, cache: &mut Option<Vec<(u32, F)>>) -> Vec<F> {
+        let vals = cache.get_or_insert_with(|| self.s.exact_values::<F>(v));
+        let first = (i * Self::PER) as u32;
+        let mut y = vec![F::zero(); Self::PER];
+        for (j, x) in vals.iter() {
+            if *j >= first && *j < first + Self::PER as u32 {
+                y[(*j - first) as usize] = x.clone();
+            }
+        }
+        y
+    }
+
+    fn exact_f(&self, v: &Sv<W>, i: usize, cache: &mut Option<Vec<(u32, F)>>) -> Vec<F> {
+        let c = &self.contacts[i];
+        self.exact_y(v, i, cache)
+            .into_iter()
+            .zip(&c.a)
+            .map(|(y, a)| y + a)
+            .collect()
+    }
+}
+
+/// A kept vertex and the support position of the coordinate it is kept for.
+#[derive(Clone, Copy, Debug)]
+pub struct Slot<const W: usize> {
+    pub sv: Sv<W>,
+    pub t: u8,
+}
+
+/// A kept vertex with a derived value: its enclosure and, once computed, its exact value.
+#[derive(Clone, Debug)]
+pub struct Derived<F, const W: usize> {
+    pub sv: Sv<W>,
+    pub t: u8,
+    pub approx: Interval,
+    pub exact: Option<F>,
+}
+
+/// The worst violation by a touching vertex: class (0 separation, 1 slip), inequality,
+/// vertex, the slack's enclosure and (once computed) exact value (`Some(None)`: outside F).
+#[derive(Clone, Debug)]
+pub struct Worst<F, const W: usize> {
+    pub class: u8,
+    pub q: u8,
+    pub sv: Sv<W>,
+    pub approx: Interval,
+    pub exact: Option<Option<F>>,
+}
+
+/// A candidate end of the set of preload scales: λ ≥ value (`lower`) or λ ≤ value.
+#[derive(Clone, Debug)]
+pub struct End<F, const W: usize> {
+    pub approx: Interval,
+    pub exact: Option<Root<F>>,
+    /// The vertex, contact and inequality it comes from.
+    pub sv: Sv<W>,
+    pub contact: u32,
+    pub q: u8,
+}
+
+#[derive(Clone, Debug)]
+pub struct PerContact<F, const W: usize> {
+    /// The least nonzero y_n among the vertices touching it.
+    pub min_n: Option<Slot<W>>,
+    /// The greatest nonzero tangential measure.
+    pub max_t: Option<Derived<F, W>>,
+    pub worst: Option<Worst<F, W>>,
+}
+
+#[derive(Clone, Debug)]
+pub struct State<F, const W: usize> {
+    pub count: usize,
+    /// Σ over vertices of (failing triples − failing triples of the preload alone) on the
+    /// contacts they touch.
+    pub fail_delta: i64,
+    pub coord: Excluding<W>,
+    pub contact: Excluding<W>,
+    pub per: Vec<PerContact<F, W>>,
+    pub lo: Option<End<F, W>>,
+    pub hi: Option<End<F, W>>,
+    /// Some inequality holds for no λ at some vertex.
+    pub infeasible: bool,
+}
+
+impl<F: OrderedField, const W: usize> State<F, W> {
+    pub fn new(k: usize, per: usize) -> Self {
+        State {
+            count: 0,
+            fail_delta: 0,
+            coord: Excluding::empty(1),
+            contact: Excluding::empty(per as u32),
+            per: vec![
+                PerContact {
+                    min_n: None,
+                    max_t: None,
+                    worst: None,
+                };
+                k
+            ],
+            lo: None,
+            hi: None,
+            infeasible: false,
+        }
+    }
+
+    pub fn add(&mut self, ctx: &Ctx<'_, F, W>, v: &Sv<W>) {
+        let s = ctx.s;
+        let per = Ctx::<F, W>::PER;
+        self.count += 1;
+        self.coord.insert(s, v);
+        self.contact.insert(s, v);
+        let mut cache: Option<Vec<(u32, F)>> = None;
+        let len = v.len as usize;
+        let mut t = 0;
+        while t < len {
+            let i = v.idx[t] as usize / per;
+            let first = i * per;
+            let mut pos: [Option<u8>; 3] = [None; 3];
+            while t < len && v.idx[t] as usize / per == i {
+                pos[v.idx[t] as usize - first] = Some(t as u8);
+                t += 1;
+            }
+            let c = &ctx.contacts[i];
+            let mut qv = [Interval::ZERO; 3];
+            for k in 0..per {
+                if let Some(p) = pos[k] {
+                    qv[k] = v.y[p as usize];
+                }
+            }
+            self.extremes(ctx, v, i, &pos[..per], &qv, &mut cache);
+            let mut fails = 0u32;
+            let mut exact_f: Option<Vec<F>> = None;
+            let mut f: Option<[Interval; 3]> = None;
+            let separates = c.normal_unloaded
+                && self.per[i]
+                    .min_n
+                    .is_some_and(|m| m.sv.y[m.t as usize].sign() == Some(Ordering::Less));
+            for q in 0..c.nq {
+                if q == 0 && c.normal_unloaded {
+                    // slack κ_n·N_n/D: its sign is the support's.
+                    if let Some(p) = pos[per - 1] {
+                        if v.y[p as usize].sign() == Some(Ordering::Less) {
+                            fails += 1;
+                        }
+                    }
+                    continue;
+                }
+                let (si, sign) = match &c.lin[q] {
+                    Some((s0, co)) => {
+                        let mut x = *s0;
+                        for k in 0..per {
+                            if pos[k].is_some() {
+                                x = x + co[k] * qv[k];
+                            }
+                        }
+                        (x, x.sign())
+                    }
+                    None if q == 1 && matches!(c.cone, ConeModel::Frictionless) => {
+                        (Interval::ZERO, Some(c.base_sign[1]))
+                    }
+                    None => {
+                        let fi = f.get_or_insert_with(|| {
+                            let mut out = [Interval::ZERO; 3];
+                            for k in 0..per {
+                                out[k] = c.ai[k] + c.kappa[k] * qv[k];
+                            }
+                            out
+                        });
+                        let x = c.filter.slack(&c.cone, q, &fi[..per]);
+                        (x, x.sign())
+                    }
+                };
+                let sign = match sign {
+                    Some(o) => o,
+                    None => {
+                        let ef = exact_f.get_or_insert_with(|| ctx.exact_f(v, i, &mut cache));
+                        slack_sign(&c.cone, q, ef)
+                    }
+                };
+                if sign == Ordering::Less {
+                    fails += 1;
+                    if !separates {
+                        self.offer_worst(ctx, i, (q > 0) as u8, q as u8, v, si, &mut cache);
+                    }
+                }
+            }
+            if c.loaded {
+                self.spans(ctx, v, i, &pos[..per], &qv, &mut cache);
+            } else if fails > 0 {
+                // λ does not act here: a failure is one for every λ.
+                self.infeasible = true;
+            }
+            self.fail_delta += fails as i64 - c.base_fails as i64;
+        }
+    }
+
+    fn extremes(
+        &mut self,
+        ctx: &Ctx<'_, F, W>,
+        v: &Sv<W>,
+        i: usize,
+        pos: &[Option<u8>],
+        qv: &[Interval; 3],
+        cache: &mut Option<Vec<(u32, F)>>,
+    ) {
+        let s = ctx.s;
+        let per = Ctx::<F, W>::PER;
+        let c = &ctx.contacts[i];
+        let pc = &mut self.per[i];
+        if let Some(tn) = pos[per - 1] {
+            let better = match &pc.min_n {
+                None => true,
+                Some(m) => match s.cmp_value(v, tn as usize, &m.sv, m.t as usize) {
+                    Ordering::Less => true,
+                    Ordering::Equal => s.cmp_list(v, &m.sv) == Ordering::Less,
+                    Ordering::Greater => false,
+                },
+            };
+            if better {
+                pc.min_n = Some(Slot { sv: *v, t: tn });
+            }
+        }
+        let touches_t = pos[..per - 1].iter().any(|p| p.is_some());
+        if !touches_t || matches!(c.cone, ConeModel::Frictionless) {
+            return;
+        }
+        let linear = matches!(c.cone, ConeModel::Linear { .. });
+        let approx = if linear {
+            Interval::ZERO // compared by the kernel on N_t/D
+        } else {
+            c.tcoef[0] * qv[0].sqr() + c.tcoef[1] * qv[1].sqr()
+        };
+        let t0 = pos[0].unwrap_or(0);
+        let better = match &mut pc.max_t {
+            None => true,
+            Some(m) => {
+                let o = if linear {
+                    s.cmp_abs_value(v, t0 as usize, &m.sv, m.t as usize)
+                } else {
+                    match approx.cmp(m.approx) {
+                        Some(o) => o,
+                        None => {
+                            let e = tangential(&c.cone, &ctx.exact_y(v, i, cache));
+                            let me = m
+                                .exact
+                                .get_or_insert_with(|| {
+                                    tangential(&c.cone, &ctx.exact_y(&m.sv, i, &mut None))
+                                })
+                                .clone();
+                            e.cmp(&me)
+                        }
+                    }
+                };
+                match o {
+                    Ordering::Greater => true,
+                    Ordering::Equal => s.cmp_list(v, &m.sv) == Ordering::Less,
+                    Ordering::Less => false,
+                }
+            }
+        };
+        if better {
+            pc.max_t = Some(Derived {
+                sv: *v,
+                t: t0,
+                approx,
+                exact: None,
+            });
+        }
+    }
+
+    /// The exact slack of a worst candidate (cached).
+    fn worst_exact(ctx: &Ctx<'_, F, W>, i: usize, w: &mut Worst<F, W>, cache: Option<&mut Option<Vec<(u32, F)>>>) -> Option<F> {
+        if w.exact.is_none() {
+            let mut own = None;
+            let cache = cache.unwrap_or(&mut own);
+            let f = ctx.exact_f(&w.sv, i, cache);
+            w.exact = Some(slack(&ctx.contacts[i].cone, w.q as usize, &f));
+        }
+        w.exact.clone().expect("computed")
+    }
+
+    /// Does `cand` come before `cur` (class, slack, list order, inequality)?
+    fn worst_precedes(
+        ctx: &Ctx<'_, F, W>,
+        i: usize,
+        cand: &mut Worst<F, W>,
+        cand_cache: Option<&mut Option<Vec<(u32, F)>>>,
+        cur: &mut Worst<F, W>,
+    ) -> bool {
+        if cand.class != cur.class {
+            return cand.class < cur.class;
+        }
+        let o = if ctx.contacts[i].comparable {
+            match cand.approx.cmp(cur.approx) {
+                Some(o) => o,
+                None => {
+                    let a = Self::worst_exact(ctx, i, cand, cand_cache);
+                    let b = Self::worst_exact(ctx, i, cur, None);
+                    match (a, b) {
+                        (Some(a), Some(b)) => a.cmp(&b),
+                        _ => Ordering::Equal,
+                    }
+                }
+            }
+        } else {
+            Ordering::Equal
+        };
+        match o {
+            Ordering::Less => true,
+            Ordering::Greater => false,
+            Ordering::Equal => match ctx.s.cmp_list(&cand.sv, &cur.sv) {
+                Ordering::Less => true,
+                Ordering::Greater => false,
+                Ordering::Equal => cand.q < cur.q,
+            },
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn offer_worst(
+        &mut self,
+        ctx: &Ctx<'_, F, W>,
+        i: usize,
+        class: u8,
+        q: u8,
+        v: &Sv<W>,
+        approx: Interval,
+        cache: &mut Option<Vec<(u32, F)>>,
+    ) {
+        if let Some(cur) = self.per[i].worst.as_ref() {
+            // The common outcomes without building a candidate: another class, or slacks
+            // the filter orders.
+            if class != cur.class {
+                if class > cur.class {
+                    return;
+                }
+            } else if ctx.contacts[i].comparable {
+                if let Some(o) = approx.cmp(cur.approx) {
+                    if o == Ordering::Greater {
+                        return;
+                    }
+                    if o == Ordering::Less {
+                        self.per[i].worst = Some(Worst { class, q, sv: *v, approx, exact: None });
+                        return;
+                    }
+                }
+            }
+        }
+        let mut cand = Worst {
+            class,
+            q,
+            sv: *v,
+            approx,
+            exact: None,
+        };
+        let better = match self.per[i].worst.as_mut() {
+            None => true,
+            Some(cur) => Self::worst_precedes(ctx, i, &mut cand, Some(cache), cur),
+        };
+        if better {
+            self.per[i].worst = Some(cand);
+        }
+    }
+
+    /// The exact value of an end (cached).
+    fn end_exact(ctx: &Ctx<'_, F, W>, e: &mut End<F, W>, lower: bool) -> Root<F> {
+        if e.exact.is_none() {
+            let i = e.contact as usize;
+            let c = &ctx.contacts[i];
+            let y = ctx.exact_y(&e.sv, i, &mut None);
+            let sp = span(&c.cone, e.q as usize, &c.a, &y)
+                .expect("pyramid ratios are checked before")
+                .expect("a nonempty span offered this end");
+            e.exact = Some(if lower { sp.lo } else { sp.hi }.expect("a finite end"));
+        }
+        e.exact.clone().expect("computed")
+    }
+
+    /// Keeps the greater lower end (`lower`) or the smaller upper end.
+    fn offer_end(ctx: &Ctx<'_, F, W>, slot: &mut Option<End<F, W>>, mut cand: End<F, W>, lower: bool) {
+        let better = match slot.as_mut() {
+            None => true,
+            Some(cur) => {
+                let o = match cand.approx.cmp(cur.approx) {
+                    Some(o) => o,
+                    None => {
+                        let a = Self::end_exact(ctx, &mut cand, lower);
+                        let b = Self::end_exact(ctx, cur, lower);
+                        a.cmp(&b)
+                    }
+                };
+                if lower {
+                    o == Ordering::Greater
+                } else {
+                    o == Ordering::Less
+                }
+            }
+        };
+        if better {
+            *slot = Some(cand);
+        }
+    }
+
+    /// Folds the preload-scale sets of vertex v at loaded contact i.
+    fn spans(
+        &mut self,
+        ctx: &Ctx<'_, F, W>,
+        v: &Sv<W>,
+        i: usize,
+        pos: &[Option<u8>],
+        qv: &[Interval; 3],
+        cache: &mut Option<Vec<(u32, F)>>,
+    ) {
+        let c = &ctx.contacts[i];
+        let per = Ctx::<F, W>::PER;
+        let circular = matches!(c.cone, ConeModel::Circular { .. });
+        for q in 0..c.nq {
+            if circular && q == 0 {
+                continue; // the circle's set includes f_n ≥ 0
+            }
+            if matches!(c.cone, ConeModel::Frictionless) && q == 1 {
+                continue; // a constant, folded in once (`super::initial_ends`)
+            }
+            let decided = if circular {
+                let mut y = [Interval::ZERO; 3];
+                for k in 0..per {
+                    y[k] = c.kappa[k] * qv[k];
+                }
+                super::circle::span_filter(c, &y[..per])
+            } else {
+                linear_end(c, q, pos, qv)
+            };
+            let (lo, hi) = match decided {
+                Some(Some(x)) => x,
+                Some(None) => {
+                    self.infeasible = true;
+                    continue;
+                }
+                None => {
+                    // The filter cannot decide: the exact set.
+                    let ey = ctx.exact_y(v, i, cache);
+                    match span(&c.cone, q, &c.a, &ey).expect("checked") {
+                        None => {
+                            self.infeasible = true;
+                            continue;
+                        }
+                        Some(sp) => {
+                            let mk = |r: Option<Root<F>>| {
+                                r.map(|r| {
+                                    let ai = root_interval(&r);
+                                    (ai, Some(r))
+                                })
+                            };
+                            (mk(sp.lo), mk(sp.hi))
+                        }
+                    }
+                }
+            };
+            let mk = |x: (Interval, Option<Root<F>>)| End {
+                approx: x.0,
+                exact: x.1,
+                sv: *v,
+                contact: i as u32,
+                q: q as u8,
+            };
+            if let Some(l) = lo {
+                Self::offer_end(ctx, &mut self.lo, mk(l), true);
+            }
+            if let Some(h) = hi {
+                Self::offer_end(ctx, &mut self.hi, mk(h), false);
+            }
+        }
+    }
+
+    pub fn merge(mut self, ctx: &Ctx<'_, F, W>, o: State<F, W>) -> State<F, W> {
+        let s = ctx.s;
+        self.count += o.count;
+        self.fail_delta += o.fail_delta;
+        self.coord = self.coord.merge(s, o.coord);
+        self.contact = self.contact.merge(s, o.contact);
+        self.infeasible |= o.infeasible;
+        for (i, (mine, theirs)) in self.per.iter_mut().zip(o.per).enumerate() {
+            if let Some(m) = theirs.min_n {
+                let better = match &mine.min_n {
+                    None => true,
+                    Some(c) => match s.cmp_value(&m.sv, m.t as usize, &c.sv, c.t as usize) {
+                        Ordering::Less => true,
+                        Ordering::Equal => s.cmp_list(&m.sv, &c.sv) == Ordering::Less,
+                        Ordering::Greater => false,
+                    },
+                };
+                if better {
+                    mine.min_n = Some(m);
+                }
+            }
+            if let Some(mut m) = theirs.max_t {
+                let better = match mine.max_t.as_mut() {
+                    None => true,
+                    Some(c) => {
+                        let cone = &ctx.contacts[i].cone;
+                        let o = if matches!(cone, ConeModel::Linear { .. }) {
+                            s.cmp_abs_value(&m.sv, m.t as usize, &c.sv, c.t as usize)
+                        } else {
+                            match m.approx.cmp(c.approx) {
+                                Some(o) => o,
+                                None => {
+                                    let a = m
+                                        .exact
+                                        .get_or_insert_with(|| tangential(cone, &ctx.exact_y(&m.sv, i, &mut None)))
+                                        .clone();
+                                    let b = c
+                                        .exact
+                                        .get_or_insert_with(|| tangential(cone, &ctx.exact_y(&c.sv, i, &mut None)))
+                                        .clone();
+                                    a.cmp(&b)
+                                }
+                            }
+                        };
+                        match o {
+                            Ordering::Greater => true,
+                            Ordering::Equal => s.cmp_list(&m.sv, &c.sv) == Ordering::Less,
+                            Ordering::Less => false,
+                        }
+                    }
+                };
+                if better {
+                    mine.max_t = Some(m);
+                }
+            }
+            if let Some(mut w) = theirs.worst {
+                let better = match mine.worst.as_mut() {
+                    None => true,
+                    Some(cur) => Self::worst_precedes(ctx, i, &mut w, None, cur),
+                };
+                if better {
+                    mine.worst = Some(w);
+                }
+            }
+        }
+        if let Some(l) = o.lo {
+            Self::offer_end(ctx, &mut self.lo, l, true);
+        }
+        if let Some(h) = o.hi {
+            Self::offer_end(ctx, &mut self.hi, h, false);
+        }
+        self
+    }
+}
+
+/// An enclosure of a + b√d.
+pub fn root_interval<F: OrderedField>(r: &Root<F>) -> Interval {
+    use polybound_kernel::prepare::field_interval;
+    let a = field_interval(&r.a);
+    if r.b.is_zero() || r.d.is_zero() {
+        return a;
+    }
+    a + field_interval(&r.b) * field_interval(&r.d).sqrt()
+}
+
+type EndPair<F> = (Option<(Interval, Option<Root<F>>)>, Option<(Interval, Option<Root<F>>)>);
+
+/// The filter's set of λ for a linear inequality q at force change y: `Some(Some(ends))`
+/// decided, `Some(None)` certainly empty, `None` undecided.
+fn linear_end<F: OrderedField>(c: &ContactCtx<F>, q: usize, pos: &[Option<u8>], qv: &[Interval; 3]) -> Option<Option<EndPair<F>>> {
+    let (_, co) = c.lin[q].as_ref().expect("a linear inequality");
+    let mut sb = Interval::ZERO;
+    for k in 0..pos.len() {
+        if pos[k].is_some() {
+            sb = sb + co[k] * qv[k];
+        }
+    }
+    match c.base_sign[q] {
+        Ordering::Equal => match sb.sign()? {
+            Ordering::Less => Some(None),
+            _ => Some(Some((None, None))),
+        },
+        // a·λ + b ≥ 0 with a > 0: λ ≥ −b/a; with a < 0: λ ≤ −b/a.
+        Ordering::Greater => Some(Some((Some((-(sb * c.inv_sa[q]), None)), None))),
+        Ordering::Less => Some(Some((None, Some((-(sb * c.inv_sa[q]), None))))),
+    }
+}
