@@ -1,8 +1,8 @@
 //! The exact fallback: a basis' determinants recomputed in the grasp's exact integer type
 //! ([`crate::prepare::Tier`]), and the exact comparisons of basic-solution coordinates
-//! (docs/kernel.md, "Exact tiers"). Used only where the filter cannot decide.
+//! (docs/kernel.md, "When the filter cannot decide"). Used only where the filter cannot decide.
 
-use crate::forms::{cramer, Ops, Tables};
+use crate::forms::{cramer, det, Ops, Tables};
 use crate::interval::Interval;
 use crate::prepare::{surd_interval, Prepared, Tier};
 use crate::ring::{Int, Surd, SurdRing, Wide};
@@ -23,9 +23,15 @@ pub struct ExactSolution {
 pub trait Solver<const W: usize>: Send + Sync + Debug {
     /// Signs of D (after normalising D > 0: always `Greater`, or `Equal` for a singular
     /// basis) and of each N_i, and enclosures of N_i/D (not yet times κ).
-    fn signs_and_quotients(&self, r: usize, basis: &[u32]) -> Option<([Ordering; W], [Interval; W])>;
+    fn signs_and_quotients(
+        &self,
+        r: usize,
+        basis: &[u32],
+    ) -> Option<([Ordering; W], [Interval; W])>;
     /// The exact solution (`None`: singular).
     fn solve(&self, r: usize, basis: &[u32]) -> Option<ExactSolution>;
+    /// Is column f in the span of the columns `set`? (Every component of their wedge is 0.)
+    fn in_span(&self, set: &[u32], f: u32) -> bool;
     /// sign(N_p(u)/D(u) − N_q(v)/D(v)) (`abs`: of |N_p(u)|/D(u) − |N_q(v)|/D(v)).
     fn cmp(&self, u: (usize, &[u32], usize), v: (usize, &[u32], usize), abs: bool) -> Ordering;
 }
@@ -99,7 +105,10 @@ impl<I: Int, const W: usize> TierSolver<I, W> {
 
     /// (D, N) with D > 0, or `None` for a singular basis.
     fn solve_in(&self, r: usize, basis: &[u32]) -> Option<(Surd<I>, Vec<Surd<I>>)> {
-        let cols: Vec<&[Surd<I>]> = basis.iter().map(|&j| self.cols[j as usize].as_slice()).collect();
+        let cols: Vec<&[Surd<I>]> = basis
+            .iter()
+            .map(|&j| self.cols[j as usize].as_slice())
+            .collect();
         let (d, mut n) = cramer(&self.ring, &self.tables, &cols, &self.mw[r]);
         match self.ring.0.sign(&d) {
             Ordering::Equal => None,
@@ -113,6 +122,21 @@ impl<I: Int, const W: usize> TierSolver<I, W> {
         }
     }
 
+    /// (D, N_p) with D > 0 for basis position p: two determinants, not all r + 1.
+    fn solve_one(&self, r: usize, basis: &[u32], p: usize) -> (Surd<I>, Surd<I>) {
+        let mut cols: Vec<&[Surd<I>]> = basis
+            .iter()
+            .map(|&j| self.cols[j as usize].as_slice())
+            .collect();
+        let d = det(&self.ring, &self.tables, &cols);
+        cols[p] = &self.mw[r];
+        let n = det(&self.ring, &self.tables, &cols);
+        match self.ring.0.sign(&d) {
+            Ordering::Less => (self.ring.0.neg(&d), self.ring.0.neg(&n)),
+            _ => (d, n),
+        }
+    }
+
     fn big(x: &Surd<I>) -> Surd<BigInt> {
         Surd {
             a: x.a.to_big(),
@@ -122,7 +146,11 @@ impl<I: Int, const W: usize> TierSolver<I, W> {
 }
 
 impl<I: Int, const W: usize> Solver<W> for TierSolver<I, W> {
-    fn signs_and_quotients(&self, r: usize, basis: &[u32]) -> Option<([Ordering; W], [Interval; W])> {
+    fn signs_and_quotients(
+        &self,
+        r: usize,
+        basis: &[u32],
+    ) -> Option<([Ordering; W], [Interval; W])> {
         let (d, n) = self.solve_in(r, basis)?;
         let di = surd_interval(&Self::big(&d), self.radicand)
             .recip()
@@ -138,6 +166,20 @@ impl<I: Int, const W: usize> Solver<W> for TierSolver<I, W> {
         Some((signs, q))
     }
 
+    fn in_span(&self, set: &[u32], f: u32) -> bool {
+        let mut form = vec![self.ring.one()];
+        for (l, &j) in set.iter().chain(std::iter::once(&f)).enumerate() {
+            form = crate::forms::append(
+                &self.ring,
+                &self.tables,
+                l + 1,
+                &form,
+                &self.cols[j as usize],
+            );
+        }
+        form.iter().all(|x| self.ring.0.sign(x) == Ordering::Equal)
+    }
+
     fn solve(&self, r: usize, basis: &[u32]) -> Option<ExactSolution> {
         let (d, n) = self.solve_in(r, basis)?;
         Some(ExactSolution {
@@ -147,10 +189,9 @@ impl<I: Int, const W: usize> Solver<W> for TierSolver<I, W> {
     }
 
     fn cmp(&self, u: (usize, &[u32], usize), v: (usize, &[u32], usize), abs: bool) -> Ordering {
-        let (du, nu) = self.solve_in(u.0, u.1).expect("a basis");
-        let (dv, nv) = self.solve_in(v.0, v.1).expect("a basis");
+        let (du, mut a) = self.solve_one(u.0, u.1, u.2);
+        let (dv, mut b) = self.solve_one(v.0, v.1, v.2);
         let ring = &self.ring.0;
-        let (mut a, mut b) = (nu[u.2].clone(), nv[v.2].clone());
         if abs {
             if ring.sign(&a) == Ordering::Less {
                 a = ring.neg(&a);
@@ -169,7 +210,10 @@ pub fn solver<const W: usize>(p: &Prepared<W>) -> Box<dyn Solver<W>> {
     match p.tier {
         Tier::I128 => Box::new(TierSolver::<i128, W>::new(p)),
         Tier::W256 => Box::new(TierSolver::<Wide<4>, W>::new(p)),
+        Tier::W384 => Box::new(TierSolver::<Wide<6>, W>::new(p)),
         Tier::W512 => Box::new(TierSolver::<Wide<8>, W>::new(p)),
+        Tier::W640 => Box::new(TierSolver::<Wide<10>, W>::new(p)),
+        Tier::W768 => Box::new(TierSolver::<Wide<12>, W>::new(p)),
         Tier::W1024 => Box::new(TierSolver::<Wide<16>, W>::new(p)),
         Tier::W2048 => Box::new(TierSolver::<Wide<32>, W>::new(p)),
         Tier::Big => Box::new(TierSolver::<BigInt, W>::new(p)),

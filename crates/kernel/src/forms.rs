@@ -35,10 +35,16 @@ pub struct Tables {
     pub masks: Vec<Vec<u8>>,
     /// Per level l (1..=r) and component, its l terms.
     pub terms: Vec<Vec<Vec<Term>>>,
+    /// Per level l, the terms of every component in order, l per component, with the sign
+    /// as a factor ±1 (exact in floating point): the hot loop's form of `terms`.
+    pub flat: Vec<Vec<(u8, u8, f64)>>,
 }
 
 fn index_in(masks: &[u8], m: u8) -> usize {
-    masks.iter().position(|&x| x == m).expect("a mask of the level")
+    masks
+        .iter()
+        .position(|&x| x == m)
+        .expect("a mask of the level")
 }
 
 impl Tables {
@@ -69,7 +75,22 @@ impl Tables {
                 .collect();
             terms.push(level);
         }
-        Tables { r, masks, terms }
+        let flat = terms
+            .iter()
+            .map(|level| {
+                level
+                    .iter()
+                    .flatten()
+                    .map(|t| (t.row, t.sub, if t.neg { -1.0 } else { 1.0 }))
+                    .collect()
+            })
+            .collect();
+        Tables {
+            r,
+            masks,
+            terms,
+            flat,
+        }
     }
 
     /// Number of components of level l.
@@ -112,11 +133,24 @@ pub fn append<O: Ops>(o: &O, t: &Tables, l: usize, prev: &[O::E], v: &[O::E]) ->
             let mut acc = o.zero();
             for term in terms {
                 let p = o.mul(&v[term.row as usize], &prev[term.sub as usize]);
-                acc = if term.neg { o.sub(&acc, &p) } else { o.add(&acc, &p) };
+                acc = if term.neg {
+                    o.sub(&acc, &p)
+                } else {
+                    o.add(&acc, &p)
+                };
             }
             acc
         })
         .collect()
+}
+
+/// det(a_1 … a_r) by the chain of forms: Σ_l C(r, l)·l multiplications.
+pub fn det<O: Ops>(o: &O, t: &Tables, cols: &[&[O::E]]) -> O::E {
+    let mut base = vec![o.one()];
+    for (l, v) in cols.iter().enumerate() {
+        base = append(o, t, l + 1, &base, v);
+    }
+    base[0].clone()
 }
 
 /// det(a_1 … a_r) and the Cramer numerators N_i = det(a_1 … a_{i−1}, m, a_{i+1} … a_r)
@@ -134,7 +168,10 @@ pub fn cramer<O: Ops>(o: &O, t: &Tables, cols: &[&[O::E]], m: &[O::E]) -> (O::E,
         base = append(o, t, l, &base, v);
         repl = next;
     }
-    (base[0].clone(), repl.into_iter().map(|f| f[0].clone()).collect())
+    (
+        base[0].clone(),
+        repl.into_iter().map(|f| f[0].clone()).collect(),
+    )
 }
 
 #[cfg(test)]
@@ -211,7 +248,9 @@ mod tests {
                 let (d, ns) = cramer(&Q, &t, &refs, &m);
                 // rows of the matrix whose columns are `cols`
                 let rows = |cs: &[Vec<Rational>]| -> Vec<Vec<Rational>> {
-                    (0..r).map(|i| cs.iter().map(|c| c[i].clone()).collect()).collect()
+                    (0..r)
+                        .map(|i| cs.iter().map(|c| c[i].clone()).collect())
+                        .collect()
                 };
                 assert_eq!(d, det(&rows(&cols)), "r = {r}");
                 for i in 0..r {

@@ -1,5 +1,5 @@
 //! Closed intervals of reals with f64 endpoints and outward rounding: the filter's
-//! arithmetic (docs/kernel.md, "Intervals").
+//! arithmetic (docs/kernel.md, "The filter's bound", intervals).
 //!
 //! Every operation computes its endpoints in round-to-nearest and then moves each at least
 //! one ulp outward ([`down`] / [`up`]). Round-to-nearest errs by at most half an ulp, so the
@@ -100,9 +100,36 @@ impl Interval {
         }
     }
 
+    /// self · o where the caller knows the value enclosed by `self` is ≥ 0 (its lower end
+    /// is then read as max(lo, 0)): two products, no min/max. A nonnegative `o` gives a
+    /// nonnegative result.
+    #[inline]
+    pub fn mul_nonneg(self, o: Interval) -> Self {
+        let (slo, shi) = (self.lo.max(0.0), self.hi);
+        let (lo, hi) = if o.lo >= 0.0 {
+            (slo * o.lo, shi * o.hi)
+        } else if o.hi <= 0.0 {
+            (shi * o.lo, slo * o.hi)
+        } else {
+            (shi * o.lo, shi * o.hi)
+        };
+        if lo == 0.0 && hi == 0.0 && (shi == 0.0 || (o.lo == 0.0 && o.hi == 0.0)) {
+            return Interval::ZERO;
+        }
+        let lo = if o.lo >= 0.0 {
+            down(lo).max(0.0)
+        } else {
+            down(lo)
+        };
+        Interval { lo, hi: up(hi) }
+    }
+
     /// x² for x inside (tighter than x·x when 0 is inside).
     #[inline]
     pub fn sqr(self) -> Self {
+        if self.lo == 0.0 && self.hi == 0.0 {
+            return Interval::ZERO;
+        }
         let a = self.abs();
         if a.lo == a.hi {
             let p = a.lo * a.lo;
@@ -203,15 +230,11 @@ impl Mul for Interval {
             self.hi * o.lo,
             self.hi * o.hi,
         );
+        // f64::min/max skip a NaN operand: a NaN product is 0·∞ of an endpoint 0 and an
+        // infinite one, and the other products already cover that limit; four NaNs leave a
+        // NaN, which no decision accepts.
         let lo = a.min(b).min(c.min(d));
         let hi = a.max(b).max(c.max(d));
-        // NaN (0·∞) anywhere makes the result the whole line.
-        if lo.is_nan() || hi.is_nan() {
-            return Interval {
-                lo: f64::NEG_INFINITY,
-                hi: f64::INFINITY,
-            };
-        }
         Interval {
             lo: down(lo),
             hi: up(hi),
@@ -237,7 +260,16 @@ mod tests {
     /// Random f64 of every magnitude and both signs (deterministic).
     fn samples() -> Vec<f64> {
         let mut z: u64 = 0x9E37_79B9_7F4A_7C15;
-        let mut v = vec![0.0, 1.0, -1.0, 0.1, 3.0, 1e-300, -1e300, 2f64.powi(53) + 2.0];
+        let mut v = vec![
+            0.0,
+            1.0,
+            -1.0,
+            0.1,
+            3.0,
+            1e-300,
+            -1e300,
+            2f64.powi(53) + 2.0,
+        ];
         for _ in 0..300 {
             z ^= z << 13;
             z ^= z >> 7;
@@ -264,7 +296,10 @@ mod tests {
             assert!(contains(x * y, &(qa.clone() * &qb)));
             assert!(contains(x.sqr(), &(qa.clone() * &qa)));
             if b != 0.0 {
-                assert!(contains(y.recip().unwrap(), &(BigRational::from_integer(BigInt::from(1)) / &qb)));
+                assert!(contains(
+                    y.recip().unwrap(),
+                    &(BigRational::from_integer(BigInt::from(1)) / &qb)
+                ));
             }
             let w = Interval::around(a, a.abs() * 1e-3);
             let v = Interval::around(b, b.abs() * 1e-2);
@@ -284,7 +319,14 @@ mod tests {
         assert_eq!(Interval::around(1.0, 0.5).sign(), Some(Ordering::Greater));
         assert_eq!(Interval::around(-1.0, 0.5).sign(), Some(Ordering::Less));
         assert_eq!(Interval::around(1.0, 1.0).sign(), None);
-        assert_eq!(Interval { lo: f64::NAN, hi: 1.0 }.sign(), None);
+        assert_eq!(
+            Interval {
+                lo: f64::NAN,
+                hi: 1.0
+            }
+            .sign(),
+            None
+        );
         let inf = Interval::point(f64::INFINITY);
         assert_eq!((inf - inf).sign(), None);
         assert_eq!((Interval::point(0.0) * inf).sign(), Some(Ordering::Equal));
@@ -302,6 +344,9 @@ mod tests {
         assert_eq!(a.cmp(b), Some(Ordering::Less));
         assert_eq!(b.cmp(a), Some(Ordering::Greater));
         assert_eq!(a.cmp(Interval::around(1.05, 0.1)), None);
-        assert_eq!(Interval::point(2.0).cmp(Interval::point(2.0)), Some(Ordering::Equal));
+        assert_eq!(
+            Interval::point(2.0).cmp(Interval::point(2.0)),
+            Some(Ordering::Equal)
+        );
     }
 }

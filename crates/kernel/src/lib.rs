@@ -21,9 +21,10 @@ pub mod exact;
 pub mod forms;
 pub mod interval;
 pub mod prepare;
+pub mod regions;
 pub mod ring;
 pub mod stream;
 
 pub use interval::Interval;
 pub use prepare::{NotPrepared, Prepared, Tier};
-pub use stream::{Stats, Stream, Sv};
+pub use stream::{Sink, Stats, Stream, Sv};

@@ -37,7 +37,10 @@ pub enum NotPrepared {
 pub enum Tier {
     I128,
     W256,
+    W384,
     W512,
+    W640,
+    W768,
     W1024,
     W2048,
     Big,
@@ -49,8 +52,11 @@ impl Tier {
         match bits {
             0..=126 => Tier::I128,
             127..=254 => Tier::W256,
-            255..=510 => Tier::W512,
-            511..=1022 => Tier::W1024,
+            255..=382 => Tier::W384,
+            383..=510 => Tier::W512,
+            511..=638 => Tier::W640,
+            639..=766 => Tier::W768,
+            767..=1022 => Tier::W1024,
             1023..=2046 => Tier::W2048,
             _ => Tier::Big,
         }
@@ -59,7 +65,10 @@ impl Tier {
         match self {
             Tier::I128 => "i128",
             Tier::W256 => "256-bit",
+            Tier::W384 => "384-bit",
             Tier::W512 => "512-bit",
+            Tier::W640 => "640-bit",
+            Tier::W768 => "768-bit",
             Tier::W1024 => "1024-bit",
             Tier::W2048 => "2048-bit",
             Tier::Big => "big integers",
@@ -134,7 +143,10 @@ pub fn big_interval(x: &BigInt) -> Interval {
     let scale = 2f64.powi(shift.min(2000) as i32);
     let lo = (top as f64).next_down() * scale;
     let hi = ((top as f64) + 1.0).next_up() * scale;
-    let i = Interval { lo: lo.max(0.0), hi };
+    let i = Interval {
+        lo: lo.max(0.0),
+        hi,
+    };
     if x.is_negative() {
         -i
     } else {
@@ -256,7 +268,10 @@ impl<const W: usize> Prepared<W> {
             .find_map(|x| x.radicand());
         let den_lcm = |xs: &[Quadratic], m: BigInt| {
             xs.iter().fold(m, |m, x| {
-                lcm(&lcm(&m, x.rational_part().denom()), x.sqrt_coefficient().denom())
+                lcm(
+                    &lcm(&m, x.rational_part().denom()),
+                    x.sqrt_coefficient().denom(),
+                )
             })
         };
         let one = BigInt::one();
@@ -320,7 +335,9 @@ impl<const W: usize> Prepared<W> {
             .collect();
         // Hadamard: every minor of [Ḡ_R | −w] is at most the product of its columns'
         // Euclidean norms, with |a + b√d| ≤ |a| + |b|·⌈√d⌉.
-        let root = radicand.map_or(BigInt::zero(), |d| BigInt::from((d as f64).sqrt().ceil() as u64 + 1));
+        let root = radicand.map_or(BigInt::zero(), |d| {
+            BigInt::from((d as f64).sqrt().ceil() as u64 + 1)
+        });
         let norm_bits = |v: &[Surd<BigInt>; W]| -> u64 {
             let s: BigInt = v[..rank]
                 .iter()
@@ -382,7 +399,14 @@ mod tests {
 
     #[test]
     fn big_intervals_enclose() {
-        for s in ["0", "1", "-7", "9007199254740993", "-123456789012345678901234567890", "340282366920938463463374607431768211457"] {
+        for s in [
+            "0",
+            "1",
+            "-7",
+            "9007199254740993",
+            "-123456789012345678901234567890",
+            "340282366920938463463374607431768211457",
+        ] {
             let x: BigInt = s.parse().unwrap();
             let i = big_interval(&x);
             let lo = num_rational::BigRational::from_float(i.lo).unwrap();
@@ -403,17 +427,38 @@ mod tests {
         let z = Rational::from_i64(0);
         let one = Rational::from_i64(1);
         let col = |x: i64, y: i64| -> [Rational; 6] {
-            [z.clone(), z.clone(), one.clone(), Rational::from_i64(y), Rational::from_i64(-x), z.clone()]
+            [
+                z.clone(),
+                z.clone(),
+                one.clone(),
+                Rational::from_i64(y),
+                Rational::from_i64(-x),
+                z.clone(),
+            ]
         };
         let cols = vec![col(0, 0), col(1, 0), col(0, 1)];
-        let down = [z.clone(), z.clone(), Rational::new((-3).into(), 2.into()), z.clone(), z.clone(), z.clone()];
+        let down = [
+            z.clone(),
+            z.clone(),
+            Rational::new((-3).into(), 2.into()),
+            z.clone(),
+            z.clone(),
+            z.clone(),
+        ];
         let p = Prepared::<6>::new(&cols, &[true; 3], &[down.clone()]).unwrap();
         assert_eq!(p.rank, 3);
         assert_eq!(p.rows, vec![2, 3, 4]);
         assert_eq!(p.w_scale, BigInt::from(2));
         assert_eq!(p.mw_int[0][0].a, BigInt::from(3));
         assert_eq!(p.delta, 0.0);
-        let side = [one.clone(), z.clone(), z.clone(), z.clone(), z.clone(), z.clone()];
+        let side = [
+            one.clone(),
+            z.clone(),
+            z.clone(),
+            z.clone(),
+            z.clone(),
+            z.clone(),
+        ];
         assert_eq!(
             Prepared::<6>::new(&cols, &[true; 3], &[down, side]).unwrap_err(),
             NotPrepared::Unbalanced(1)

@@ -1,4 +1,4 @@
-//! Exact integers of a width chosen from proven bounds (docs/kernel.md, "Exact tiers"):
+//! Exact integers of a width chosen from proven bounds (docs/kernel.md, "When the filter cannot decide"):
 //! `i128`, the fixed-width two's-complement [`Wide`] (256 to 2048 bits, no allocation) and
 //! `BigInt` beyond; and the ring Z[√d] over any of them ([`Surd`]).
 //!
@@ -329,7 +329,9 @@ mod tests {
     fn widths_agree_with_bigint() {
         check::<i128>(126);
         check::<Wide<4>>(254);
+        check::<Wide<6>>(382);
         check::<Wide<8>>(510);
+        check::<Wide<10>>(638);
         check::<Wide<16>>(1022);
         check::<BigInt>(1000);
     }

@@ -1,6 +1,6 @@
 //! Every basic solution of Ḡ y = −w, streamed: the bases in lexicographic order through
 //! shared prefix forms, each decided by the f64 filter with a proven error bound or, where
-//! it cannot decide, by the exact solver (docs/kernel.md, "The basis stream").
+//! it cannot decide, by the exact solver (docs/kernel.md, "The filter's bound").
 //!
 //! # The filter
 //! Every determinant the enumeration computes (D = det Ḡ_{R,B}, the Cramer numerators N_i
@@ -59,6 +59,17 @@ pub struct Sv<const W: usize> {
 }
 
 impl<const W: usize> Sv<W> {
+    /// Empties the support; entries beyond it are kept 0, so that equal solutions are
+    /// equal arrays (the degenerate set hashes them).
+    #[inline]
+    fn clear(&mut self) {
+        self.len = 0;
+        self.idx = [0; W];
+        self.pos = [0; W];
+        self.y = [Interval::ZERO; W];
+        self.num = [0.0; W];
+    }
+
     pub fn support(&self) -> &[u32] {
         &self.idx[..self.len as usize]
     }
@@ -71,6 +82,28 @@ impl<const W: usize> Sv<W> {
             Some(t) => self.y[t],
             None => Interval::ZERO,
         }
+    }
+}
+
+/// What a fold does with each basis: [`Sink::full`] gets the solution with its enclosures;
+/// a sink that needs only the list-order bucket and the support size of most solutions
+/// says so in [`Sink::wants`] and gets [`Sink::brief`] for the others, which then skip the
+/// quotients.
+pub trait Sink<A, const W: usize>: Sync {
+    fn full(&self, acc: &mut A, v: &Sv<W>);
+    /// Whether a solution with this `ord` and support size needs `full`.
+    #[inline(always)]
+    fn wants(&self, _ord: u64, _len: u8) -> bool {
+        true
+    }
+    #[inline(always)]
+    fn brief(&self, _acc: &mut A, _ord: u64, _len: u8) {}
+}
+
+impl<A, const W: usize, T: Fn(&mut A, &Sv<W>) + Sync> Sink<A, W> for T {
+    #[inline(always)]
+    fn full(&self, acc: &mut A, v: &Sv<W>) {
+        self(acc, v)
     }
 }
 
@@ -148,19 +181,28 @@ impl<const W: usize> Stream<W> {
         }
     }
 
-    /// Λ ∧ v at level l (v's first r entries).
+    /// Λ ∧ v at level l (v's first r entries) into `out`. The signs are factors ±1, so
+    /// the sums are the same floating-point sums as with subtraction.
     #[inline(always)]
-    fn wedge(&self, l: usize, prev: &[f64; MAX_COMPONENTS], v: &[f64; W]) -> [f64; MAX_COMPONENTS] {
-        let mut out = [0.0; MAX_COMPONENTS];
-        for (c, terms) in self.tables.terms[l].iter().enumerate() {
+    pub(crate) fn wedge_into(
+        &self,
+        l: usize,
+        prev: &[f64; MAX_COMPONENTS],
+        v: &[f64; W],
+        out: &mut [f64; MAX_COMPONENTS],
+    ) {
+        let flat = &self.tables.flat[l];
+        for (c, terms) in flat.chunks_exact(l).enumerate() {
             let mut acc = 0.0;
-            for t in terms {
-                let p = v[t.row as usize] * prev[t.sub as usize];
-                acc = if t.neg { acc - p } else { acc + p };
+            for &(row, sub, sign) in terms {
+                acc += sign * (v[row as usize] * prev[sub as usize]);
             }
             out[c] = acc;
         }
-        out
+    }
+
+    pub(crate) fn tables(&self) -> &Tables {
+        &self.tables
     }
 
     /// Folds every basic solution of wrench vertex `ri` (each basis once; a point produced
@@ -171,6 +213,17 @@ impl<const W: usize> Stream<W> {
         ri: usize,
         init: impl Fn() -> A + Sync + Send,
         step: impl Fn(&mut A, &Sv<W>) + Sync + Send,
+        merge: impl Fn(A, A) -> A + Sync + Send,
+    ) -> A {
+        self.fold_sink(ri, init, step, merge)
+    }
+
+    /// [`Stream::fold`] into a [`Sink`].
+    pub fn fold_sink<A: Send>(
+        &self,
+        ri: usize,
+        init: impl Fn() -> A + Sync + Send,
+        step: impl Sink<A, W> + Send,
         merge: impl Fn(A, A) -> A + Sync + Send,
     ) -> A {
         let r = self.prep.rank;
@@ -184,7 +237,7 @@ impl<const W: usize> Stream<W> {
                 let mut basis = [0u32; W];
                 let mut levels = [EMPTY; MAX_RANK];
                 levels[0].forms[0][0] = 1.0;
-                self.descend(ri, 0, i0, i0 + 1, &mut levels, &mut basis, &mut acc, &step);
+                self.first(r, ri, i0, &mut levels, &mut basis, &mut acc, &step);
                 acc
             })
             .reduce(&init, &merge)
@@ -203,15 +256,38 @@ impl<const W: usize> Stream<W> {
             let mut levels = [EMPTY; MAX_RANK];
             levels[0].forms[0][0] = 1.0;
             let mut acc = Vec::new();
-            self.descend(ri, 0, i0, i0 + 1, &mut levels, &mut basis, &mut acc, &step);
+            self.first(r, ri, i0, &mut levels, &mut basis, &mut acc, &step);
             acc.iter().for_each(&mut f);
+        }
+    }
+
+    /// Every basis whose first column is candidate i0, with the loops unrolled for the
+    /// rank (a compile-time R).
+    #[allow(clippy::too_many_arguments)]
+    fn first<A>(
+        &self,
+        r: usize,
+        ri: usize,
+        i0: usize,
+        levels: &mut [Level; MAX_RANK],
+        basis: &mut [u32; W],
+        acc: &mut A,
+        step: &impl Sink<A, W>,
+    ) {
+        match r {
+            1 => self.descend::<A, 1>(ri, 0, i0, i0 + 1, levels, basis, acc, step),
+            2 => self.descend::<A, 2>(ri, 0, i0, i0 + 1, levels, basis, acc, step),
+            3 => self.descend::<A, 3>(ri, 0, i0, i0 + 1, levels, basis, acc, step),
+            4 => self.descend::<A, 4>(ri, 0, i0, i0 + 1, levels, basis, acc, step),
+            5 => self.descend::<A, 5>(ri, 0, i0, i0 + 1, levels, basis, acc, step),
+            _ => self.descend::<A, 6>(ri, 0, i0, i0 + 1, levels, basis, acc, step),
         }
     }
 
     /// Adds candidate `ci` as column l + 1 of the prefix (levels[l] holds level l), then
     /// goes on to the leaves or the next column.
     #[allow(clippy::too_many_arguments)]
-    fn descend<A>(
+    fn descend<A, const R: usize>(
         &self,
         ri: usize,
         l: usize,
@@ -220,15 +296,15 @@ impl<const W: usize> Stream<W> {
         levels: &mut [Level; MAX_RANK],
         basis: &mut [u32; W],
         acc: &mut A,
-        step: &(impl Fn(&mut A, &Sv<W>) + Sync),
+        step: &impl Sink<A, W>,
     ) {
-        let r = self.prep.rank;
+        let r = R;
         let p = &self.prep;
         let j = p.candidates[ci] as usize;
         basis[l] = j as u32;
         if l + 1 == r {
             // r = 1: the candidate is the whole basis.
-            self.leaves(ri, 0, ci..ci + 1, levels, basis, acc, step);
+            self.leaves::<A, R>(ri, 0, ci..ci + 1, levels, basis, acc, step);
             return;
         }
         let (cur, rest) = levels.split_at_mut(l + 1);
@@ -237,27 +313,27 @@ impl<const W: usize> Stream<W> {
         let v = &p.col_f[j];
         let mw = &p.mw_f[ri];
         for i in 1..=l {
-            lv.forms[i] = self.wedge(l + 1, &prev.forms[i], v);
+            self.wedge_into(l + 1, &prev.forms[i], v, &mut lv.forms[i]);
             lv.prod_w[i] = prev.prod_w[i] * p.col_s[j];
         }
-        lv.forms[l + 1] = self.wedge(l + 1, &prev.forms[0], mw);
+        self.wedge_into(l + 1, &prev.forms[0], mw, &mut lv.forms[l + 1]);
         lv.prod_w[l + 1] = prev.prod * p.mw_s[ri];
-        lv.forms[0] = self.wedge(l + 1, &prev.forms[0], v);
+        self.wedge_into(l + 1, &prev.forms[0], v, &mut lv.forms[0]);
         lv.prod = prev.prod * p.col_s[j];
         let nc = p.candidates.len();
         if l + 2 == r {
-            self.leaves(ri, l + 1, next..nc, levels, basis, acc, step);
+            self.leaves::<A, R>(ri, l + 1, next..nc, levels, basis, acc, step);
             return;
         }
         for c2 in next..=nc - (r - l - 1) {
-            self.descend(ri, l + 1, c2, c2 + 1, levels, basis, acc, step);
+            self.descend::<A, R>(ri, l + 1, c2, c2 + 1, levels, basis, acc, step);
         }
     }
 
     /// Every basis that completes the prefix of length l (levels[l]) with one candidate of
     /// `range`.
     #[allow(clippy::too_many_arguments)]
-    fn leaves<A>(
+    fn leaves<A, const R: usize>(
         &self,
         ri: usize,
         l: usize,
@@ -265,9 +341,9 @@ impl<const W: usize> Stream<W> {
         levels: &[Level; MAX_RANK],
         basis: &mut [u32; W],
         acc: &mut A,
-        step: &(impl Fn(&mut A, &Sv<W>) + Sync),
+        step: &impl Sink<A, W>,
     ) {
-        let r = self.prep.rank;
+        let r = R;
         let p = &self.prep;
         let lv = &levels[l];
         // Leaf vectors: X_i · v is the determinant with v appended to form i.
@@ -289,6 +365,19 @@ impl<const W: usize> Stream<W> {
         // The last column replaced by −w: constant over the leaves.
         let n_last = dot(&x[0], mw);
         let e_last = self.err(lv.prod * p.mw_s[ri]);
+        let mut sv = Sv {
+            r: ri as u32,
+            len: 0,
+            rank: r as u8,
+            idx: [0; W],
+            pos: [0; W],
+            basis: *basis,
+            y: [Interval::ZERO; W],
+            exact: false,
+            num: [0.0; W],
+            den: 0.0,
+            ord: 0,
+        };
         for ci in range {
             let j = p.candidates[ci] as usize;
             let v = &p.col_f[j];
@@ -306,125 +395,147 @@ impl<const W: usize> Stream<W> {
                 for i in 1..r {
                     num[i - 1] = dot(&x[i], v);
                     en[i - 1] = self.err(lv.prod_w[i] * s_c);
-                    decided &= num[i - 1].abs() > en[i - 1] || (num[i - 1] == 0.0 && en[i - 1] == 0.0);
+                    decided &=
+                        num[i - 1].abs() > en[i - 1] || (num[i - 1] == 0.0 && en[i - 1] == 0.0);
                 }
                 num[r - 1] = n_last;
                 en[r - 1] = e_last;
                 decided &= n_last.abs() > e_last || (n_last == 0.0 && e_last == 0.0);
             }
-            let sv = if decided {
-                self.from_floats(ri, basis, d, ed, &num, &en)
+            sv.basis[r - 1] = j as u32;
+            if decided {
+                // The bucket and support size from the signs alone, for a sink that skips
+                // most solutions.
+                let mut len = 0u8;
+                let mut first: Option<(usize, bool)> = None;
+                for i in 0..r {
+                    if num[i] != 0.0 {
+                        len += 1;
+                        if first.is_none() {
+                            first = Some((i, (num[i] < 0.0) != (d < 0.0)));
+                        }
+                    }
+                }
+                let n = p.n as u64;
+                let bucket = match first {
+                    None => n,
+                    Some((i, true)) => basis[i] as u64,
+                    Some((i, false)) => 2 * n - basis[i] as u64,
+                };
+                let ord = ((ri as u64) << 32) | bucket;
+                if !step.wants(ord, len) {
+                    step.brief(acc, ord, len);
+                    continue;
+                }
+                self.from_floats::<R>(&mut sv, d, ed, &num, &en);
+                debug_assert_eq!((sv.ord, sv.len), (ord, len));
             } else {
                 Stats::bump(&self.stats.exact_solves);
-                match self.from_exact(ri, basis) {
-                    Some(sv) => sv,
-                    None => continue,
-                }
-            };
-            step(acc, &sv);
+                let Some((signs, q)) = self.solver.signs_and_quotients(ri, &basis[..r]) else {
+                    continue;
+                };
+                self.finish(&mut sv, &signs, &q);
+            }
+            step.full(acc, &sv);
         }
     }
 
-    fn finish(&self, ri: usize, basis: &[u32; W], signs: &[Ordering; W], q: &[Interval; W]) -> Sv<W> {
+    /// Fills `sv` (whose wrench vertex and basis are set) from exact signs and quotients.
+    fn finish(&self, sv: &mut Sv<W>, signs: &[Ordering; W], q: &[Interval; W]) {
         let r = self.prep.rank;
-        let mut sv = Sv {
-            r: ri as u32,
-            len: 0,
-            rank: r as u8,
-            idx: [0; W],
-            pos: [0; W],
-            basis: *basis,
-            y: [Interval::ZERO; W],
-            exact: false,
-            num: [0.0; W],
-            den: 0.0,
-            ord: 0,
-        };
+        sv.clear();
+        sv.exact = false;
         for i in 0..r {
             if signs[i] != Ordering::Equal {
                 let t = sv.len as usize;
-                sv.idx[t] = basis[i];
+                sv.idx[t] = sv.basis[i];
                 sv.pos[t] = i as u8;
                 sv.y[t] = q[i];
                 sv.len += 1;
             }
         }
         let first_negative = sv.len > 0 && signs[sv.pos[0] as usize] == Ordering::Less;
-        sv.ord = self.ord(ri, &sv, first_negative);
-        sv
+        sv.ord = self.ord(sv.r as usize, sv, first_negative);
     }
 
     /// A basis the filter decided: D ≠ 0 and each N_i zero or of certain sign. The
     /// quotients N_i/D are enclosed with the signs known, so each needs two products.
     #[inline(always)]
-    fn from_floats(
+    ///
+    /// With N ∈ [x − e, x + e], D ∈ [|d| − ed, |d| + ed] (ed < |d|) and q = fl(x·fl(1/|d|)):
+    /// |N/D − x/|d|| ≤ (e + |x/|d||·ed)/(|d| − ed) and |x/|d| − q| ≤ 2.01u|x/|d||, so
+    ///   |N/D − q| ≤ 3u|q| + 1.02·(e + |q|·ed)·G,   G ≥ 1/(|d| − ed),
+    /// where the factor 1.02 also covers the rounding of the bound's own few operations. For
+    /// ρ = ed/|d| ≤ 1/2, G = (1/|d|)(1 + 2ρ) (inflated by 4u for its rounding); a larger ρ
+    /// takes the slower enclosure by interval division.
+    fn from_floats<const R: usize>(
         &self,
-        ri: usize,
-        basis: &[u32; W],
+        sv: &mut Sv<W>,
         d: f64,
         ed: f64,
         num: &[f64; W],
         en: &[f64; W],
-    ) -> Sv<W> {
-        let r = self.prep.rank;
+    ) {
+        let r = R;
         let flip = d < 0.0;
         let da = d.abs();
-        let (dlo, dhi) = if ed == 0.0 {
-            (da, da)
-        } else {
-            (down(da - ed), up(da + ed))
-        };
-        // 1/D ∈ [1/dhi, 1/dlo], rounded outward.
-        let (ilo, ihi) = (down(1.0 / dhi), up(1.0 / dlo));
-        let mut sv = Sv {
-            r: ri as u32,
-            len: 0,
-            rank: r as u8,
-            idx: [0; W],
-            pos: [0; W],
-            basis: *basis,
-            y: [Interval::ZERO; W],
-            exact: ed == 0.0,
-            num: [0.0; W],
-            den: da,
-            ord: 0,
-        };
-        let mut first_negative = false;
+        let inv = 1.0 / da;
+        let rho = ed * inv * (1.0 + 4.0 * U);
+        if rho > 0.5 {
+            return self.from_floats_wide(sv, d, ed, num, en);
+        }
+        let g = inv * (1.0 + 2.0 * rho) * (1.0 + 4.0 * U) * 1.02;
+        let c1 = 3.0 * U + ed * g;
+        sv.clear();
+        let mut exact = ed == 0.0;
+        sv.den = da;
+        let sign = if flip { -1.0 } else { 1.0 };
+        let mut len = 0usize;
         for i in 0..r {
-            let x = if flip { -num[i] } else { num[i] };
+            let x = sign * num[i];
             if x == 0.0 {
                 continue;
             }
             let e = en[i];
-            sv.exact &= e == 0.0;
-            let (xlo, xhi) = if e == 0.0 {
-                (x, x)
-            } else {
-                (down(x - e), up(x + e))
+            exact &= e == 0.0;
+            let q = x * inv;
+            let rad = q.abs() * c1 + e * g;
+            sv.idx[len] = sv.basis[i];
+            sv.pos[len] = i as u8;
+            sv.y[len] = Interval {
+                lo: down(q - rad),
+                hi: up(q + rad),
             };
-            let q = if x > 0.0 {
-                Interval {
-                    lo: down(xlo * ilo),
-                    hi: up(xhi * ihi),
-                }
-            } else {
-                Interval {
-                    lo: down(xlo * ihi),
-                    hi: up(xhi * ilo),
-                }
-            };
-            let t = sv.len as usize;
-            if t == 0 {
-                first_negative = x < 0.0;
-            }
-            sv.idx[t] = basis[i];
-            sv.pos[t] = i as u8;
-            sv.y[t] = q;
-            sv.num[t] = x;
-            sv.len += 1;
+            sv.num[len] = x;
+            len += 1;
         }
-        sv.ord = self.ord(ri, &sv, first_negative);
-        sv
+        sv.len = len as u8;
+        sv.exact = exact;
+        let first_negative = len > 0 && sv.num[0] < 0.0;
+        sv.ord = self.ord(sv.r as usize, sv, first_negative);
+    }
+
+    /// [`Stream::from_floats`] by interval division, for |d| within a factor 2 of its bound.
+    #[inline(never)]
+    fn from_floats_wide(&self, sv: &mut Sv<W>, d: f64, ed: f64, num: &[f64; W], en: &[f64; W]) {
+        let r = self.prep.rank;
+        let flip = d < 0.0;
+        let da = d.abs();
+        let di = Interval::around(da, ed).recip().expect("|D| > bound");
+        let mut signs = [Ordering::Equal; W];
+        let mut q = [Interval::ZERO; W];
+        for i in 0..r {
+            let x = if flip { -num[i] } else { num[i] };
+            if x != 0.0 {
+                signs[i] = if x > 0.0 {
+                    Ordering::Greater
+                } else {
+                    Ordering::Less
+                };
+                q[i] = Interval::around(x, en[i]) * di;
+            }
+        }
+        self.finish(sv, &signs, &q);
     }
 
     /// [`Sv::ord`].
@@ -438,15 +549,7 @@ impl<const W: usize> Stream<W> {
         };
         ((ri as u64) << 32) | bucket
     }
-
-    /// A basis decided by the exact solver; `None` when singular.
-    fn from_exact(&self, ri: usize, basis: &[u32; W]) -> Option<Sv<W>> {
-        let r = self.prep.rank;
-        let (signs, q) = self.solver.signs_and_quotients(ri, &basis[..r])?;
-        Some(self.finish(ri, basis, &signs, &q))
-    }
 }
-
 
 /// Exact predicates on basic solutions: the filter first, the exact solver where it cannot
 /// decide (counted in [`Stats`]).

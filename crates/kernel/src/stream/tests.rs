@@ -39,7 +39,11 @@ fn solve_all_rows<const W: usize>(cols: &[[Q; W]], basis: &[usize], w: &[Q; W]) 
         piv.push(row);
         row += 1;
     }
-    Some((0..r).map(|c| m[piv[c]][r].clone() / &m[piv[c]][c]).collect())
+    Some(
+        (0..r)
+            .map(|c| m[piv[c]][r].clone() / &m[piv[c]][c])
+            .collect(),
+    )
 }
 
 /// Every r-subset in lexicographic order.
@@ -66,8 +70,10 @@ fn subsets(n: usize, r: usize) -> Vec<Vec<usize>> {
 }
 
 fn contains(i: Interval, x: &Q) -> bool {
-    let lo = <Q as OrderedField>::from_rational(&num_rational::BigRational::from_float(i.lo).unwrap());
-    let hi = <Q as OrderedField>::from_rational(&num_rational::BigRational::from_float(i.hi).unwrap());
+    let lo =
+        <Q as OrderedField>::from_rational(&num_rational::BigRational::from_float(i.lo).unwrap());
+    let hi =
+        <Q as OrderedField>::from_rational(&num_rational::BigRational::from_float(i.hi).unwrap());
     lo <= *x && *x <= hi
 }
 
@@ -106,7 +112,11 @@ fn check<const W: usize>(cols: &[[Q; W]], wrenches: &[[Q; W]]) -> u64 {
             for (t, (j, x)) in exact.iter().enumerate() {
                 let want_x = &y[basis.iter().position(|&b| b == *j as usize).unwrap()];
                 assert_eq!(x, want_x, "y_{j} of basis {basis:?}");
-                assert!(contains(s.kappa(*j) * g.y[t], x), "enclosure of y_{j}: {:?} ∌ {x}", g.y[t]);
+                assert!(
+                    contains(s.kappa(*j) * g.y[t], x),
+                    "enclosure of y_{j}: {:?} ∌ {x}",
+                    g.y[t]
+                );
             }
         }
         // The list order and coordinate comparisons against the exact values.
@@ -122,7 +132,10 @@ fn check<const W: usize>(cols: &[[Q; W]], wrenches: &[[Q; W]]) -> u64 {
                     if let Some(tb) = got[b].support().iter().position(|&x| x == j) {
                         let (x, y) = (&dense[a][j as usize], &dense[b][j as usize]);
                         assert_eq!(s.cmp_value(&got[a], ta, &got[b], tb), x.cmp(y));
-                        assert_eq!(s.cmp_abs_value(&got[a], ta, &got[b], tb), x.abs().cmp(&y.abs()));
+                        assert_eq!(
+                            s.cmp_abs_value(&got[a], ta, &got[b], tb),
+                            x.abs().cmp(&y.abs())
+                        );
                     }
                 }
             }
@@ -155,7 +168,14 @@ fn spatial_column(p: &[Q; 3], v: &[Q; 3]) -> [Q; 6] {
         p[2].clone() * &v[0] - p[0].clone() * &v[2],
         p[0].clone() * &v[1] - p[1].clone() * &v[0],
     ];
-    [v[0].clone(), v[1].clone(), v[2].clone(), c[0].clone(), c[1].clone(), c[2].clone()]
+    [
+        v[0].clone(),
+        v[1].clone(),
+        v[2].clone(),
+        c[0].clone(),
+        c[1].clone(),
+        c[2].clone(),
+    ]
 }
 
 #[test]
@@ -169,9 +189,16 @@ fn planar_integer_grasps() {
             cols.push(planar_column(p.clone(), [n[1].clone(), -n[0].clone()]));
             cols.push(planar_column(p, n));
         }
-        let w = [Q::from_i64(g.int(-2, 2)), Q::from_i64(g.int(-2, 2)), Q::from_i64(g.int(-2, 2))];
+        let w = [
+            Q::from_i64(g.int(-2, 2)),
+            Q::from_i64(g.int(-2, 2)),
+            Q::from_i64(g.int(-2, 2)),
+        ];
         // Small integers: every determinant is exact in f64, nothing falls back.
-        assert_eq!(check::<3>(&cols, &[w.clone(), [Q::zero(), Q::zero(), Q::zero()]]), 0);
+        assert_eq!(
+            check::<3>(&cols, &[w.clone(), [Q::zero(), Q::zero(), Q::zero()]]),
+            0
+        );
     }
 }
 
@@ -184,11 +211,19 @@ fn planar_decimal_and_surd_grasps() {
             let d = |g: &mut Rng| num(&format!("{}.{:04}", g.int(-60, 60), g.int(0, 9999)));
             let p = [d(&mut g), d(&mut g)];
             let n = if surd {
-                let dirs = [("sqrt(3)/2", "1/2"), ("1/2", "-sqrt(3)/2"), ("-1", "0"), ("0", "1")];
+                let dirs = [
+                    ("sqrt(3)/2", "1/2"),
+                    ("1/2", "-sqrt(3)/2"),
+                    ("-1", "0"),
+                    ("0", "1"),
+                ];
                 let (a, b) = dirs[i % 4];
                 [num(a), num(b)]
             } else {
-                [num(&format!("0.{:06}", g.int(1, 999999))), num(&format!("-0.{:06}", g.int(1, 999999)))]
+                [
+                    num(&format!("0.{:06}", g.int(1, 999999))),
+                    num(&format!("-0.{:06}", g.int(1, 999999))),
+                ]
             };
             cols.push(planar_column(p.clone(), [n[1].clone(), -n[0].clone()]));
             cols.push(planar_column(p, n));
@@ -214,9 +249,26 @@ fn spatial_grasps_rank_six_and_three() {
         check::<6>(&cols, &[w]);
     }
     // Frictionless legs under a table: rank 3 (rows f_z, τ_x, τ_y), with decimals.
-    let leg = |x: &str, y: &str| spatial_column(&[num(x), num(y), Q::zero()], &[Q::zero(), Q::zero(), Q::one()]);
-    let cols = vec![leg("0", "0"), leg("1.5", "0"), leg("0", "1.25"), leg("0.5", "0.5")];
-    let w = [Q::zero(), Q::zero(), num("-9.81"), num("0.1"), num("-0.2"), Q::zero()];
+    let leg = |x: &str, y: &str| {
+        spatial_column(
+            &[num(x), num(y), Q::zero()],
+            &[Q::zero(), Q::zero(), Q::one()],
+        )
+    };
+    let cols = vec![
+        leg("0", "0"),
+        leg("1.5", "0"),
+        leg("0", "1.25"),
+        leg("0.5", "0.5"),
+    ];
+    let w = [
+        Q::zero(),
+        Q::zero(),
+        num("-9.81"),
+        num("0.1"),
+        num("-0.2"),
+        Q::zero(),
+    ];
     check::<6>(&cols, &[w]);
 }
 
@@ -233,7 +285,10 @@ fn near_singular_bases_go_to_the_exact_solver() {
     ];
     let w = [num("1"), num("2"), num("3")];
     let exact = check::<3>(&cols, &[w]);
-    assert!(exact > 0, "the dependent triples fall back to the exact solver");
+    assert!(
+        exact > 0,
+        "the dependent triples fall back to the exact solver"
+    );
 }
 
 /// Repeated columns and a wrench on a column: degenerate solutions (support smaller than
