@@ -23,7 +23,7 @@ use polybound_crosscheck::float::signoff_fast::fast_sign_off as float_fast_sign_
 use polybound_crosscheck::float::Tolerances;
 use polybound_crosscheck::geometry::topes::{tope_count, topes};
 use polybound_crosscheck::geometry::{bound, Algorithm, GraspMatrix};
-use polybound_signoff::fast::{fast_sign_off_with, FastOptions};
+use polybound_signoff::planar::{fast_sign_off_with, FastOptions};
 use polybound_signoff::Setup;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -95,12 +95,14 @@ fn main() {
             b.iter(|| {
                 fast_sign_off_with(black_box(&s), SUMMARY)
                     .unwrap()
+                    .unwrap()
                     .vertex_count
             })
         });
         c.bench_function(&format!("check/positions/{k}"), |b| {
             b.iter(|| {
                 fast_sign_off_with(black_box(&s), POSITIONS)
+                    .unwrap()
                     .unwrap()
                     .vertex_count
             })
@@ -114,8 +116,18 @@ fn main() {
         .filter(|_| check_tables)
     {
         let s = setup(k);
-        let a = once(|| fast_sign_off_with(&s, SUMMARY).unwrap().vertex_count);
-        let b = once(|| fast_sign_off_with(&s, POSITIONS).unwrap().vertex_count);
+        let a = once(|| {
+            fast_sign_off_with(&s, SUMMARY)
+                .unwrap()
+                .unwrap()
+                .vertex_count
+        });
+        let b = once(|| {
+            fast_sign_off_with(&s, POSITIONS)
+                .unwrap()
+                .unwrap()
+                .vertex_count
+        });
         println!("| {k} | {a:.4} | {b:.4} |");
         pts.push((k, a));
     }
@@ -128,6 +140,7 @@ fn main() {
         c.bench_function(&format!("check/full/{k}"), |b| {
             b.iter(|| {
                 fast_sign_off_with(black_box(&s), full)
+                    .unwrap()
                     .unwrap()
                     .vertex_count
             })
@@ -149,7 +162,7 @@ fn main() {
     println!("\n| k | check, full report with witness (s) |\n|---|---|");
     for k in [50usize, 100, 200].into_iter().filter(|_| check_tables) {
         let s = setup(k);
-        let a = once(|| fast_sign_off_with(&s, full).unwrap().vertex_count);
+        let a = once(|| fast_sign_off_with(&s, full).unwrap().unwrap().vertex_count);
         println!("| {k} | {a:.4} |");
     }
     if !wanted("topes") {

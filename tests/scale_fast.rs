@@ -242,7 +242,7 @@ fn fast_path_reports_equal_the_generic_route_larger_and_wide() {
 /// and the fast path's counts and extreme values equal the generic sign-off's there.
 #[test]
 fn wide_grasps_take_the_fast_path_and_agree() {
-    use polybound_signoff::{fast::fast_sign_off, sign_off, Setup};
+    use polybound_signoff::{planar::fast_sign_off, sign_off, Setup};
     let mut rng = Rng(5);
     let mut checked = 0;
     for k in 3..=7 {
@@ -462,7 +462,7 @@ fn stiffness_witness_is_found_at_many_contacts() {
             preload: None,
             wrench_vertices: vec![w.clone()],
         };
-        let f = polybound_signoff::fast::fast_sign_off(&s).expect("the fast path applies");
+        let f = polybound_signoff::planar::fast_sign_off(&s).expect("the fast path applies");
         let worst = f
             .signoff
             .evaluation

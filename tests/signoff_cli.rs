@@ -524,9 +524,10 @@ fn run_capped(args: &[&str], bytes: u64) -> Output {
 }
 
 /// A vertex list beyond memory is refused (exit 2, one message) before it is built: with
-/// `--certificate` (which lists every vertex) and on the generic route (a Q(√2) file), where
-/// the streaming fast path does not apply. A rational file's vertices are counted exactly
-/// (the report's own vertex_count); otherwise bounded by C(2k, 3) bases per wrench vertex.
+/// `--certificate` (which lists every vertex). A rational file's vertices are counted
+/// exactly (the report's own vertex_count); others are bounded by C(2k, 3) bases per wrench
+/// vertex. Without `--certificate` the stream holds no list, in Q and in Q(√d) alike, so
+/// the same cap does not stop it.
 #[test]
 fn vertex_lists_beyond_memory_exit_2() {
     let out = tempdir("memory-guard").join("cert.json");
@@ -549,15 +550,18 @@ fn vertex_lists_beyond_memory_exit_2() {
     assert!(!Path::new(out).exists(), "nothing written");
     // Q(√2), two contacts: not counted, bounded by C(4, 3) = 4 bases and one wrench vertex.
     let qsqrt2 = "fixtures/signoff/example1-grasp-mu-half-no-preload-exists.json";
-    let o = run_capped(&["check", qsqrt2], 100);
+    let o = run_capped(&["check", qsqrt2, "--certificate", out], 100);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
     assert!(
         e.starts_with(&format!(
-            "polybound: {qsqrt2}: contacts: this file takes the generic route, which lists every vertex (the streaming fast path covers rational files with entries below 2^40 and no stiffness knowledge): up to 4 vertices of P̄ with 4 coordinates each, at least "
+            "polybound: {qsqrt2}: contacts: the certificate lists every vertex: up to 4 vertices of P̄ with 4 coordinates each, at least "
         )),
         "{e}"
     );
+    // … while the streamed report of the same file needs no room for a list.
+    let o = run_capped(&["check", qsqrt2], 100);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     // With room, both run as before.
     let o = run_capped(&["check", milling, "--certificate", out], 1 << 40);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));

@@ -213,19 +213,24 @@ mod summary {
         })
     }
 
-    fn fast_rational(
-        gm: &GraspMatrix<Rational>,
-        w: &[Rational; 3],
-    ) -> Option<(usize, Vec<Rational>, Vec<Rational>)> {
-        polybound_signoff::fast::bound_summary(gm, w).map(|s| (s.vertex_count, s.min, s.max))
+    /// The summary by the stream (the kernel's filtered basis enumeration, every field):
+    /// `None` only where it has no basis at all, and the generic route answers.
+    fn streamed<F: OrderedField>(
+        gm: &GraspMatrix<F>,
+        w: &[F; 3],
+    ) -> Option<(usize, Vec<F>, Vec<F>)> {
+        let active = vec![true; gm.dim()];
+        polybound_signoff::stream::summary(&gm.columns, &active, w)
+            .ok()
+            .map(|s| (s.vertex_count, s.min, s.max))
     }
 
     pub fn run(a: &BoundArgs, g: &Grasp<Quadratic>) -> Result<u8, String> {
         let file = &a.common.file;
         let (w, choice) = wrench(a, g)?;
         let s = match g.radicand {
-            None => build::<Rational>(g, &w, choice, fast_rational),
-            Some(_) => build::<Quadratic>(g, &w, choice, |_, _| None),
+            None => build::<Rational>(g, &w, choice, streamed::<Rational>),
+            Some(_) => build::<Quadratic>(g, &w, choice, streamed::<Quadratic>),
         }
         .map_err(|e| format!("{}: {e}", file.display()))?;
         let labels = coordinate_labels(s.contacts);
@@ -374,15 +379,19 @@ mod summary {
         let Ok((w, _)) = wrench(a, g) else {
             return Ok(()); // the full route reports the error itself
         };
-        let (count, exact) = match g.radicand {
+        let counted = match g.radicand {
             None => {
                 let (gm, wf) = in_field::<Rational>(g, &w);
-                match polybound_signoff::fast::bound_summary(&gm, &wf) {
-                    Some(s) => (s.vertex_count as u64, true),
-                    None => (bases, false),
-                }
+                streamed(&gm, &wf).map(|s| s.0)
             }
-            Some(_) => (bases, false),
+            Some(_) => {
+                let (gm, wf) = in_field::<Quadratic>(g, &w);
+                streamed(&gm, &wf).map(|s| s.0)
+            }
+        };
+        let (count, exact) = match counted {
+            Some(c) => (c as u64, true),
+            None => (bases, false),
         };
         if need(count) <= limit {
             return Ok(());

@@ -1,7 +1,8 @@
 //! `polybound check FILE`: fixture sign-off over the file's wrench set. Exit 0 pass, 1 fail.
 //!
-//! Rational files without `--certificate` take the streaming integer fast path
-//! (`polybound_signoff::fast`, same report byte for byte); others the generic route.
+//! Files without `--certificate` or stiffness knowledge take the stream
+//! (`polybound_signoff::planar`: the kernel's filtered basis enumeration, no vertex list,
+//! the same report byte for byte, in Q and Q(√d)); the others the generic route.
 //! `--batch DIR_OR_JSONL` checks many grasps on all cores, one JSON line each (docs/scale.md).
 
 use super::{core_err, Common};
@@ -11,7 +12,7 @@ use polybound_exact::Rational;
 use polybound_exact::{approx_decimal, parse_number};
 use polybound_model::report::{CheckReport, ContactCheck};
 use polybound_model::Grasp;
-use polybound_signoff::fast::{fast_sign_off_with, FastOptions};
+use polybound_signoff::planar::{fast_sign_off_with, FastOptions};
 use polybound_signoff::Setup;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -38,25 +39,35 @@ pub struct CheckArgs {
     pub batch: bool,
 }
 
-/// The sign-off report by the fast path when it applies (rational field, rank 3, entries of
-/// moderate size), else `None`. `full` also computes the stiffness witness and the vertex
-/// positions the full report prints.
+/// The sign-off report by the stream (the kernel's filtered basis enumeration, Q and Q(√d))
+/// when it applies — every file without stiffness knowledge — else `None`. `full` also
+/// computes the stiffness witness and the vertex positions the full report prints.
 pub fn fast_report(
     g: &Grasp<polybound_exact::Quadratic>,
     full: bool,
 ) -> Option<CheckReport<String>> {
-    if g.radicand.is_some() || polybound_core::stiffness::is_known(g) {
+    if polybound_core::stiffness::is_known(g) {
         return None;
     }
-    let s: Setup<Rational> = polybound_core::check::setup(g, "check").ok()?;
+    match g.radicand {
+        None => fast_report_in::<Rational>(g, full),
+        Some(_) => fast_report_in::<polybound_exact::Quadratic>(g, full),
+    }
+}
+
+fn fast_report_in<F: polybound_exact::OrderedField>(
+    g: &Grasp<polybound_exact::Quadratic>,
+    full: bool,
+) -> Option<CheckReport<String>> {
+    let s: Setup<F> = polybound_core::check::setup(g, "check").ok()?;
     let opts = FastOptions {
         witness: full,
         positions: full,
     };
-    let fs = fast_sign_off_with(&s, opts)?;
+    let fs = fast_sign_off_with(&s, opts).ok()??;
     if !full {
         // Only the verdict and the scales are read (and the extremes' values).
-        let mut r = polybound_core::check::report(g, &s, &with_witness_placeholder(&s, fs.signoff));
+        let mut r = polybound_core::check::report(g, &s, &with_witness_placeholder(fs.signoff));
         r.vertex_count = fs.vertex_count;
         r.witness = None;
         return Some(r);
@@ -76,19 +87,17 @@ pub fn fast_report(
 
 /// The report builder expects a witness for a failure; the summary does not print it, so an
 /// empty one (no stiffness found) stands in.
-fn with_witness_placeholder(
-    s: &Setup<Rational>,
-    mut r: polybound_signoff::Signoff<Rational>,
-) -> polybound_signoff::Signoff<Rational> {
+fn with_witness_placeholder<F: polybound_exact::OrderedField>(
+    mut r: polybound_signoff::Signoff<F>,
+) -> polybound_signoff::Signoff<F> {
     if r.evaluation.worst.is_some() && r.stiffness_witness.is_none() {
-        let _ = s;
         r.stiffness_witness = Some(polybound_signoff::StiffnessWitness {
             tope: None,
             stiffness: None,
             epsilon_exponent: None,
             response: None,
             distance: None,
-            tolerance: <Rational as polybound_exact::OrderedField>::zero(),
+            tolerance: F::zero(),
         });
     }
     r
@@ -122,16 +131,20 @@ fn size_guard(a: &CheckArgs, g: &Grasp<polybound_exact::Quadratic>) -> Result<()
     if need(bases.saturating_mul(wrench_vertices)) <= limit {
         return Ok(());
     }
+    let count_in = |s: Setup<Rational>| {
+        let opts = FastOptions {
+            witness: false,
+            positions: false,
+        };
+        fast_sign_off_with(&s, opts)
+            .ok()
+            .flatten()
+            .map(|f| f.vertex_count as u64)
+    };
     let counted = (g.radicand.is_none() && !polybound_core::stiffness::is_known(g))
         .then(|| polybound_core::check::setup::<Rational>(g, "check").ok())
         .flatten()
-        .and_then(|s| {
-            let opts = FastOptions {
-                witness: false,
-                positions: false,
-            };
-            fast_sign_off_with(&s, opts).map(|f| f.vertex_count as u64)
-        });
+        .and_then(count_in);
     let (count, exact) = match counted {
         Some(c) => (c, true),
         None => (bases.saturating_mul(wrench_vertices), false),
@@ -146,7 +159,7 @@ fn size_guard(a: &CheckArgs, g: &Grasp<polybound_exact::Quadratic>) -> Result<()
     let what = if a.certificate.is_some() {
         "the certificate lists every vertex"
     } else {
-        "this file takes the generic route, which lists every vertex (the streaming fast path covers rational files with entries below 2^40 and no stiffness knowledge)"
+        "this file takes the generic route, which lists every vertex (the stream covers every file without stiffness knowledge)"
     };
     let advice = if a.certificate.is_some() {
         "drop --certificate (the report alone is computed streaming), or certify a smaller grasp"
@@ -594,7 +607,7 @@ pub mod batch {
                     let r = if engine == Engine::Float {
                         polybound_core::spatial_float::check_report3_float(&g3)
                     } else {
-                        polybound_core::spatial_check::check_report3(&g3)
+                        polybound_core::spatial_check::check_report3_with(&g3, false)
                     }
                     .map_err(|e| format!("{name}: {e}"))?;
                     return Ok(line(r.verdict, r.min_preload_scale.into(), r.vertex_count));

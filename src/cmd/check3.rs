@@ -5,7 +5,7 @@
 
 use super::check::{approx, tuple, CheckArgs};
 use super::core_err;
-use polybound_core::spatial_check::{check_report3, CheckReport3, ContactCheck3};
+use polybound_core::spatial_check::{check_report3_with, CheckReport3, ContactCheck3};
 use polybound_core::Engine;
 use polybound_exact::{parse_number, OrderedField, Quadratic};
 use polybound_model::spatial::Grasp3;
@@ -22,7 +22,7 @@ pub fn run(a: &CheckArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
     let r = if float {
         polybound_core::spatial_float::check_report3_float(g)
     } else {
-        check_report3(g)
+        check_report3_with(g, !a.summary)
     }
     .map_err(core_err(file))?;
     if let Some(path) = &a.certificate {

@@ -213,8 +213,8 @@ pub struct BoundSummary3 {
     pub wrench_choice: String,
 }
 
-/// Counts of P̄ for a 3-D file: topes (enumerated: no shortcut in R⁶) and distinct basic
-/// solutions; pieces are not built.
+/// Counts of P̄ for a 3-D file: topes (counted, not listed) and distinct basic solutions
+/// (streamed); pieces are not built.
 pub fn bound_summary3(
     g: &Grasp3<Quadratic>,
     wrench_vertex: Option<usize>,
@@ -232,11 +232,19 @@ pub fn bound_summary3(
         let gm = grasp_matrix3(&gf);
         require_balanced(&gm, &wf, field)?;
         let rank = gm.rank();
-        let topes = polybound_spatial::topes::topes(&gm).len();
-        let vertices = polybound_spatial::basic::distinct_points(
-            &polybound_spatial::basic_solutions(&gm, &wf),
-        )
-        .len();
+        // Topes counted as NBC sets (docs/kernel.md, "Counting topes without listing
+        // them"), vertices by the stream: nothing is listed.
+        let topes = match polybound_kernel::Prepared::<6>::new(&gm.columns, &gm.active, &[]) {
+            Ok(p) => polybound_kernel::Stream::new(p).tope_count() as usize,
+            Err(_) => 1,
+        };
+        let vertices = match polybound_signoff::stream::summary(&gm.columns, &gm.active, &wf) {
+            Ok(s) => s.vertex_count,
+            Err(_) => polybound_spatial::basic::distinct_points(
+                &polybound_spatial::basic_solutions(&gm, &wf),
+            )
+            .len(),
+        };
         Ok((rank, gm.active_dim() - rank, topes, vertices))
     }
     let (rank, kernel_dimension, topes, vertex_count) = match g.radicand {

@@ -17,6 +17,7 @@ use polybound_spatial_signoff::cones::Frame;
 use polybound_spatial_signoff::signoff::{
     alpha_of, root_text, sign_off3, ScaleError, Setup3, Signoff3,
 };
+use polybound_spatial_signoff::stream3::stream_sign_off3;
 use serde::Serialize;
 
 /// `polybound check --json` for a three-dimensional file. SPEC's planar keys first (same
@@ -117,16 +118,41 @@ pub struct CheckWitness3 {
     pub friction: Option<String>,
 }
 
-/// Signs the 3-D file's grasp off over its wrench set (exact engine).
-pub fn check_report3(g: &Grasp3<Quadratic>) -> Result<CheckReport3, CoreError> {
+/// Signs the 3-D file's grasp off over its wrench set (exact engine): by the stream
+/// (`polybound_signoff::stream`, no vertex list) where it applies, else by the list of
+/// every set vertex. `positions`: the named vertices' indices in the full list (a second
+/// enumeration; without it the report's `vertex` fields are 0).
+pub fn check_report3_with(
+    g: &Grasp3<Quadratic>,
+    positions: bool,
+) -> Result<CheckReport3, CoreError> {
     match g.radicand {
         None => {
             let gq = g.convert::<Rational>().ok_or_else(|| {
                 CoreError::at("", "internal: a value outside Q in a rational file")
             })?;
-            check_in(&gq, g)
+            check_in(&gq, g, Some(positions))
         }
-        Some(_) => check_in(g, g),
+        Some(_) => check_in(g, g, Some(positions)),
+    }
+}
+
+/// [`check_report3_with`] with positions.
+pub fn check_report3(g: &Grasp3<Quadratic>) -> Result<CheckReport3, CoreError> {
+    check_report3_with(g, true)
+}
+
+/// The materialised route alone (every set vertex in a list): the reference the stream is
+/// tested against.
+pub fn check_report3_listed(g: &Grasp3<Quadratic>) -> Result<CheckReport3, CoreError> {
+    match g.radicand {
+        None => {
+            let gq = g.convert::<Rational>().ok_or_else(|| {
+                CoreError::at("", "internal: a value outside Q in a rational file")
+            })?;
+            check_in(&gq, g, None)
+        }
+        Some(_) => check_in(g, g, None),
     }
 }
 
@@ -155,10 +181,18 @@ fn verdict(pass: bool) -> String {
 fn check_in<F: OrderedField>(
     g: &Grasp3<F>,
     file: &Grasp3<Quadratic>,
+    stream: Option<bool>,
 ) -> Result<CheckReport3, CoreError> {
     let s = setup3(g)?;
+    if let Some(positions) = stream {
+        let streamed = stream_sign_off3(&s, positions).map_err(|e| unbalanced_error3(file, &e))?;
+        if let Some(st) = streamed {
+            return report3_at(g, &s, &st.signoff, &st.index, st.vertex_count);
+        }
+    }
     let r = sign_off3(&s).map_err(|e| unbalanced_error3(file, &e))?;
-    report3(g, &s, &r)
+    let index: Vec<usize> = (0..r.vertices.len()).collect();
+    report3_at(g, &s, &r, &index, r.vertices.len())
 }
 
 /// Why a λ cannot be printed in a Q(√d) file.
@@ -177,13 +211,26 @@ pub fn report3<F: OrderedField>(
     s: &Setup3<F>,
     r: &Signoff3<F>,
 ) -> Result<CheckReport3, CoreError> {
+    let index: Vec<usize> = (0..r.vertices.len()).collect();
+    report3_at(g, s, r, &index, r.vertices.len())
+}
+
+/// [`report3`] of a sign-off whose `vertices` are the named ones: `index[i]` is the
+/// 0-based position of `r.vertices[i]` in the full list of `vertex_count`.
+pub fn report3_at<F: OrderedField>(
+    g: &Grasp3<F>,
+    s: &Setup3<F>,
+    r: &Signoff3<F>,
+    index: &[usize],
+    vertex_count: usize,
+) -> Result<CheckReport3, CoreError> {
     let k = s.contacts();
     let f0 = s.preload_or_zero();
     let d = s.field_radicand;
     let attained = |idx: usize| {
         let v = &r.vertices[idx];
         AttainedAt {
-            vertex: idx + 1,
+            vertex: index[idx] + 1,
             wrench_vertex: v.wrench + 1,
             force_change: strings(&v.y),
         }
@@ -253,7 +300,7 @@ pub fn report3<F: OrderedField>(
             wrench_vertex: vx.wrench + 1,
             wrench: strings(&s.wrenches[vx.wrench]),
             force_change: strings(&vx.y),
-            vertex: v.vertex + 1,
+            vertex: index[v.vertex] + 1,
             contact: v.contact + 1,
             inequality: v.inequality.text(),
             meaning: v.inequality.meaning(),
@@ -279,7 +326,7 @@ pub fn report3<F: OrderedField>(
         preload_given: s.preload.is_some(),
         max_preload_scale,
         wrench_vertices: s.wrenches.iter().map(|w| strings(w)).collect(),
-        vertex_count: r.vertices.len(),
+        vertex_count,
         violations: r.evaluation.violations,
     })
 }

@@ -29,7 +29,10 @@ fn unit(rng: &mut SplitMix64) -> f64 {
 /// x with `d` decimals, as exact text ("-0" is written "0").
 fn dec(x: f64, d: usize) -> String {
     let s = format!("{x:.d$}");
-    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         "0".to_string()
     } else {
         s
@@ -196,7 +199,8 @@ fn sphere(k: usize, seed: u64, cad: bool) -> Value {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: write_grasp [bench|ring-int|ring-cad|ring-sqrt3|sphere-int|sphere-cad] K [SEED]";
+    let usage =
+        "usage: write_grasp [bench|ring-int|ring-cad|ring-sqrt3|sphere-int|sphere-cad] K [SEED]";
     let (family, rest) = match args.first().map(|a| a.parse::<usize>()) {
         Some(Ok(_)) => ("bench", &args[..]),
         Some(Err(_)) => (args[0].as_str(), &args[1..]),

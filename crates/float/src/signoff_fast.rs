@@ -2,7 +2,7 @@
 //! without a stored vertex list — or `None` where it cannot prove that, and then the caller
 //! runs the materialised route.
 //!
-//! This is the f64 mirror of `polybound_signoff::fast`. A basic solution has at most three
+//! This is the f64 mirror of the exact streaming sign-off (`polybound_signoff::stream`). A basic solution has at most three
 //! nonzero coordinates, so it is kept as its support and values (`Sv`, `Copy`, a few dozen
 //! bytes) and folded into running per-contact state as it is produced; nothing of size
 //! C(2k, 3) × 2k is ever held.
@@ -173,7 +173,7 @@ fn min_sv(a: Option<Sv>, b: Option<Sv>) -> Option<Sv> {
 /// the least vertex g overall, and for the ≤ 3 keys of g the least vertex missing each.
 /// Keys are coordinates or, with `contact`, contacts. `limit` (the greatest `ord` among g
 /// and the ex entries, `u64::MAX` while one is missing) rejects most vertices with one
-/// integer comparison. (The structure of `polybound_signoff::fast`.)
+/// integer comparison. (The structure of the exact stream's `Excluding`.)
 #[derive(Clone, Copy, Debug)]
 struct Excluding {
     contact: bool,

@@ -176,7 +176,9 @@ pub fn evaluate<F: OrderedField>(
 /// The worst of the contacts' worst violations: a separation before a slip, then the more
 /// negative slack; among equal slacks of the same inequality the earlier vertex, else the
 /// first contact.
-pub fn overall_worst<F: OrderedField>(per_contact: &[Option<Violation<F>>]) -> Option<Violation<F>> {
+pub fn overall_worst<F: OrderedField>(
+    per_contact: &[Option<Violation<F>>],
+) -> Option<Violation<F>> {
     let mut worst: Option<Violation<F>> = None;
     for v in per_contact.iter().flatten() {
         let better = match &worst {

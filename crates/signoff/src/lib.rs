@@ -22,11 +22,10 @@
 //! |n_i|, so |f_t| ≤ μ f_n ⇔ |α_t| ≤ μ α_n whatever the length of the given normal.
 
 pub mod cones;
-pub mod fast;
 pub mod planar;
 pub mod span;
-pub mod stream;
 pub mod stiffness;
+pub mod stream;
 pub mod surd;
 pub mod synthesis;
 pub mod vertices;

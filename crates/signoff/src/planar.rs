@@ -4,7 +4,9 @@
 //! choices — holding only the vertices the results name.
 
 use crate::cones::{lemma_5_1, overall_worst, Extremes, Inequality, PreloadScale, Violation};
-use crate::stream::{sign_off as stream_sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats};
+use crate::stream::{
+    sign_off as stream_sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats,
+};
 use crate::vertices::{Unbalanced, Vertex};
 use crate::{Evaluation, Setup, Signoff};
 use polybound_exact::OrderedField;
@@ -58,6 +60,12 @@ pub fn stream_setup<F: OrderedField>(s: &Setup<F>) -> StreamSetup<F, 3> {
     }
 }
 
+/// [`fast_sign_off_with`] with the witness and the positions, `None` where the stream
+/// does not answer (an unbalanced wrench vertex, or no basis).
+pub fn fast_sign_off<F: OrderedField>(s: &Setup<F>) -> Option<FastSignoff<F>> {
+    fast_sign_off_with(s, FastOptions::default()).ok().flatten()
+}
+
 /// The sign-off of `s` by the stream; `Err` names an unbalanced wrench vertex, `Ok(None)`
 /// means the stream does not apply (no basis at all) and [`crate::sign_off`] answers.
 pub fn fast_sign_off_with<F: OrderedField>(
@@ -65,7 +73,12 @@ pub fn fast_sign_off_with<F: OrderedField>(
     opts: FastOptions,
 ) -> Result<Option<FastSignoff<F>>, Unbalanced> {
     let st = stream_setup(s);
-    let r = match stream_sign_off(&st, StreamOptions { positions: opts.positions }) {
+    let r = match stream_sign_off(
+        &st,
+        StreamOptions {
+            positions: opts.positions,
+        },
+    ) {
         Ok(r) => r,
         Err(Declined::Unbalanced(w)) => {
             return Err(Unbalanced {
@@ -114,7 +127,9 @@ pub fn fast_sign_off_with<F: OrderedField>(
     };
     let preload_scale = r.preload_scale.as_ref().map(|(lo, hi)| PreloadScale {
         least: lo.in_field(None).expect("a linear end is in the field"),
-        greatest: hi.as_ref().map(|h| h.in_field(None).expect("a linear end is in the field")),
+        greatest: hi
+            .as_ref()
+            .map(|h| h.in_field(None).expect("a linear end is in the field")),
     });
     let lemma = lemma_5_1(&extremes, &s.friction, s.preload.as_deref());
     let stiffness_witness = evaluation.worst.as_ref().filter(|_| opts.witness).map(|v| {

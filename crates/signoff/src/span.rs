@@ -150,4 +150,3 @@ pub fn circular_span<F: OrderedField>(
     }
     out
 }
-

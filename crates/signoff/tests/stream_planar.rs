@@ -59,7 +59,13 @@ fn contact<F: OrderedField>(g: &mut Rng, data: Data) -> PointContact<F> {
         }
         Data::Decimal => {
             let d = |g: &mut Rng| format!("{}.{:04}", g.int(-60, 60), g.int(0, 9999));
-            let n = |g: &mut Rng| format!("{}0.{:06}", if g.int(0, 1) == 0 { "-" } else { "" }, g.int(1, 999999));
+            let n = |g: &mut Rng| {
+                format!(
+                    "{}0.{:06}",
+                    if g.int(0, 1) == 0 { "-" } else { "" },
+                    g.int(1, 999999)
+                )
+            };
             ([d(g), d(g)], [n(g), n(g)])
         }
         Data::Surd => {
@@ -73,7 +79,10 @@ fn contact<F: OrderedField>(g: &mut Rng, data: Data) -> PointContact<F> {
             ];
             let d = D[g.int(0, 5) as usize];
             (
-                [g.int(-3, 3).to_string(), format!("{}*sqrt(3)", g.int(-2, 2))],
+                [
+                    g.int(-3, 3).to_string(),
+                    format!("{}*sqrt(3)", g.int(-2, 2)),
+                ],
                 [d.0.to_string(), d.1.to_string()],
             )
         }
@@ -147,7 +156,11 @@ fn setup<F: OrderedField>(g: &mut Rng, data: Data, k: usize) -> Option<Setup<F>>
             }
         }
         let f0 = pick.expect("a try");
-        Some((0..k).map(|i| [f0[2 * i].clone(), f0[2 * i + 1].clone()]).collect())
+        Some(
+            (0..k)
+                .map(|i| [f0[2 * i].clone(), f0[2 * i + 1].clone()])
+                .collect(),
+        )
     };
     Some(Setup {
         grasp,
@@ -164,7 +177,11 @@ fn compare<F: OrderedField>(s: &Setup<F>, what: &str) -> (bool, bool, bool) {
         .expect("balanced")
         .expect("the stream applies");
     let f = &fast.signoff;
-    assert_eq!(fast.vertex_count, full.vertices.len(), "{what}: vertex count");
+    assert_eq!(
+        fast.vertex_count,
+        full.vertices.len(),
+        "{what}: vertex count"
+    );
     // Named vertices are where the positions say.
     for (v, &ix) in f.vertices.iter().zip(&fast.index) {
         assert_eq!(v.y, full.vertices[ix].y, "{what}: named vertex at {ix}");
@@ -173,11 +190,20 @@ fn compare<F: OrderedField>(s: &Setup<F>, what: &str) -> (bool, bool, bool) {
     let at = |i: usize| fast.index[i];
     for (c, (a, b)) in f.extremes.iter().zip(&full.extremes).enumerate() {
         assert_eq!(a.min_normal, b.min_normal, "{what}: contact {c} m");
-        assert_eq!(at(a.min_normal_at), b.min_normal_at, "{what}: contact {c} m at");
+        assert_eq!(
+            at(a.min_normal_at),
+            b.min_normal_at,
+            "{what}: contact {c} m at"
+        );
         assert_eq!(a.max_tangential, b.max_tangential, "{what}: contact {c} M");
-        assert_eq!(at(a.max_tangential_at), b.max_tangential_at, "{what}: contact {c} M at");
+        assert_eq!(
+            at(a.max_tangential_at),
+            b.max_tangential_at,
+            "{what}: contact {c} M at"
+        );
     }
-    let same = |a: &Option<polybound_signoff::Violation<F>>, b: &Option<polybound_signoff::Violation<F>>| match (a, b) {
+    let same = |a: &Option<polybound_signoff::Violation<F>>,
+                b: &Option<polybound_signoff::Violation<F>>| match (a, b) {
         (None, None) => true,
         (Some(a), Some(b)) => {
             at(a.vertex) == b.vertex
@@ -188,18 +214,40 @@ fn compare<F: OrderedField>(s: &Setup<F>, what: &str) -> (bool, bool, bool) {
         }
         _ => false,
     };
-    for (c, (a, b)) in f.evaluation.per_contact.iter().zip(&full.evaluation.per_contact).enumerate() {
+    for (c, (a, b)) in f
+        .evaluation
+        .per_contact
+        .iter()
+        .zip(&full.evaluation.per_contact)
+        .enumerate()
+    {
         assert!(same(a, b), "{what}: contact {c} worst {a:?} vs {b:?}");
     }
-    assert!(same(&f.evaluation.worst, &full.evaluation.worst), "{what}: worst");
-    assert_eq!(f.evaluation.violations, full.evaluation.violations, "{what}: violations");
+    assert!(
+        same(&f.evaluation.worst, &full.evaluation.worst),
+        "{what}: worst"
+    );
+    assert_eq!(
+        f.evaluation.violations, full.evaluation.violations,
+        "{what}: violations"
+    );
     assert_eq!(f.preload_scale, full.preload_scale, "{what}: preload scale");
     assert_eq!(f.lemma_5_1, full.lemma_5_1, "{what}: rule (18)");
-    assert_eq!(f.stiffness_witness, full.stiffness_witness, "{what}: witness");
-    let degenerate = full.vertices.iter().any(|v| v.y.iter().filter(|x| !x.is_zero()).count() < 3);
+    assert_eq!(
+        f.stiffness_witness, full.stiffness_witness,
+        "{what}: witness"
+    );
+    let degenerate = full
+        .vertices
+        .iter()
+        .any(|v| v.y.iter().filter(|x| !x.is_zero()).count() < 3);
     (
         full.evaluation.worst.is_some(),
-        s.preload.is_some() && full.preload_scale.as_ref().is_some_and(|p| !p.least.is_zero()),
+        s.preload.is_some()
+            && full
+                .preload_scale
+                .as_ref()
+                .is_some_and(|p| !p.least.is_zero()),
         degenerate,
     )
 }
@@ -208,14 +256,21 @@ fn sweep<F: OrderedField>(data: Data, seed: u64, cases: usize) {
     let mut g = Rng(seed);
     let mut done = 0;
     let mut tries = 0;
-    let cases = std::env::var("POLYBOUND_STREAM_CASES").ok().and_then(|x| x.parse().ok()).unwrap_or(cases);
+    let cases = std::env::var("POLYBOUND_STREAM_CASES")
+        .ok()
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(cases);
     let (mut fails, mut scaled, mut degenerate) = (0, 0, 0);
     while done < cases && tries < 20 * cases {
         tries += 1;
         let k = g.int(2, 6) as usize;
         if let Some(s) = setup::<F>(&mut g, data, k) {
             let (f, p, d) = compare(&s, &format!("{data:?} k={k} try {tries}"));
-            (fails, scaled, degenerate) = (fails + f as usize, scaled + p as usize, degenerate + d as usize);
+            (fails, scaled, degenerate) = (
+                fails + f as usize,
+                scaled + p as usize,
+                degenerate + d as usize,
+            );
             done += 1;
         }
     }
@@ -223,7 +278,10 @@ fn sweep<F: OrderedField>(data: Data, seed: u64, cases: usize) {
     // The sweep covers what it claims: failures, preloads with a positive least scale, and
     // degenerate vertices.
     let need_degenerate = !matches!(data, Data::Decimal);
-    assert!(fails > 0 && scaled > 0 && (degenerate > 0 || !need_degenerate), "{data:?}: {fails} failing, {scaled} scaled, {degenerate} degenerate");
+    assert!(
+        fails > 0 && scaled > 0 && (degenerate > 0 || !need_degenerate),
+        "{data:?}: {fails} failing, {scaled} scaled, {degenerate} degenerate"
+    );
 }
 
 #[test]

@@ -13,6 +13,7 @@
 
 pub mod cones;
 pub mod signoff;
+pub mod stream3;
 pub mod synthesis;
 pub mod vertices;
 

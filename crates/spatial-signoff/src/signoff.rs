@@ -11,10 +11,10 @@
 //! O(V·k) exact comparisons of values a + b√d ([`crate::surd::Root`]).
 
 use crate::cones::{Cone, Frame, Prepared, Violated};
-use polybound_signoff::span::{linear_span, circular_span, Span};
-use polybound_signoff::surd::{RationalSurd, Root};
 use crate::vertices::{set_vertices, SetVertex, Unbalanced};
 use polybound_exact::OrderedField;
+use polybound_signoff::span::{circular_span, linear_span, Span};
+use polybound_signoff::surd::{RationalSurd, Root};
 use polybound_spatial::GraspMatrix;
 use std::cmp::Ordering;
 
@@ -245,17 +245,25 @@ pub fn evaluate<F: OrderedField>(
             }
         }
     }
+    Evaluation3 {
+        worst: overall_worst3(&per_contact),
+        per_contact,
+        violations,
+    }
+}
+
+/// The worst of the contacts' worst violations: a separation before a slip, then the more
+/// negative slack; the first contact on ties (or when slacks are outside the field).
+pub fn overall_worst3<F: OrderedField>(
+    per_contact: &[Option<Violation3<F>>],
+) -> Option<Violation3<F>> {
     let mut worst: Option<Violation3<F>> = None;
     for v in per_contact.iter().flatten() {
         if worst.as_ref().is_none() || worse(v, worst.as_ref().expect("some")) {
             worst = Some(v.clone());
         }
     }
-    Evaluation3 {
-        worst,
-        per_contact,
-        violations,
-    }
+    worst
 }
 
 /// The scales λ ≥ 0 with which λ·f0 passes: [least, greatest] (greatest `None`: unbounded).

@@ -284,11 +284,14 @@ fn passes_at(s: &Setup3<Rational>, vs: &[SetVertex<Rational>], lambda: &Quadrati
     })
 }
 
+/// The root as a Quadratic, when its square-free radicand fits u64 (a random case's
+/// discriminant may not: such cases are skipped).
+fn root_quadratic_opt(x: &Root<Rational>) -> Option<Quadratic> {
+    x.over_q().expect("rational data").to_quadratic()
+}
+
 fn root_quadratic(x: &Root<Rational>) -> Quadratic {
-    x.over_q()
-        .expect("rational data")
-        .to_quadratic()
-        .expect("radicand fits u64 in these tests")
+    root_quadratic_opt(x).expect("radicand fits u64 in this test")
 }
 
 fn arb_case() -> impl Strategy<Value = Option<Case>> {
@@ -407,7 +410,7 @@ proptest! {
         let eps = Quadratic::from_rational(frac(1, 1_000_000));
         match scale {
             Some(sc) => {
-                let l = root_quadratic(&sc.least);
+                let Some(l) = root_quadratic_opt(&sc.least) else { return Ok(()); };
                 prop_assert!(!l.is_negative());
                 prop_assert!(passes_at(s, &out.vertices, &l), "λ* = {} fails", l);
                 if l > eps {
@@ -417,7 +420,7 @@ proptest! {
                 }
                 match &sc.greatest {
                     Some(g) => {
-                        let g = root_quadratic(g);
+                        let Some(g) = root_quadratic_opt(g) else { return Ok(()); };
                         prop_assert!(g >= l);
                         prop_assert!(passes_at(s, &out.vertices, &g));
                         let above = Rational::new(g.floor_scaled(&1_000_000_000.into()) + 1, 1_000_000_000.into()) + frac(1, 1_000_000);

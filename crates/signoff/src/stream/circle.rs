@@ -1,7 +1,7 @@
 //! The filter's version of [`crate::span::circular_span`]: the set of λ with which
 //! λa + y lies in a closed circular cone, in interval arithmetic. It answers only when every
 //! sign and comparison the exact case analysis makes is certain; otherwise the caller
-//! computes the exact set (docs/kernel.md, "Derived predicates").
+//! computes the exact set (docs/kernel.md, "When the filter cannot decide").
 
 use super::state::ContactCtx;
 use crate::surd::Root;
@@ -21,7 +21,10 @@ pub struct CircleConst {
     pub qa: Interval,
 }
 
-type Ends<F> = (Option<(Interval, Option<Root<F>>)>, Option<(Interval, Option<Root<F>>)>);
+type Ends<F> = (
+    Option<(Interval, Option<Root<F>>)>,
+    Option<(Interval, Option<Root<F>>)>,
+);
 
 /// A piece (lo, hi) of λ with enclosed ends (`None`: infinite).
 type Piece = (Option<Interval>, Option<Interval>);

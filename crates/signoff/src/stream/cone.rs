@@ -1,7 +1,7 @@
 //! One contact of the streaming sign-off: its closed cone as a list of inequalities, each
 //! decided at a force f = a + y_i by an interval filter and, where the filter cannot
-//! decide, exactly in the field (docs/signoff.md, "Cones"; docs/kernel.md, "Derived
-//! predicates").
+//! decide, exactly in the field (docs/signoff.md, "The streaming route"; docs/kernel.md,
+//! "When the filter cannot decide").
 //!
 //! Coordinates of the contact, in order: planar (t, n); spatial (u, v, n). The normal
 //! coordinate is the last. Inequality 0 is always f_n ≥ 0 (a separation); the others are
@@ -104,12 +104,20 @@ pub fn slack_sign<F: OrderedField>(cone: &ConeModel<F>, q: usize, f: &[F]) -> Or
 /// which λa + b lies in the whole closed circular cone (both inequalities), whose result
 /// the caller uses at q = 1 only. `Err(())` for a pyramid face without √ρ in F (its values
 /// are outside the field).
-pub fn span<F: OrderedField>(cone: &ConeModel<F>, q: usize, a: &[F], b: &[F]) -> Result<Option<Span<F>>, ()> {
+pub fn span<F: OrderedField>(
+    cone: &ConeModel<F>,
+    q: usize,
+    a: &[F],
+    b: &[F],
+) -> Result<Option<Span<F>>, ()> {
     let last = a.len() - 1;
     match cone {
-        ConeModel::Circular { mu, rho } if q == 1 => {
-            Ok(circular_span(rho, mu, &[a[0].clone(), a[1].clone(), a[last].clone()], &[b[0].clone(), b[1].clone(), b[last].clone()]))
-        }
+        ConeModel::Circular { mu, rho } if q == 1 => Ok(circular_span(
+            rho,
+            mu,
+            &[a[0].clone(), a[1].clone(), a[last].clone()],
+            &[b[0].clone(), b[1].clone(), b[last].clone()],
+        )),
         ConeModel::Frictionless if q == 1 => {
             // b_u = b_v = 0 always (a force change has no tangential part there): λa_u = 0.
             let zero = a[0].is_zero() && a[1].is_zero() && b[0].is_zero() && b[1].is_zero();
@@ -182,7 +190,10 @@ impl ConeFilter {
                     mu: z,
                     mu2: z,
                     rho: r,
-                    faces: faces.iter().map(|h| [fi(&h[0]), fi(&h[1]), fi(&h[2])]).collect(),
+                    faces: faces
+                        .iter()
+                        .map(|h| [fi(&h[0]), fi(&h[1]), fi(&h[2])])
+                        .collect(),
                     roots: [r[0].sqrt(), r[1].sqrt()],
                 }
             }
@@ -230,7 +241,6 @@ impl ConeFilter {
             }
         }
     }
-
 }
 
 /// The exact tangential measure (as [`ConeFilter::tangential`]).
@@ -259,7 +269,10 @@ mod tests {
     fn filter_encloses_exact_slacks() {
         let cones = vec![
             ConeModel::Linear { mu: r(3, 10) },
-            ConeModel::Circular { mu: r(1, 2), rho: [r(1, 1), r(4, 9)] },
+            ConeModel::Circular {
+                mu: r(1, 2),
+                rho: [r(1, 1), r(4, 9)],
+            },
             ConeModel::Pyramid {
                 sides: 4,
                 rho: [r(1, 1), r(1, 1)],
@@ -286,7 +299,11 @@ mod tests {
                 for q in 0..cone.inequalities() {
                     let i = filt.slack(cone, q, &fi);
                     let s = slack(cone, q, &f).unwrap();
-                    assert!(field_interval(&s).lo >= i.lo - 1e-300 && field_interval(&s).hi <= i.hi + 1e-300, "{cone:?} q={q} f={f:?}");
+                    assert!(
+                        field_interval(&s).lo >= i.lo - 1e-300
+                            && field_interval(&s).hi <= i.hi + 1e-300,
+                        "{cone:?} q={q} f={f:?}"
+                    );
                     if let Some(o) = i.sign() {
                         assert_eq!(o, slack_sign(cone, q, &f));
                     }

@@ -53,26 +53,25 @@ impl<const W: usize> Excluding<W> {
     }
 
     fn with_limit(mut self) -> Self {
-        self.limit = match self.g {
+        self.limit = self.compute_limit();
+        self
+    }
+
+    fn compute_limit(&self) -> u64 {
+        match &self.g {
             None => u64::MAX,
             Some(g) => self.ex[..self.n]
                 .iter()
-                .try_fold(g.ord, |m, (_, e)| e.map(|e| m.max(e.ord)))
+                .try_fold(g.ord, |m, (_, e)| e.as_ref().map(|e| m.max(e.ord)))
                 .unwrap_or(u64::MAX),
-        };
-        self
+        }
     }
 
     fn keys(&self, v: &Sv<W>) -> ([u32; W], usize) {
         let mut out = [0u32; W];
         let mut n = 0;
         for &j in v.support() {
-            // per is 1, 2 or 3: no division instruction
-            let key = match self.per {
-                1 => j,
-                2 => j >> 1,
-                _ => j / 3,
-            };
+            let key = self.key(j);
             if !out[..n].contains(&key) {
                 out[n] = key;
                 n += 1;
@@ -102,17 +101,21 @@ impl<const W: usize> Excluding<W> {
         self.g
     }
 
-    /// Adds one solution (the same as merging with its singleton).
+    /// Adds one solution (the same as merging with its singleton). [`Sv::ord`] decides
+    /// most comparisons before the list order is consulted.
     pub fn insert(&mut self, s: &Stream<W>, v: &Sv<W>) {
         if v.ord > self.limit {
             return;
         }
-        let Some(g) = self.g else {
+        let Some(g) = self.g.as_ref() else {
             *self = Excluding::single(*v, self.per);
             return;
         };
-        let (vk, vn) = self.keys(v);
-        if s.cmp_list(v, &g) == Ordering::Less {
+        let before = |a: &Sv<W>, b: &Sv<W>| {
+            a.ord < b.ord || (a.ord == b.ord && s.cmp_list(a, b) == Ordering::Less)
+        };
+        if before(v, g) {
+            let (vk, vn) = self.keys(v);
             let mut e = Excluding::empty(self.per);
             for t in 0..vn {
                 e.ex[t] = (vk[t], self.missing(vk[t]));
@@ -124,21 +127,34 @@ impl<const W: usize> Excluding<W> {
         }
         let mut changed = false;
         for t in 0..self.n {
-            let (j, cur) = self.ex[t];
-            if vk[..vn].contains(&j) {
-                continue;
-            }
-            let better = match &cur {
+            let j = self.ex[t].0;
+            let better = match &self.ex[t].1 {
                 None => true,
-                Some(c) => s.cmp_list(v, c) == Ordering::Less,
+                Some(c) => before(v, c),
             };
-            if better {
+            if better && !self.has_key(v, j) {
                 self.ex[t].1 = Some(*v);
                 changed = true;
             }
         }
         if changed {
-            *self = self.with_limit();
+            self.limit = self.compute_limit();
+        }
+    }
+
+    /// Is key j one of v's?
+    #[inline]
+    fn has_key(&self, v: &Sv<W>, j: u32) -> bool {
+        v.support().iter().any(|&x| self.key(x) == j)
+    }
+
+    #[inline]
+    fn key(&self, j: u32) -> u32 {
+        // per is 1, 2 or 3: no division instruction
+        match self.per {
+            1 => j,
+            2 => j >> 1,
+            _ => j / 3,
         }
     }
 
@@ -150,7 +166,10 @@ impl<const W: usize> Excluding<W> {
         let mut e = Excluding::empty(self.per);
         let (keys, n) = e.keys(&gv);
         for t in 0..n {
-            e.ex[t] = (keys[t], min_sv(s, self.missing(keys[t]), o.missing(keys[t])));
+            e.ex[t] = (
+                keys[t],
+                min_sv(s, self.missing(keys[t]), o.missing(keys[t])),
+            );
         }
         e.g = g;
         e.n = n;

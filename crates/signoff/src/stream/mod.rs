@@ -142,7 +142,11 @@ fn deg_insert<const W: usize>(s: &Stream<W>, m: &mut DegMap<W>, v: Sv<W>) {
 
 /// The linear form of inequality q in the force (coefficients per coordinate), when it is
 /// linear.
-fn linear_form<F: OrderedField>(cone: &ConeModel<F>, q: usize, per: usize) -> Option<[Interval; 3]> {
+fn linear_form<F: OrderedField>(
+    cone: &ConeModel<F>,
+    q: usize,
+    per: usize,
+) -> Option<[Interval; 3]> {
     let one = Interval::point(1.0);
     let mut l = [Interval::ZERO; 3];
     if q == 0 {
@@ -165,7 +169,11 @@ fn linear_form<F: OrderedField>(cone: &ConeModel<F>, q: usize, per: usize) -> Op
     Some(l)
 }
 
-fn contact_ctx<F: OrderedField>(cone: &ConeModel<F>, a: Vec<F>, kappa: [Interval; 3]) -> ContactCtx<F> {
+fn contact_ctx<F: OrderedField>(
+    cone: &ConeModel<F>,
+    a: Vec<F>,
+    kappa: [Interval; 3],
+) -> ContactCtx<F> {
     let nq = cone.inequalities();
     let per = a.len();
     let mut ai = [Interval::ZERO; 3];
@@ -186,10 +194,15 @@ fn contact_ctx<F: OrderedField>(cone: &ConeModel<F>, a: Vec<F>, kappa: [Interval
         })
         .collect();
     let tcoef = match cone {
-        ConeModel::Circular { rho, .. } | ConeModel::Pyramid { rho, .. } => {
-            [field_interval(&rho[0]) * kappa[0].sqr(), field_interval(&rho[1]) * kappa[1].sqr()]
-        }
+        ConeModel::Circular { rho, .. } | ConeModel::Pyramid { rho, .. } => [
+            field_interval(&rho[0]) * kappa[0].sqr(),
+            field_interval(&rho[1]) * kappa[1].sqr(),
+        ],
         _ => [Interval::ZERO; 2],
+    };
+    let ncoef = match cone {
+        ConeModel::Circular { mu, .. } => field_interval(mu).sqr() * kappa[per - 1].sqr(),
+        _ => Interval::ZERO,
     };
     let base: Vec<Option<F>> = (0..nq).map(|q| slack(cone, q, &a)).collect();
     let base_sign: Vec<Ordering> = (0..nq).map(|q| slack_sign(cone, q, &a)).collect();
@@ -206,7 +219,9 @@ fn contact_ctx<F: OrderedField>(cone: &ConeModel<F>, a: Vec<F>, kappa: [Interval
     let circle = match cone {
         ConeModel::Circular { mu, rho } if loaded => {
             let an = a[2].clone();
-            let qa = mu.clone() * mu * &an * &an - rho[0].clone() * &a[0] * &a[0] - rho[1].clone() * &a[1] * &a[1];
+            let qa = mu.clone() * mu * &an * &an
+                - rho[0].clone() * &a[0] * &a[0]
+                - rho[1].clone() * &a[1] * &a[1];
             let inv = |x: &F| {
                 if x.is_zero() {
                     Interval::ZERO
@@ -231,6 +246,7 @@ fn contact_ctx<F: OrderedField>(cone: &ConeModel<F>, a: Vec<F>, kappa: [Interval
         ai,
         lin,
         tcoef,
+        ncoef,
         cone: cone.clone(),
         a,
         kappa,
@@ -344,7 +360,9 @@ fn finish<F: OrderedField, const W: usize>(
         let zn = state.coord.missing(jn);
         let pc = &state.per[i];
         let mn = match (pc.min_n, zn) {
-            (Some(m), _) if m.sv.y[m.t as usize].sign() == Some(Ordering::Less) => (value(&m.sv, m.t as usize), m.sv),
+            (Some(m), _) if m.sv.y[m.t as usize].sign() == Some(Ordering::Less) => {
+                (value(&m.sv, m.t as usize), m.sv)
+            }
             (_, Some(z)) => (F::zero(), z),
             (Some(m), None) => (value(&m.sv, m.t as usize), m.sv),
             (None, None) => return Err(Declined::NotApplicable),
@@ -372,14 +390,25 @@ fn finish<F: OrderedField, const W: usize>(
             state.per[i]
                 .min_n
                 .filter(|m| m.sv.y[m.t as usize].sign() == Some(Ordering::Less))
-                .map(|m| (0u8, Some(value(&m.sv, m.t as usize) + &c.a[per - 1]), 0u8, m.sv))
+                .map(|m| {
+                    (
+                        0u8,
+                        Some(value(&m.sv, m.t as usize) + &c.a[per - 1]),
+                        0u8,
+                        m.sv,
+                    )
+                })
         } else {
             None
         };
         let tracked = state.per[i].worst.take().map(|w| {
             let f: Vec<F> = {
                 let d = s.dense::<F>(&w.sv);
-                d[i * per..(i + 1) * per].iter().zip(&c.a).map(|(y, a)| y.clone() + a).collect()
+                d[i * per..(i + 1) * per]
+                    .iter()
+                    .zip(&c.a)
+                    .map(|(y, a)| y.clone() + a)
+                    .collect()
             };
             (w.class, slack(&c.cone, w.q as usize, &f), w.q, w.sv)
         });
@@ -393,7 +422,9 @@ fn finish<F: OrderedField, const W: usize>(
                         None => true,
                         Some(b) => {
                             cand.0 < b.0
-                                || (cand.0 == b.0 && c.comparable && matches!((&cand.1, &b.1), (Some(x), Some(y)) if x < y))
+                                || (cand.0 == b.0
+                                    && c.comparable
+                                    && matches!((&cand.1, &b.1), (Some(x), Some(y)) if x < y))
                         }
                     };
                     if better {
@@ -413,12 +444,11 @@ fn finish<F: OrderedField, const W: usize>(
                 } else {
                     Ordering::Equal
                 };
-                let o = t
-                    .0
-                    .cmp(&a.0)
-                    .then(slack_o)
-                    .then_with(|| s.cmp_list(&t.3, &a.3))
-                    .then(t.2.cmp(&a.2));
+                let o =
+                    t.0.cmp(&a.0)
+                        .then(slack_o)
+                        .then_with(|| s.cmp_list(&t.3, &a.3))
+                        .then(t.2.cmp(&a.2));
                 Some(if o == Ordering::Greater { a } else { t })
             }
             (t, a) => t.or(a),
@@ -497,7 +527,10 @@ fn finish<F: OrderedField, const W: usize>(
 
 /// The set of preload scales: λ ≥ 0 met with every vertex's set (the kept ends) and, where
 /// a contact carries its preload alone at some vertex, with that set.
-fn scale<F: OrderedField, const W: usize>(ctx: &Ctx<'_, F, W>, state: &mut State<F, W>) -> Option<(Root<F>, Option<Root<F>>)> {
+fn scale<F: OrderedField, const W: usize>(
+    ctx: &Ctx<'_, F, W>,
+    state: &mut State<F, W>,
+) -> Option<(Root<F>, Option<Root<F>>)> {
     if state.infeasible {
         return None;
     }

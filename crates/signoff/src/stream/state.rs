@@ -34,6 +34,8 @@ pub struct ContactCtx<F> {
     pub lin: Vec<Option<(Interval, [Interval; 3])>>,
     /// The tangential measure ρ_u y_u² + ρ_v y_v² as t_u (N_u/D)² + t_v (N_v/D)².
     pub tcoef: [Interval; 2],
+    /// μ²κ_n² (the circle's normal term in N_n/D).
+    pub ncoef: Interval,
     /// The preload is not 0 here (else λ does not act and only the verdict matters).
     pub loaded: bool,
     pub nq: usize,
@@ -188,83 +190,106 @@ impl<F: OrderedField, const W: usize> State<F, W> {
         while t < len {
             let i = v.idx[t] as usize / per;
             let first = i * per;
+            // The contact's coordinates on the support: positions and N/D enclosures.
             let mut pos: [Option<u8>; 3] = [None; 3];
+            let mut qv = [Interval::ZERO; 3];
             while t < len && v.idx[t] as usize / per == i {
-                pos[v.idx[t] as usize - first] = Some(t as u8);
+                let k = v.idx[t] as usize - first;
+                pos[k] = Some(t as u8);
+                qv[k] = v.y[t];
                 t += 1;
             }
-            let c = &ctx.contacts[i];
-            let mut qv = [Interval::ZERO; 3];
-            for k in 0..per {
-                if let Some(p) = pos[k] {
-                    qv[k] = v.y[p as usize];
+            self.contact_update(ctx, v, i, &pos, &qv, &mut cache);
+        }
+    }
+
+    /// The running results of contact i for a solution touching it.
+    fn contact_update(
+        &mut self,
+        ctx: &Ctx<'_, F, W>,
+        v: &Sv<W>,
+        i: usize,
+        pos: &[Option<u8>; 3],
+        qv: &[Interval; 3],
+        cache: &mut Option<Vec<(u32, F)>>,
+    ) {
+        let per = Ctx::<F, W>::PER;
+        let c = &ctx.contacts[i];
+        // The tangential measure's enclosure (3-D cones), shared by the extreme and the
+        // circle's slack.
+        let touches_t = pos[0].is_some() || (per == 3 && pos[1].is_some());
+        let tang = if per == 3 && touches_t {
+            c.tcoef[0].mul_nonneg(qv[0].sqr()) + c.tcoef[1].mul_nonneg(qv[1].sqr())
+        } else {
+            Interval::ZERO
+        };
+        self.extremes(ctx, v, i, pos, tang, cache);
+        let mut fails = 0u32;
+        let separates = c.normal_unloaded
+            && self.per[i]
+                .min_n
+                .as_ref()
+                .is_some_and(|m| m.sv.y[m.t as usize].hi < 0.0);
+        let mut exact_f: Option<Vec<F>> = None;
+        let mut f: Option<[Interval; 3]> = None;
+        for q in 0..c.nq {
+            if q == 0 && c.normal_unloaded {
+                // slack κ_n·N_n/D: its sign is the support's.
+                if pos[per - 1].is_some() && qv[per - 1].hi < 0.0 {
+                    fails += 1;
                 }
+                continue;
             }
-            self.extremes(ctx, v, i, &pos[..per], &qv, &mut cache);
-            let mut fails = 0u32;
-            let mut exact_f: Option<Vec<F>> = None;
-            let mut f: Option<[Interval; 3]> = None;
-            let separates = c.normal_unloaded
-                && self.per[i]
-                    .min_n
-                    .is_some_and(|m| m.sv.y[m.t as usize].sign() == Some(Ordering::Less));
-            for q in 0..c.nq {
-                if q == 0 && c.normal_unloaded {
-                    // slack κ_n·N_n/D: its sign is the support's.
-                    if let Some(p) = pos[per - 1] {
-                        if v.y[p as usize].sign() == Some(Ordering::Less) {
-                            fails += 1;
+            let si = match &c.lin[q] {
+                Some((s0, co)) => {
+                    let mut x = *s0;
+                    for k in 0..per {
+                        if pos[k].is_some() {
+                            x = x + co[k] * qv[k];
                         }
+                    }
+                    x
+                }
+                None if q == 1 && matches!(c.cone, ConeModel::Frictionless) => {
+                    if c.base_sign[1] == Ordering::Less {
+                        fails += 1; // never: the reader refuses a tangential preload there
                     }
                     continue;
                 }
-                let (si, sign) = match &c.lin[q] {
-                    Some((s0, co)) => {
-                        let mut x = *s0;
+                // The circle at a = 0: μ²κ_n² (N_n/D)² − the tangential measure.
+                None if !c.loaded => c.ncoef.mul_nonneg(qv[2].sqr()) - tang,
+                None => {
+                    let fi = f.get_or_insert_with(|| {
+                        let mut out = [Interval::ZERO; 3];
                         for k in 0..per {
-                            if pos[k].is_some() {
-                                x = x + co[k] * qv[k];
-                            }
+                            out[k] = c.ai[k] + c.kappa[k] * qv[k];
                         }
-                        (x, x.sign())
-                    }
-                    None if q == 1 && matches!(c.cone, ConeModel::Frictionless) => {
-                        (Interval::ZERO, Some(c.base_sign[1]))
-                    }
-                    None => {
-                        let fi = f.get_or_insert_with(|| {
-                            let mut out = [Interval::ZERO; 3];
-                            for k in 0..per {
-                                out[k] = c.ai[k] + c.kappa[k] * qv[k];
-                            }
-                            out
-                        });
-                        let x = c.filter.slack(&c.cone, q, &fi[..per]);
-                        (x, x.sign())
-                    }
-                };
-                let sign = match sign {
-                    Some(o) => o,
-                    None => {
-                        let ef = exact_f.get_or_insert_with(|| ctx.exact_f(v, i, &mut cache));
-                        slack_sign(&c.cone, q, ef)
-                    }
-                };
-                if sign == Ordering::Less {
-                    fails += 1;
-                    if !separates {
-                        self.offer_worst(ctx, i, (q > 0) as u8, q as u8, v, si, &mut cache);
-                    }
+                        out
+                    });
+                    c.filter.slack(&c.cone, q, &fi[..per])
+                }
+            };
+            let sign = match si.sign() {
+                Some(o) => o,
+                None => {
+                    let ef = exact_f.get_or_insert_with(|| ctx.exact_f(v, i, cache));
+                    slack_sign(&c.cone, q, ef)
+                }
+            };
+            if sign == Ordering::Less {
+                fails += 1;
+                if !separates {
+                    self.offer_worst(ctx, i, (q > 0) as u8, q as u8, v, si, cache);
                 }
             }
-            if c.loaded {
-                self.spans(ctx, v, i, &pos[..per], &qv, &mut cache);
-            } else if fails > 0 {
-                // λ does not act here: a failure is one for every λ.
-                self.infeasible = true;
-            }
-            self.fail_delta += fails as i64 - c.base_fails as i64;
         }
+        if c.loaded {
+            self.spans(ctx, v, i, &pos[..per], qv, cache);
+        } else if fails > 0 {
+            // λ does not act here: a failure is one for every λ.
+            self.infeasible = true;
+        }
+        self.fail_delta += fails as i64 - c.base_fails as i64;
     }
 
     fn extremes(
@@ -272,8 +297,8 @@ impl<F: OrderedField, const W: usize> State<F, W> {
         ctx: &Ctx<'_, F, W>,
         v: &Sv<W>,
         i: usize,
-        pos: &[Option<u8>],
-        qv: &[Interval; 3],
+        pos: &[Option<u8>; 3],
+        tang: Interval,
         cache: &mut Option<Vec<(u32, F)>>,
     ) {
         let s = ctx.s;
@@ -297,12 +322,9 @@ impl<F: OrderedField, const W: usize> State<F, W> {
         if !touches_t || matches!(c.cone, ConeModel::Frictionless) {
             return;
         }
-        let linear = matches!(c.cone, ConeModel::Linear { .. });
-        let approx = if linear {
-            Interval::ZERO // compared by the kernel on N_t/D
-        } else {
-            c.tcoef[0] * qv[0].sqr() + c.tcoef[1] * qv[1].sqr()
-        };
+        let linear = per == 2;
+        // Planar: compared by the kernel on N_t/D; spatial: the measure's enclosure.
+        let approx = tang;
         let t0 = pos[0].unwrap_or(0);
         let better = match &mut pc.max_t {
             None => true,
@@ -342,7 +364,12 @@ impl<F: OrderedField, const W: usize> State<F, W> {
     }
 
     /// The exact slack of a worst candidate (cached).
-    fn worst_exact(ctx: &Ctx<'_, F, W>, i: usize, w: &mut Worst<F, W>, cache: Option<&mut Option<Vec<(u32, F)>>>) -> Option<F> {
+    fn worst_exact(
+        ctx: &Ctx<'_, F, W>,
+        i: usize,
+        w: &mut Worst<F, W>,
+        cache: Option<&mut Option<Vec<(u32, F)>>>,
+    ) -> Option<F> {
         if w.exact.is_none() {
             let mut own = None;
             let cache = cache.unwrap_or(&mut own);
@@ -413,7 +440,13 @@ impl<F: OrderedField, const W: usize> State<F, W> {
                         return;
                     }
                     if o == Ordering::Less {
-                        self.per[i].worst = Some(Worst { class, q, sv: *v, approx, exact: None });
+                        self.per[i].worst = Some(Worst {
+                            class,
+                            q,
+                            sv: *v,
+                            approx,
+                            exact: None,
+                        });
                         return;
                     }
                 }
@@ -450,7 +483,12 @@ impl<F: OrderedField, const W: usize> State<F, W> {
     }
 
     /// Keeps the greater lower end (`lower`) or the smaller upper end.
-    fn offer_end(ctx: &Ctx<'_, F, W>, slot: &mut Option<End<F, W>>, mut cand: End<F, W>, lower: bool) {
+    fn offer_end(
+        ctx: &Ctx<'_, F, W>,
+        slot: &mut Option<End<F, W>>,
+        mut cand: End<F, W>,
+        lower: bool,
+    ) {
         let better = match slot.as_mut() {
             None => true,
             Some(cur) => {
@@ -579,11 +617,15 @@ impl<F: OrderedField, const W: usize> State<F, W> {
                                 None => {
                                     let a = m
                                         .exact
-                                        .get_or_insert_with(|| tangential(cone, &ctx.exact_y(&m.sv, i, &mut None)))
+                                        .get_or_insert_with(|| {
+                                            tangential(cone, &ctx.exact_y(&m.sv, i, &mut None))
+                                        })
                                         .clone();
                                     let b = c
                                         .exact
-                                        .get_or_insert_with(|| tangential(cone, &ctx.exact_y(&c.sv, i, &mut None)))
+                                        .get_or_insert_with(|| {
+                                            tangential(cone, &ctx.exact_y(&c.sv, i, &mut None))
+                                        })
                                         .clone();
                                     a.cmp(&b)
                                 }
@@ -630,11 +672,19 @@ pub fn root_interval<F: OrderedField>(r: &Root<F>) -> Interval {
     a + field_interval(&r.b) * field_interval(&r.d).sqrt()
 }
 
-type EndPair<F> = (Option<(Interval, Option<Root<F>>)>, Option<(Interval, Option<Root<F>>)>);
+type EndPair<F> = (
+    Option<(Interval, Option<Root<F>>)>,
+    Option<(Interval, Option<Root<F>>)>,
+);
 
 /// The filter's set of λ for a linear inequality q at force change y: `Some(Some(ends))`
 /// decided, `Some(None)` certainly empty, `None` undecided.
-fn linear_end<F: OrderedField>(c: &ContactCtx<F>, q: usize, pos: &[Option<u8>], qv: &[Interval; 3]) -> Option<Option<EndPair<F>>> {
+fn linear_end<F: OrderedField>(
+    c: &ContactCtx<F>,
+    q: usize,
+    pos: &[Option<u8>],
+    qv: &[Interval; 3],
+) -> Option<Option<EndPair<F>>> {
     let (_, co) = c.lin[q].as_ref().expect("a linear inequality");
     let mut sb = Interval::ZERO;
     for k in 0..pos.len() {

@@ -4,7 +4,7 @@
 //! whose vertices are basic solutions attains its extremes at one. One pass over the
 //! bases, O(n) memory besides the degenerate solutions.
 
-use super::{deg_insert, DegMap, Declined};
+use super::{deg_insert, Declined, DegMap};
 use polybound_exact::OrderedField;
 use polybound_kernel::{NotPrepared, Prepared, Stream, Sv};
 use std::cmp::Ordering;
@@ -42,10 +42,14 @@ impl<const W: usize> Extent<W> {
 
     fn fold(&mut self, s: &Stream<W>, v: &Sv<W>, t: usize) {
         let j = v.idx[t] as usize;
-        if self.min[j].map_or(true, |(m, mt)| s.cmp_value(v, t, &m, mt as usize) == Ordering::Less) {
+        if self.min[j].map_or(true, |(m, mt)| {
+            s.cmp_value(v, t, &m, mt as usize) == Ordering::Less
+        }) {
             self.min[j] = Some((*v, t as u8));
         }
-        if self.max[j].map_or(true, |(m, mt)| s.cmp_value(v, t, &m, mt as usize) == Ordering::Greater) {
+        if self.max[j].map_or(true, |(m, mt)| {
+            s.cmp_value(v, t, &m, mt as usize) == Ordering::Greater
+        }) {
             self.max[j] = Some((*v, t as u8));
         }
     }
@@ -94,7 +98,12 @@ pub fn summary<F: OrderedField, const W: usize>(
     };
     let n = prep.n;
     let s = Stream::new(prep);
-    let e = s.fold(0, || Extent::new(n), |acc, v| acc.add(&s, v), |a, b| a.merge(&s, b));
+    let e = s.fold(
+        0,
+        || Extent::new(n),
+        |acc, v| acc.add(&s, v),
+        |a, b| a.merge(&s, b),
+    );
     let count = e.nondegenerate + e.degenerate.values().map(Vec::len).sum::<usize>();
     if count == 0 {
         return Err(Declined::NotApplicable);
@@ -102,7 +111,10 @@ pub fn summary<F: OrderedField, const W: usize>(
     let value = |x: Option<(Sv<W>, u8)>| -> Option<F> {
         let (v, t) = x?;
         let j = v.idx[t as usize];
-        s.exact_values::<F>(&v).into_iter().find(|(i, _)| *i == j).map(|(_, y)| y)
+        s.exact_values::<F>(&v)
+            .into_iter()
+            .find(|(i, _)| *i == j)
+            .map(|(_, y)| y)
     };
     let (mut min, mut max) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for j in 0..n {

@@ -1,0 +1,143 @@
+//! The three-dimensional sign-off by the stream ([`polybound_signoff::stream`], the engine
+//! both dimensions share): a [`Setup3`] as a stream setup (coordinates u, v, n per contact;
+//! circular cones, inscribed pyramids, frictionless contacts) and the streamed results as
+//! the [`Signoff3`] the materialised route gives, holding only the vertices the results
+//! name, with their positions in the full list.
+
+use crate::cones::{Cone, Prepared, Violated};
+use crate::signoff::{
+    lemma_5_1_squared, overall_worst3, Evaluation3, Extremes3, PreloadScale3, Setup3, Signoff3,
+    Violation3,
+};
+use crate::vertices::{SetVertex, Unbalanced};
+use polybound_exact::OrderedField;
+use polybound_signoff::stream::{
+    sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats,
+};
+
+/// A 3-D sign-off from the stream: `signoff.vertices` holds the named vertices (in list
+/// order), `index[i]` the 0-based position of `signoff.vertices[i]` in the full list of
+/// `vertex_count` vertices.
+#[derive(Clone, Debug)]
+pub struct StreamSignoff3<F> {
+    pub signoff: Signoff3<F>,
+    pub index: Vec<usize>,
+    pub vertex_count: usize,
+    pub stats: StreamStats,
+}
+
+/// The stream's cone of a prepared 3-D contact.
+pub fn cone_model<F: OrderedField>(p: &Prepared<F>, field_radicand: Option<u64>) -> ConeModel<F> {
+    match &p.cone {
+        Cone::Circular { mu } => ConeModel::Circular {
+            mu: mu.clone(),
+            rho: p.ratios_squared.clone(),
+        },
+        Cone::Pyramid { sides, .. } => ConeModel::Pyramid {
+            sides: *sides,
+            rho: p.ratios_squared.clone(),
+            faces: p.faces.clone(),
+            roots: p.face_ratios(field_radicand),
+        },
+        Cone::Frictionless => ConeModel::Frictionless,
+    }
+}
+
+fn violated<F>(cone: &ConeModel<F>, q: usize) -> Violated {
+    match (cone, q) {
+        (_, 0) => Violated::Normal,
+        (ConeModel::Pyramid { sides, .. }, q) => Violated::Face {
+            face: q as u32 - 1,
+            sides: *sides,
+        },
+        (ConeModel::Frictionless, _) => Violated::Frictionless,
+        _ => Violated::Circular,
+    }
+}
+
+/// The 3-D sign-off of `s` by the stream; `Ok(None)` where the stream leaves it to the
+/// materialised route (a preloaded pyramid whose |u|/|n| is outside the field, or no basis).
+pub fn stream_sign_off3<F: OrderedField>(
+    s: &Setup3<F>,
+    positions: bool,
+) -> Result<Option<StreamSignoff3<F>>, Unbalanced> {
+    let prepared = s.prepared();
+    let cones: Vec<ConeModel<F>> = prepared
+        .iter()
+        .map(|p| cone_model(p, s.field_radicand))
+        .collect();
+    let st = StreamSetup {
+        columns: s.grasp.columns.clone(),
+        active: s.grasp.active.clone(),
+        per: 3,
+        cones: cones.clone(),
+        preload: s
+            .preload
+            .as_ref()
+            .map(|p| p.iter().flat_map(|a| a.iter().cloned()).collect()),
+        wrenches: s.wrenches.clone(),
+    };
+    let r = match sign_off(&st, StreamOptions { positions }) {
+        Ok(r) => r,
+        Err(Declined::Unbalanced(w)) => {
+            return Err(Unbalanced {
+                wrench: w,
+                rank: s.grasp.rank(),
+            })
+        }
+        Err(Declined::NotApplicable) => return Ok(None),
+    };
+    let vertices: Vec<SetVertex<F>> = r
+        .named
+        .iter()
+        .map(|v| SetVertex {
+            wrench: v.wrench,
+            basis: v.basis.clone(),
+            y: v.y.clone(),
+        })
+        .collect();
+    let extremes: Vec<Extremes3<F>> = r
+        .extremes
+        .iter()
+        .map(|e| Extremes3 {
+            min_normal: e.min_normal.clone(),
+            min_normal_at: e.min_normal_at,
+            max_tangential_squared: e.tangential.clone(),
+            max_tangential_squared_at: e.tangential_at,
+        })
+        .collect();
+    let per_contact: Vec<Option<Violation3<F>>> = r
+        .per_contact
+        .iter()
+        .map(|v| {
+            v.as_ref().map(|v| Violation3 {
+                vertex: v.vertex,
+                contact: v.contact,
+                inequality: violated(&cones[v.contact], v.inequality),
+                slack: v.slack.clone(),
+                force: [v.force[0].clone(), v.force[1].clone(), v.force[2].clone()],
+            })
+        })
+        .collect();
+    let evaluation = Evaluation3 {
+        worst: overall_worst3(&per_contact),
+        per_contact,
+        violations: r.violations,
+    };
+    let preload_scale = Ok(r
+        .preload_scale
+        .map(|(least, greatest)| PreloadScale3 { least, greatest }));
+    let lemma_5_1 = lemma_5_1_squared(&prepared, &extremes, s.preload.as_deref());
+    Ok(Some(StreamSignoff3 {
+        signoff: Signoff3 {
+            vertices,
+            extremes,
+            evaluation,
+            preload_scale,
+            lemma_5_1,
+        },
+        index: r.named.iter().map(|v| v.index).collect(),
+        vertex_count: r.vertex_count,
+        stats: r.stats,
+    }))
+}

@@ -1,0 +1,299 @@
+//! The streaming 3-D sign-off against the materialised route (`sign_off3`: every distinct
+//! set vertex in a list), on random grasps: circular cones, inscribed pyramids (integer
+//! frames with |u| = |v| = |n|, so slack values are rational), frictionless contacts,
+//! rank 6 and rank-deficient, wrench sets, with and without equilibrium preloads, integer
+//! and 4-decimal data. Same vertex count, extremes and the vertices first attaining them
+//! (by position in the full list), per-contact and overall worst violations, violation
+//! count, preload scales and the squared rule (18).
+
+use polybound_exact::{parse_number, OrderedField, Rational};
+use polybound_geometry::linalg::null_space;
+use polybound_spatial::{Contact, GraspMatrix};
+use polybound_spatial_signoff::signoff::{sign_off3, Setup3, Violation3};
+use polybound_spatial_signoff::stream3::stream_sign_off3;
+use polybound_spatial_signoff::{Cone, Frame};
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn int(&mut self, lo: i64, hi: i64) -> i64 {
+        lo + (self.next() % (hi - lo + 1) as u64) as i64
+    }
+}
+
+fn r(v: i64) -> Rational {
+    Rational::from_i64(v)
+}
+
+fn num(s: &str) -> Rational {
+    parse_number(s)
+        .unwrap()
+        .value
+        .as_rational()
+        .unwrap()
+        .clone()
+}
+
+/// An integer right-handed frame with |u| = |v| = |n| (a quaternion's rotation matrix).
+fn quaternion_frame(q: [i64; 4]) -> Frame<Rational> {
+    let [a, b, c, d] = q;
+    let m = [
+        [
+            a * a + b * b - c * c - d * d,
+            2 * (b * c - a * d),
+            2 * (b * d + a * c),
+        ],
+        [
+            2 * (b * c + a * d),
+            a * a - b * b + c * c - d * d,
+            2 * (c * d - a * b),
+        ],
+        [
+            2 * (b * d - a * c),
+            2 * (c * d + a * b),
+            a * a - b * b - c * c + d * d,
+        ],
+    ];
+    let row = |i: usize| [r(m[i][0]), r(m[i][1]), r(m[i][2])];
+    Frame {
+        u: row(0),
+        v: row(1),
+        n: row(2),
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Kind {
+    Circular,
+    Pyramid,
+    Mixed,
+}
+
+fn setup(g: &mut Rng, kind: Kind, k: usize, decimal: bool) -> Option<Setup3<Rational>> {
+    let mut contacts = Vec::new();
+    let mut cones = Vec::new();
+    let mut frames = Vec::new();
+    for _ in 0..k {
+        let p: [Rational; 3] = std::array::from_fn(|_| {
+            if decimal {
+                num(&format!("{}.{:04}", g.int(-5, 5), g.int(0, 9999)))
+            } else {
+                r(g.int(-3, 3))
+            }
+        });
+        let frame = loop {
+            let q = [g.int(-2, 2), g.int(-2, 2), g.int(-2, 2), g.int(-2, 2)];
+            if q.iter().any(|&x| x != 0) {
+                break quaternion_frame(q);
+            }
+        };
+        const MU: [&str; 4] = ["0", "1/2", "1", "2"];
+        let mu = num(MU[g.int(0, 3) as usize]);
+        let cone = match kind {
+            Kind::Circular => Cone::Circular { mu },
+            Kind::Pyramid => Cone::Pyramid {
+                mu,
+                sides: [4, 5, 8][g.int(0, 2) as usize],
+            },
+            Kind::Mixed => match g.int(0, 2) {
+                0 => Cone::Frictionless,
+                _ => Cone::Circular { mu },
+            },
+        };
+        contacts.push(Contact {
+            position: p,
+            normal: frame.n.clone(),
+            tangents: [frame.u.clone(), frame.v.clone()],
+            frictionless: matches!(cone, Cone::Frictionless),
+        });
+        cones.push(cone);
+        frames.push(frame);
+    }
+    let grasp = GraspMatrix::new(&contacts);
+    let nw = g.int(1, 2) as usize;
+    let mut wrenches: Vec<[Rational; 6]> = Vec::new();
+    for _ in 0..nw {
+        let w: [Rational; 6] = std::array::from_fn(|_| r(g.int(-2, 2)));
+        if !grasp.balances(&w) {
+            return None;
+        }
+        if !wrenches.contains(&w) {
+            wrenches.push(w);
+        }
+    }
+    // An equilibrium preload from the kernel of the active columns, half the time.
+    let preload = if g.int(0, 1) == 0 {
+        None
+    } else {
+        let rows: Vec<Vec<Rational>> = (0..6)
+            .map(|row| {
+                grasp
+                    .columns
+                    .iter()
+                    .zip(&grasp.active)
+                    .map(|(c, &a)| if a { c[row].clone() } else { r(0) })
+                    .collect()
+            })
+            .collect();
+        let kernel = null_space(&rows, 3 * k);
+        let mut f0 = vec![r(0); 3 * k];
+        for b in &kernel {
+            let c = r(g.int(-2, 2));
+            for (j, (x, y)) in f0.iter_mut().zip(b).enumerate() {
+                if grasp.active[j] {
+                    *x = x.clone() + c.clone() * y;
+                }
+            }
+        }
+        Some(
+            (0..k)
+                .map(|i| {
+                    [
+                        f0[3 * i].clone(),
+                        f0[3 * i + 1].clone(),
+                        f0[3 * i + 2].clone(),
+                    ]
+                })
+                .collect(),
+        )
+    };
+    Some(Setup3 {
+        grasp,
+        cones,
+        frames,
+        preload,
+        wrenches,
+        field_radicand: None,
+    })
+}
+
+fn compare(s: &Setup3<Rational>, what: &str) -> bool {
+    let full = sign_off3(s).expect("balanced");
+    let Some(fast) = stream_sign_off3(s, true).expect("balanced") else {
+        return false;
+    };
+    let f = &fast.signoff;
+    assert_eq!(
+        fast.vertex_count,
+        full.vertices.len(),
+        "{what}: vertex count"
+    );
+    for (v, &ix) in f.vertices.iter().zip(&fast.index) {
+        assert_eq!(v.y, full.vertices[ix].y, "{what}: named vertex at {ix}");
+        assert_eq!(
+            v.basis, full.vertices[ix].basis,
+            "{what}: first basis of vertex {ix}"
+        );
+    }
+    let at = |i: usize| fast.index[i];
+    for (c, (a, b)) in f.extremes.iter().zip(&full.extremes).enumerate() {
+        assert_eq!(a.min_normal, b.min_normal, "{what}: contact {c} m");
+        assert_eq!(
+            at(a.min_normal_at),
+            b.min_normal_at,
+            "{what}: contact {c} m at"
+        );
+        assert_eq!(
+            a.max_tangential_squared, b.max_tangential_squared,
+            "{what}: contact {c} M²"
+        );
+        assert_eq!(
+            at(a.max_tangential_squared_at),
+            b.max_tangential_squared_at,
+            "{what}: contact {c} M² at"
+        );
+    }
+    let same = |a: &Option<Violation3<Rational>>, b: &Option<Violation3<Rational>>| match (a, b) {
+        (None, None) => true,
+        (Some(a), Some(b)) => {
+            at(a.vertex) == b.vertex
+                && a.contact == b.contact
+                && a.inequality == b.inequality
+                && a.slack == b.slack
+                && a.force == b.force
+        }
+        _ => false,
+    };
+    for (c, (a, b)) in f
+        .evaluation
+        .per_contact
+        .iter()
+        .zip(&full.evaluation.per_contact)
+        .enumerate()
+    {
+        assert!(same(a, b), "{what}: contact {c} worst {a:?} vs {b:?}");
+    }
+    assert!(
+        same(&f.evaluation.worst, &full.evaluation.worst),
+        "{what}: worst"
+    );
+    assert_eq!(
+        f.evaluation.violations, full.evaluation.violations,
+        "{what}: violations"
+    );
+    let scale = |x: &polybound_spatial_signoff::signoff::Signoff3<Rational>| {
+        x.preload_scale
+            .as_ref()
+            .unwrap()
+            .as_ref()
+            .map(|p| (p.least.clone(), p.greatest.clone()))
+    };
+    assert_eq!(scale(f), scale(&full), "{what}: preload scale");
+    for (a, b) in f.lemma_5_1.iter().zip(&full.lemma_5_1) {
+        assert_eq!(a.s_squared, b.s_squared, "{what}: s²");
+        assert_eq!(a.printed_squared, b.printed_squared, "{what}: (18)²");
+        assert_eq!(
+            a.as_proved_squared, b.as_proved_squared,
+            "{what}: (18) as proved²"
+        );
+    }
+    true
+}
+
+fn sweep(kind: Kind, decimal: bool, seed: u64, cases: usize) {
+    let cases = std::env::var("POLYBOUND_STREAM_CASES")
+        .ok()
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(cases);
+    let mut g = Rng(seed);
+    let (mut done, mut tries, mut streamed) = (0, 0, 0);
+    while done < cases && tries < 30 * cases {
+        tries += 1;
+        let k = g.int(2, 4) as usize;
+        if let Some(s) = setup(&mut g, kind, k, decimal) {
+            streamed +=
+                compare(&s, &format!("{kind:?} decimal={decimal} k={k} try {tries}")) as usize;
+            done += 1;
+        }
+    }
+    assert_eq!(done, cases, "{kind:?}: only {done} balanced grasps");
+    assert!(
+        streamed * 2 >= cases,
+        "{kind:?}: the stream answered only {streamed} of {cases}"
+    );
+}
+
+#[test]
+fn circular_cones() {
+    sweep(Kind::Circular, false, 1, 40);
+}
+
+#[test]
+fn circular_cones_decimal_positions() {
+    sweep(Kind::Circular, true, 2, 20);
+}
+
+#[test]
+fn inscribed_pyramids() {
+    sweep(Kind::Pyramid, false, 3, 30);
+}
+
+#[test]
+fn frictionless_and_circular_mixed() {
+    sweep(Kind::Mixed, false, 4, 40);
+}
