@@ -16,8 +16,9 @@ pub struct PlotArgs {
     /// Where to write the picture (`.svg`, or `.png` for a PNG).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub output: Option<PathBuf>,
-    /// Views to draw: grasp, envelopes, nu (repeat or comma-separate). Default: a sheet with
-    /// every view that applies (nu needs kernel dimension m ≤ 3).
+    /// Views to draw (repeat or comma-separate): planar files grasp, envelopes, nu; 3-D
+    /// files grasp (isometric), axes (seen along the three axes), envelopes. Default: a
+    /// sheet with every view that applies (nu needs kernel dimension m ≤ 3).
     #[arg(long, value_name = "VIEW", value_delimiter = ',')]
     pub view: Vec<String>,
     /// Basis of ker Ḡ for the ν view: `kernel` (the engine's reduced-echelon basis) or
@@ -56,12 +57,8 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
             "grasp" => View::Grasp,
             "envelopes" => View::Envelopes,
             "nu" => View::Nu,
-            other => {
-                return Err(err(
-                    "--view",
-                    format!("unknown view `{other}` (expected grasp, envelopes or nu)"),
-                ))
-            }
+            "axes" => View::Axes,
+            other => return Err(err("--view", unknown_view(file, other))),
         };
         views.push(view);
     }
@@ -142,6 +139,23 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
     Ok(0)
 }
 
+/// The message for an unknown `--view`: it lists the views of the file's dimension (a file
+/// that does not load gets the planar list, as before 3-D views existed; its own error
+/// comes once the view is fixed).
+fn unknown_view(file: &Path, name: &str) -> String {
+    match load_any(file) {
+        Ok(AnyGrasp::Spatial(_)) => {
+            let hint = if ["top", "front", "side"].contains(&name) {
+                "; the top, front and side projections are the panels of `axes`"
+            } else {
+                ""
+            };
+            format!("unknown view `{name}` (expected grasp, axes or envelopes{hint})")
+        }
+        _ => format!("unknown view `{name}` (expected grasp, envelopes or nu)"),
+    }
+}
+
 /// The file's `"at"` point, if the wrench was given as a force at a point. The file has
 /// already been validated by `load_any`, so anything unexpected here just means "no point".
 fn application_point(file: &Path) -> Option<[Quadratic; 2]> {
@@ -167,8 +181,8 @@ fn application_point_n<const N: usize>(file: &Path) -> Option<[Quadratic; N]> {
     xs?.try_into().ok()
 }
 
-/// A three-dimensional file (docs/spatial.md "Pictures"): the isometric grasp view and the
-/// per-contact envelopes in the tangent planes.
+/// A three-dimensional file (docs/spatial.md "Pictures"): the isometric grasp view, the grasp
+/// seen along the three axes, and the per-contact envelopes in the tangent planes.
 fn run3(
     a: &PlotArgs,
     g: &Grasp3<Quadratic>,
@@ -182,7 +196,8 @@ fn run3(
     if basis != BasisChoice::Kernel {
         return Err(err(
             "--basis",
-            "the ν basis is for the planar ν view; a 3-D file has views grasp and envelopes".into(),
+            "the ν basis is for the planar ν view; a 3-D file has views grasp, axes and envelopes"
+                .into(),
         ));
     }
     let opts = PlotOptions3 {

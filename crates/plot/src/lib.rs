@@ -32,16 +32,23 @@ pub enum View {
     Envelopes,
     /// P̄ in kernel coordinates ν (m = 1, 2 or 3).
     Nu,
+    /// Three-dimensional files only: the grasp in three orthographic projections, seen along
+    /// −z (the x-y plane), −y (x-z) and −x (y-z), side by side at one scale.
+    Axes,
 }
 
 impl View {
+    /// The views of a planar file, in sheet order (its default sheet tries each).
     pub const ALL: [View; 3] = [View::Grasp, View::Envelopes, View::Nu];
+    /// The views of a 3-D file, in sheet order (its default sheet).
+    pub const SPATIAL: [View; 3] = [View::Grasp, View::Axes, View::Envelopes];
 
     pub fn name(self) -> &'static str {
         match self {
             View::Grasp => "grasp",
             View::Envelopes => "envelopes",
             View::Nu => "nu",
+            View::Axes => "axes",
         }
     }
 }
@@ -200,6 +207,9 @@ pub fn figure(g: &Grasp<Quadratic>, opts: &PlotOptions) -> Result<Figure, PlotEr
 fn applies(scene: &scene::Scene, v: View) -> Result<(), String> {
     match v {
         View::Grasp | View::Envelopes => Ok(()),
+        View::Axes => Err(
+            "the axes view (three orthographic projections) is drawn for 3-D grasps only; a planar file has views grasp, envelopes and nu".to_string(),
+        ),
         View::Nu => {
             if scene.nu.is_some() {
                 Ok(())

@@ -9,8 +9,10 @@ use resvg::usvg;
 pub const DEFAULT_DPI: f32 = 144.0;
 
 fn options() -> usvg::Options<'static> {
-    let mut opt = usvg::Options::default();
-    opt.font_family = "DejaVu Sans".to_string();
+    let mut opt = usvg::Options {
+        font_family: "DejaVu Sans".to_string(),
+        ..Default::default()
+    };
     let db = opt.fontdb_mut();
     for face in [
         dejavu::sans::regular(),

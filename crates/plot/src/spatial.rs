@@ -1,5 +1,7 @@
 //! Pictures of a three-dimensional grasp (docs/spatial.md "Pictures"): an isometric view of
-//! the grasp, and per frictional contact its force envelope in the tangent plane.
+//! the grasp, the grasp seen along the three axes (both drawn by [`views`], one scene with
+//! the projection as parameter), and per frictional contact its force envelope in the
+//! tangent plane.
 //!
 //! The exact part: the vertices of P̄ — the distinct basic solutions of Ḡ y = −w
 //! (`polybound_spatial::basic_solutions`) at every vertex w of the wrench set — plus the
@@ -15,9 +17,9 @@
 //! sorting the V distinct points (O(V log V · 3k) exact comparisons); drawing is O(k·V).
 
 use crate::draw::{
-    arrow, clip_rect, convex_shape, dot, heading, hull, legend, line, num, r2, ring, text, wrap,
-    Anchor, Bounds, Ctx, Frame, Rect, Swatch, CONE_EDGE, CONE_FILL, CONTENT_W, FONT, FS, GREY, INK,
-    INSIDE, LIGHT, MARGIN, NORMAL, PAGE_W, PRELOAD, TANGENT, WRENCH,
+    clip_rect, convex_shape, dot, heading, hull, legend, line, num, r2, text, wrap, Anchor, Bounds,
+    Ctx, Frame, Rect, Swatch, CONE_EDGE, CONE_FILL, CONTENT_W, FONT, FS, GREY, INK, INSIDE, MARGIN,
+    PAGE_W, PRELOAD,
 };
 use crate::scene::to_f64;
 use crate::{PlotError, View};
@@ -27,10 +29,13 @@ use polybound_spatial::{basic_solutions, Contact, GraspMatrix};
 use svg::node::element::{Circle, Description, Group, Title};
 use svg::Document;
 
+mod views;
+
 /// What to draw for a 3-D file.
 #[derive(Clone, Debug, Default)]
 pub struct PlotOptions3 {
-    /// `Grasp` and/or `Envelopes`, in sheet order; empty: both. (`Nu` is planar only.)
+    /// `Grasp`, `Axes` and/or `Envelopes`, in sheet order; empty: all three
+    /// ([`View::SPATIAL`]). (`Nu` is planar only.)
     pub views: Vec<View>,
     /// Shown in the title: usually the file name.
     pub source: String,
@@ -101,7 +106,7 @@ pub fn figure3(g: &Grasp3<Quadratic>, opts: &PlotOptions3) -> Result<Figure3, Pl
         if v == View::Nu {
             return Err(PlotError::at(
                 "view",
-                "the ν view is drawn for planar grasps only; a 3-D file has views grasp and envelopes",
+                "the ν view is drawn for planar grasps only; a 3-D file has views grasp, axes and envelopes",
             ));
         }
         if !views.contains(&v) {
@@ -109,7 +114,7 @@ pub fn figure3(g: &Grasp3<Quadratic>, opts: &PlotOptions3) -> Result<Figure3, Pl
         }
     }
     if views.is_empty() {
-        views = vec![View::Grasp, View::Envelopes];
+        views = View::SPATIAL.to_vec();
     }
     let svg = sheet(&scene, &views);
     let pick = |f: bool| {
@@ -252,13 +257,7 @@ fn build<F: OrderedField>(
     })
 }
 
-/// Isometric projection, z up: seen from (1, 1, 1); x goes down-left, y down-right.
-fn iso(p: [f64; 3]) -> [f64; 2] {
-    let s2 = std::f64::consts::SQRT_2;
-    let s6 = 6f64.sqrt();
-    [(p[1] - p[0]) / s2, (2.0 * p[2] - p[0] - p[1]) / s6]
-}
-
+/// a + s·b.
 fn add(a: [f64; 3], b: [f64; 3], s: f64) -> [f64; 3] {
     [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]]
 }
@@ -309,8 +308,11 @@ fn sheet(scene: &Scene3, views: &[View]) -> String {
     y += 16.0;
     for &v in views {
         let (g, h) = match v {
-            View::Grasp => grasp_view(scene, y),
-            _ => envelopes_view(scene, &mut ctx, y),
+            View::Grasp => views::grasp_view(scene, y),
+            View::Axes => views::axes_view(scene, y),
+            View::Envelopes => envelopes_view(scene, &mut ctx, y),
+            // refused by `figure3`
+            View::Nu => continue,
         };
         body = body.add(g.set("id", format!("view-{}", v.name())));
         y += h + 18.0;
@@ -337,182 +339,6 @@ fn sheet(scene: &Scene3, views: &[View]) -> String {
     let mut s = doc.to_string();
     s.push('\n');
     s
-}
-
-/// The isometric view: the box spanned by the contacts (light), axes at the origin, per
-/// contact its point, normal n̂ (into the object), frame û, v̂, and the wrench's force.
-fn grasp_view(scene: &Scene3, y0: f64) -> (Group, f64) {
-    let mut g = Group::new().add(heading(MARGIN, y0 + 12.0, "Grasp (isometric view, z up)"));
-    let top = y0 + 22.0;
-    let legend_w = 150.0;
-    let panel = Rect::new(MARGIN, top, CONTENT_W - legend_w - 10.0, 300.0);
-    // size of the arrows: a quarter of the contacts' spread
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for c in &scene.contacts {
-        for a in 0..3 {
-            lo[a] = lo[a].min(c.position[a]);
-            hi[a] = hi[a].max(c.position[a]);
-        }
-    }
-    let spread = (0..3).map(|a| hi[a] - lo[a]).fold(0.0, f64::max);
-    let len = if spread > 1e-12 { spread * 0.3 } else { 1.0 };
-    let w = scene.wrenches[scene.wrench_vertex];
-    let f = [w[0], w[1], w[2]];
-    let fnorm = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
-    // where the force acts: the file's point, else the point of its line of action nearest
-    // the origin, (f × τ)/|f|² (exact when τ ⟂ f, i.e. for any force at a point)
-    let at = scene.application.unwrap_or_else(|| {
-        if fnorm > 0.0 {
-            let t = [w[3], w[4], w[5]];
-            let c = [
-                f[1] * t[2] - f[2] * t[1],
-                f[2] * t[0] - f[0] * t[2],
-                f[0] * t[1] - f[1] * t[0],
-            ];
-            c.map(|x| x / (fnorm * fnorm))
-        } else {
-            [0.0; 3]
-        }
-    });
-    let fhat = if fnorm > 0.0 { f.map(|x| x / fnorm) } else { f };
-    let force_tail = add(at, fhat, -1.3 * len);
-    // bounds of everything drawn
-    let mut b = Bounds::empty();
-    let corners: Vec<[f64; 3]> = (0..8)
-        .map(|i| std::array::from_fn(|a| if i >> a & 1 == 1 { hi[a] } else { lo[a] }))
-        .collect();
-    for p in &corners {
-        b.include(iso(*p));
-    }
-    for c in &scene.contacts {
-        b.include(iso(add(c.position, c.normal, len)));
-        b.include(iso(add(c.position, c.normal, -0.2 * len)));
-        b.include(iso(add(c.position, c.u, 0.7 * len)));
-        b.include(iso(add(c.position, c.v, 0.7 * len)));
-    }
-    b.include(iso(at));
-    b.include(iso(force_tail));
-    for e in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
-        b.include(iso(add([0.0; 3], e, 0.6 * len)));
-    }
-    let frame = Frame::new(panel, b.padded(0.08), true);
-    let map = |p: [f64; 3]| frame.map(iso(p));
-    g = g.add(
-        panel
-            .element()
-            .set("fill", "none")
-            .set("stroke", LIGHT)
-            .set("stroke-width", 0.6),
-    );
-    // the box spanned by the contacts: its 12 edges (corners differing in one bit)
-    let mut edges = Group::new();
-    for i in 0..8usize {
-        for a in 0..3 {
-            let j = i | 1 << a;
-            if j != i {
-                edges = edges.add(
-                    line(map(corners[i]), map(corners[j]), GREY, 0.6)
-                        .set("stroke-dasharray", "3 2"),
-                );
-            }
-        }
-    }
-    g = g.add(edges);
-    let mut axes = Group::new();
-    for (e, name) in [
-        ([1.0, 0.0, 0.0], "x"),
-        ([0.0, 1.0, 0.0], "y"),
-        ([0.0, 0.0, 1.0], "z"),
-    ] {
-        let tip = map(add([0.0; 3], e, 0.6 * len));
-        axes = axes
-            .add(arrow(map([0.0; 3]), tip, GREY, 0.7, 4.0))
-            .add(text(tip[0] + 3.0, tip[1] - 2.0, name, 7.0, Anchor::Start).set("fill", GREY));
-    }
-    g = g.add(axes);
-    for (i, c) in scene.contacts.iter().enumerate() {
-        let p = map(c.position);
-        let mut cg = Group::new().set("id", format!("contact-{}", i + 1));
-        if !c.frictionless {
-            for (t, name) in [(c.u, "u"), (c.v, "v")] {
-                let tip = map(add(c.position, t, 0.7 * len));
-                cg = cg.add(arrow(p, tip, TANGENT, 0.8, 4.5)).add(
-                    text(
-                        tip[0] + 2.0,
-                        tip[1] - 2.0,
-                        &format!("{name}{}", i + 1),
-                        6.5,
-                        Anchor::Start,
-                    )
-                    .set("fill", TANGENT),
-                );
-            }
-        }
-        let tip = map(add(c.position, c.normal, len));
-        cg = cg.add(arrow(p, tip, NORMAL, 1.3, 6.0));
-        cg = if c.frictionless {
-            cg.add(ring(p, 3.2, INK, 1.2))
-        } else {
-            cg.add(dot(p, 2.6, INK))
-        };
-        cg = cg.add(
-            text(
-                p[0] - 4.0,
-                p[1] + 10.0,
-                &format!("{}", i + 1),
-                8.0,
-                Anchor::End,
-            )
-            .set("font-weight", "bold"),
-        );
-        g = g.add(cg);
-    }
-    if fnorm > 0.0 {
-        g = g.add(arrow(map(force_tail), map(at), WRENCH, 1.6, 7.0).set("id", "force"));
-    }
-    let wlabel = if scene.wrench_is_set {
-        format!("force of wrench vertex {}", scene.wrench_vertex + 1)
-    } else {
-        "external force f (of w)".to_string()
-    };
-    let items = vec![
-        (Swatch::Dot(INK), "contact i (point)".to_string()),
-        (Swatch::Ring(INK), "frictionless contact".to_string()),
-        (
-            Swatch::Arrow(NORMAL),
-            "normal n̂ᵢ (into the object)".to_string(),
-        ),
-        (Swatch::Arrow(TANGENT), "tangent frame ûᵢ, v̂ᵢ".to_string()),
-        (Swatch::Arrow(WRENCH), wlabel),
-        (
-            Swatch::Line(GREY, 0.6, true),
-            "box spanned by the contacts".to_string(),
-        ),
-    ];
-    let (lg, lh) = legend(
-        MARGIN + CONTENT_W - legend_w,
-        top,
-        legend_w,
-        "Grasp",
-        &items,
-    );
-    g = g.add(lg);
-    let mut h = 22.0 + panel.h.max(lh);
-    if fnorm == 0.0 {
-        g = g.add(
-            text(
-                MARGIN,
-                top + panel.h + 12.0,
-                "the wrench has no force part (a pure torque)",
-                7.5,
-                Anchor::Start,
-            )
-            .set("fill", GREY),
-        );
-        h += 14.0;
-    }
-    (g, h)
 }
 
 /// One panel per frictional contact: the hull of the tangential forces of f₀ + y over P̄'s
@@ -678,23 +504,4 @@ fn envelope_panel(scene: &Scene3, i: usize, ctx: &mut Ctx, r: Rect) -> Group {
         (None, None) => "no μ: no circle".to_string(),
     };
     g.add(text(r.x + r.w - 3.0, r.y + 10.0, &circle_label, 6.5, Anchor::End).set("fill", CONE_EDGE))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn isometric_axes() {
-        // z straight up, x down-left, y down-right, equal lengths √(2/3)
-        let [x, y, z] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(iso);
-        assert!(z[0].abs() < 1e-12 && z[1] > 0.0);
-        assert!(x[0] < 0.0 && x[1] < 0.0 && y[0] > 0.0 && y[1] < 0.0);
-        for p in [x, y, z] {
-            assert!(((p[0] * p[0] + p[1] * p[1]) - 2.0 / 3.0).abs() < 1e-12);
-        }
-        // the view direction (1,1,1) projects to a point
-        let d = iso([1.0, 1.0, 1.0]);
-        assert!(d[0].abs() < 1e-12 && d[1].abs() < 1e-12);
-    }
 }

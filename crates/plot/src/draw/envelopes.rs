@@ -60,6 +60,8 @@ pub fn draw(scene: &Scene, ctx: &mut Ctx, top: f64) -> (Group, f64) {
     let (lg, lh) = legend_cell(scene, cell);
     g = g.add(lg);
     // When the legend is alone on the last row, that row is only as tall as the legend.
+    // (`is_multiple_of` needs Rust 1.87; the workspace's rust-version is 1.80)
+    #[allow(clippy::manual_is_multiple_of)]
     let last = if k % cols == 0 { lh } else { ch.max(lh) };
     (g, 22.0 + (rows - 1) as f64 * (ch + gap) + last)
 }

@@ -28,7 +28,7 @@ fn add(a: [f64; 2], b: [f64; 2], s: f64) -> [f64; 2] {
 
 /// A round number ≥ x (1, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 × 10^e).
 fn nice_ceil(x: f64) -> f64 {
-    if !(x > 0.0) || !x.is_finite() {
+    if x <= 0.0 || !x.is_finite() {
         return 1.0;
     }
     let e = x.log10().floor();

@@ -201,6 +201,28 @@ pub fn ring(c: [f64; 2], r: f64, stroke: &str, width: f64) -> Circle {
         .set("stroke-width", r2(width))
 }
 
+/// A vector seen end-on, centred at `c`: ⊙ when it points toward the viewer, ⊗ away.
+pub fn end_on(c: [f64; 2], r: f64, colour: &str, width: f64, toward: bool) -> Group {
+    let g = Group::new().add(ring(c, r, colour, width));
+    if toward {
+        g.add(dot(c, (r * 0.3).max(0.8), colour))
+    } else {
+        let d = r * std::f64::consts::FRAC_1_SQRT_2;
+        g.add(line(
+            [c[0] - d, c[1] - d],
+            [c[0] + d, c[1] + d],
+            colour,
+            width,
+        ))
+        .add(line(
+            [c[0] - d, c[1] + d],
+            [c[0] + d, c[1] - d],
+            colour,
+            width,
+        ))
+    }
+}
+
 /// An arrow from `a` to `b` (page coordinates) with a filled head of length `head`.
 pub fn arrow(a: [f64; 2], b: [f64; 2], colour: &str, width: f64, head: f64) -> Group {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
@@ -396,7 +418,7 @@ pub struct Ticks {
 /// Ticks at 1, 2 or 5 × 10^e, about `target` of them, inside [lo, hi].
 pub fn ticks(lo: f64, hi: f64, target: usize) -> Ticks {
     let span = hi - lo;
-    if !(span > 0.0) || !span.is_finite() {
+    if span <= 0.0 || !span.is_finite() {
         return Ticks {
             values: vec![],
             decimals: 0,
@@ -459,6 +481,8 @@ pub enum Swatch {
     Arrow(&'static str),
     Dot(&'static str),
     Ring(&'static str),
+    /// A vector seen end-on: ⊙ (toward the viewer, `true`) or ⊗ (away).
+    EndOn(&'static str, bool),
 }
 
 /// A legend box at (x, y), `w` wide; returns it and its height.
@@ -496,6 +520,7 @@ pub fn legend(x: f64, y: f64, w: f64, title: &str, items: &[(Swatch, String)]) -
             Swatch::Arrow(c) => arrow([sx, cy], [sx + sw, cy], c, 1.2, 5.0),
             Swatch::Dot(c) => Group::new().add(dot([sx + sw / 2.0, cy], 2.5, c)),
             Swatch::Ring(c) => Group::new().add(ring([sx + sw / 2.0, cy], 4.5, c, 1.4)),
+            Swatch::EndOn(c, toward) => end_on([sx + sw / 2.0, cy], 4.0, c, 0.9, toward),
         };
         g = g.add(sw_el);
         g = g.add(text(sx + sw + 6.0, cy + 3.0, label, 7.5, Anchor::Start));
@@ -603,6 +628,8 @@ pub fn sheet(scene: &Scene, views: &[View], skipped: &[(View, String)]) -> Strin
             View::Grasp => grasp::draw(scene, &mut ctx, y),
             View::Envelopes => envelopes::draw(scene, &mut ctx, y),
             View::Nu => nu::draw(scene, &mut ctx, y),
+            // a 3-D view, refused for planar files by `figure`
+            View::Axes => continue,
         };
         body = body.add(g.set("id", format!("view-{}", v.name())));
         y += h + 18.0;
