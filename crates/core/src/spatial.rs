@@ -3,7 +3,7 @@
 //! labels u/v/n, `"dimension": 3` and the tangent frame of every contact.
 //!
 //! The field is chosen as for planar files (Q without a square root, else Q(√d)) and the
-//! engine `polybound_spatial::bound3` runs generic over it. Cost: the engine's (topes,
+//! engine `polybound_geometry::bound` runs generic over it. Cost: the engine's (topes,
 //! C(n, r) basic solutions); the report adds O(V·k) strings.
 
 use crate::spatial_common::{grasp_matrix3, labels3, require_balanced};
@@ -11,7 +11,7 @@ use crate::CoreError;
 use polybound_exact::{approx_decimal, OrderedField, Quadratic, Rational};
 use polybound_model::report::PieceReport;
 use polybound_model::spatial::{Grasp3, Wrench6, WrenchSet6};
-use polybound_spatial::{bound3, Algorithm, Bound3};
+use polybound_geometry::{bound, Algorithm, Bound};
 use serde::Serialize;
 
 /// `polybound bound --json` for a 3-D file. Keys: `dimension` (3), then SPEC's planar
@@ -141,14 +141,14 @@ fn exact_in<F: OrderedField>(
     let wf: [F; 6] = std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field"));
     let gm = grasp_matrix3(&gf);
     require_balanced(&gm, &wf, field)?;
-    let b = bound3(&gm, &wf, algorithm).map_err(|e| CoreError::at(field, e.to_string()))?;
+    let b = bound(&gm, &wf, algorithm).map_err(|e| CoreError::at(field, e.to_string()))?;
     Ok(exact_report3(&b, g, w, choice))
 }
 
 /// The report of an exact bound (values printed as the planar exact report prints them:
 /// `exact_string`, vertices and pieces in the engine's sorted order).
 pub fn exact_report3<F: OrderedField>(
-    b: &Bound3<F>,
+    b: &Bound<F>,
     g: &Grasp3<Quadratic>,
     w: &Wrench6<Quadratic>,
     choice: &str,
@@ -240,8 +240,8 @@ pub fn bound_summary3(
         };
         let vertices = match polybound_signoff::stream::summary(&gm.columns, &gm.active, &wf) {
             Ok(s) => s.vertex_count,
-            Err(_) => polybound_spatial::basic::distinct_points(
-                &polybound_spatial::basic_solutions(&gm, &wf),
+            Err(_) => polybound_geometry::basic::distinct_points(
+                &polybound_geometry::basic_solutions(&gm, &wf),
             )
             .len(),
         };

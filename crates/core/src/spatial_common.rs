@@ -4,13 +4,13 @@
 use crate::CoreError;
 use polybound_exact::OrderedField;
 use polybound_model::spatial::Grasp3;
-use polybound_spatial::{Contact, GraspMatrix};
+use polybound_geometry::{GraspMatrix, SpatialContact};
 
 /// The engine's view of the contacts.
-pub fn engine_contacts<F: OrderedField>(g: &Grasp3<F>) -> Vec<Contact<F>> {
+pub fn engine_contacts<F: OrderedField>(g: &Grasp3<F>) -> Vec<SpatialContact<F>> {
     g.contacts
         .iter()
-        .map(|c| Contact {
+        .map(|c| SpatialContact {
             position: c.position.clone(),
             normal: c.normal.clone(),
             tangents: c.tangents.clone(),
@@ -20,8 +20,8 @@ pub fn engine_contacts<F: OrderedField>(g: &Grasp3<F>) -> Vec<Contact<F>> {
 }
 
 /// Ḡ (6 × 3k) of the file.
-pub fn grasp_matrix3<F: OrderedField>(g: &Grasp3<F>) -> GraspMatrix<F> {
-    GraspMatrix::new(&engine_contacts(g))
+pub fn grasp_matrix3<F: OrderedField>(g: &Grasp3<F>) -> GraspMatrix<F, 6> {
+    GraspMatrix::spatial(&engine_contacts(g))
 }
 
 /// Coordinate labels of docs/spatial.md: `u1, v1, n1, u2, …`.
@@ -34,7 +34,7 @@ pub fn labels3(k: usize) -> Vec<String> {
 /// Every wrench vertex must be balanced by the contacts; the error names the first that
 /// is not (`field` is the file's wrench key, e.g. `wrench` or `wrenches[2]`).
 pub fn require_balanced<F: OrderedField>(
-    g: &GraspMatrix<F>,
+    g: &GraspMatrix<F, 6>,
     w: &[F; 6],
     field: &str,
 ) -> Result<(), CoreError> {

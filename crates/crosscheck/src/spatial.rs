@@ -35,9 +35,9 @@ use polybound_core::spatial_common::grasp_matrix3;
 use polybound_core::spatial_float::{float_bound3, float_check3};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::spatial::{default_tangents, parse_grasp3, Contact3, Grasp3, WrenchSet6};
-use polybound_spatial::basic::distinct_points;
-use polybound_spatial::basic_solutions;
-use polybound_spatial::topes::topes;
+use polybound_geometry::basic::distinct_points;
+use polybound_geometry::basic_solutions;
+use polybound_geometry::topes::topes;
 use polybound_spatial_signoff::{set_vertices, Cone, Frame, Prepared};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -457,7 +457,7 @@ fn exact_side<F: OrderedField>(g: &Grasp3<F>, with_topes: bool) -> ExactView3 {
     let ws = g.wrench.vertices();
     // The exact bound at the first wrench vertex computes the topes once for both.
     let bound = (with_topes && gm.balances(&ws[0]))
-        .then(|| polybound_spatial::bound3(&gm, &ws[0], polybound_spatial::Algorithm::Basis).ok())
+        .then(|| polybound_geometry::bound(&gm, &ws[0], polybound_geometry::Algorithm::Basis).ok())
         .flatten();
     let topes: Vec<String> = match (&bound, with_topes) {
         (Some(b), _) => b.topes.iter().map(|t| t.to_string()).collect(),
@@ -512,7 +512,7 @@ fn exact_side<F: OrderedField>(g: &Grasp3<F>, with_topes: bool) -> ExactView3 {
 
 fn exact_check<F: OrderedField>(
     g: &Grasp3<F>,
-    gm: &polybound_spatial::GraspMatrix<F>,
+    gm: &polybound_geometry::GraspMatrix<F, 6>,
     ws: &[[F; 6]],
 ) -> Option<ExactCheck3> {
     let k = g.contacts.len();

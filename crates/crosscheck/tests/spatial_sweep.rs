@@ -146,7 +146,7 @@ fn timing_per_k() {
         let fw = float_wrench_vertices(&case.grasp).unwrap()[0];
         let tol = Tolerances::default();
         let t = Instant::now();
-        let eb = polybound_spatial::basic_solutions(&gm, &w).len();
+        let eb = polybound_geometry::basic_solutions(&gm, &w).len();
         let exact_basic = t.elapsed().as_secs_f64();
         let t = Instant::now();
         let fb = basic_solutions3(&fg, fw, &tol).unwrap().len();
@@ -156,7 +156,7 @@ fn timing_per_k() {
         let float_topes = t.elapsed().as_secs_f64();
         let exact_topes = (k <= max_exact_topes).then(|| {
             let t = Instant::now();
-            let n = polybound_spatial::topes::topes(&gm).len();
+            let n = polybound_geometry::topes::topes(&gm).len();
             (n, t.elapsed().as_secs_f64())
         });
         eprintln!(

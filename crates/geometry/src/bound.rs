@@ -1,5 +1,15 @@
 //! The polyhedral bound P̄ = U ∩ closure(V) = ∪_X U ∩ K̄_X over the topes X, as pieces with
-//! relative-interior sign vectors, dimensions, true facets and vertices (SPEC "bound").
+//! relative-interior sign vectors, dimensions, true facets and vertices (SPEC "bound"), for
+//! planar (W = 3) and spatial (W = 6) grasps alike.
+//!
+//! K̄_X is the closed orthant of tope X: X_j y_j ≥ 0 where X_j ≠ 0, y_j = 0 where X_j = 0
+//! (the inactive coordinates of a spatial grasp, whose force is identically 0).
+//!
+//! **Each piece U ∩ K̄_X is bounded** (so it is the convex hull of its vertices). Its
+//! recession cone is {d : Ḡ d = 0, d ∈ K̄_X}. X is a tope, so some p has X_j ḡ_j·p > 0 for
+//! every hyperplane j (active, nonzero column). For such d, 0 = pᵀ Ḡ d = Σ_j (ḡ_j·p) d_j
+//! = Σ_j |ḡ_j·p| · X_j d_j, a sum of nonnegative terms, so every X_j d_j = 0 and d_j = 0 on
+//! the hyperplanes; the other coordinates are 0 in K̄_X. Hence d = 0.
 //!
 //! Two independent routes compute the same [`Bound`]:
 //! - [`Algorithm::Basis`] (default, MATH.md facts 3 and 5): the vertices of U ∩ K̄_X are the
@@ -42,9 +52,11 @@ pub struct Piece<F> {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Bound<F> {
     pub rank: usize,
+    /// Active coordinates − rank: the dimension of U.
     pub kernel_dimension: usize,
+    /// Sorted sign vectors over all coordinates (0 on inactive ones).
     pub topes: Vec<SignVector>,
-    /// Topes whose open orthant U meets.
+    /// Topes whose open orthant (over the active coordinates) U meets.
     pub interior_quadrants: usize,
     /// Sorted by the sign string.
     pub pieces: Vec<Piece<F>>,
@@ -56,7 +68,7 @@ pub struct Bound<F> {
 
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum BoundError {
-    /// Ḡ has rank < 3 and w is outside its range: no contact forces balance it.
+    /// w is outside the range of Ḡ (rank < W): no contact forces balance it.
     Unbalanced { rank: usize },
 }
 
@@ -73,9 +85,9 @@ impl fmt::Display for BoundError {
 impl std::error::Error for BoundError {}
 
 /// Computes P̄ for the wrench `w` by the chosen route.
-pub fn bound<F: OrderedField>(
-    g: &GraspMatrix<F>,
-    w: &[F; 3],
+pub fn bound<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
+    w: &[F; W],
     algorithm: Algorithm,
 ) -> Result<Bound<F>, BoundError> {
     let rank = g.rank();
@@ -90,7 +102,13 @@ pub fn bound<F: OrderedField>(
         Algorithm::Basis => crate::by_basis::tope_pieces(g, w, &topes),
         Algorithm::Simplex => crate::by_simplex::tope_pieces(g, w, &topes),
     };
-    let interior_quadrants = per_tope.iter().filter(|(_, p)| !p.signs.has_zero()).count();
+    // U meets the open orthant iff the piece's relative interior is nonzero on every
+    // hyperplane coordinate (a coordinate is nonzero somewhere on a polytope iff at a vertex).
+    let hyperplanes = g.hyperplanes();
+    let interior_quadrants = per_tope
+        .iter()
+        .filter(|(_, p)| hyperplanes.iter().all(|&j| p.signs.0[j] != 0))
+        .count();
     let pieces = maximal_pieces(per_tope.into_iter().map(|(_, p)| p).collect());
     let vertices: Vec<Vec<F>> = match algorithm {
         Algorithm::Basis => distinct_points(&basic_solutions(g, w)),
@@ -104,7 +122,7 @@ pub fn bound<F: OrderedField>(
     };
     Ok(Bound {
         rank,
-        kernel_dimension: g.dim() - rank,
+        kernel_dimension: g.active_dim() - rank,
         topes,
         interior_quadrants,
         pieces,
@@ -144,12 +162,12 @@ pub fn maximal_pieces<F: OrderedField>(candidates: Vec<TopePiece<F>>) -> Vec<Pie
 
 /// Dimension of {y : Ḡy = −w, y_j = 0 for j in `zero`} when it is nonempty:
 /// (number of free coordinates) − rank of Ḡ on them.
-pub(crate) fn affine_hull_dimension<F: OrderedField>(
-    g: &GraspMatrix<F>,
+pub(crate) fn affine_hull_dimension<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
     zero: &SignVector,
 ) -> usize {
     let free: Vec<usize> = (0..g.dim()).filter(|&j| zero.0[j] != 0).collect();
-    let rows: Vec<Vec<F>> = (0..3)
+    let rows: Vec<Vec<F>> = (0..W)
         .map(|r| free.iter().map(|&j| g.columns[j][r].clone()).collect())
         .collect();
     free.len() - if free.is_empty() { 0 } else { rank(&rows) }

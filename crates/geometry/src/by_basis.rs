@@ -3,11 +3,11 @@
 //! For tope X the vertices of U ∩ K̄_X are the distinct basic solutions whose signs conform
 //! to X; the relative interior has sign X_j where some vertex has y_j ≠ 0 and 0 elsewhere; the
 //! face on y_j = 0 is the hull of the vertices with y_j = 0, and the affine hull of a face with
-//! zero set Z is U ∩ {y_Z = 0}, so dimensions are 3-row ranks (`affine_hull_dimension`).
+//! zero set Z is U ∩ {y_Z = 0}, so dimensions are W-row ranks (`affine_hull_dimension`).
 //!
 //! Cost: signs are bit masks, so the conformance test of a vertex against a tope is
 //! O(k/64) word operations: O(#topes · #vertices · k/64) in all, plus per piece O(k) masks
-//! and ranks of 3 × 2k matrices.
+//! and ranks of W × n matrices.
 
 use crate::basic::{basic_solutions, distinct_points};
 use crate::bound::{affine_hull_dimension, TopePiece};
@@ -51,9 +51,9 @@ fn bit(m: &[u64], j: usize) -> bool {
     m[j / 64] >> (j % 64) & 1 == 1
 }
 
-pub(crate) fn tope_pieces<F: OrderedField>(
-    g: &GraspMatrix<F>,
-    w: &[F; 3],
+pub(crate) fn tope_pieces<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
+    w: &[F; W],
     topes: &[SignVector],
 ) -> Vec<(SignVector, TopePiece<F>)> {
     let vertices = distinct_points(&basic_solutions(g, w));
@@ -89,7 +89,7 @@ pub(crate) struct VertexIndex {
     supports: Vec<Vec<u64>>,
     /// Number of nonzero coordinates of each vertex.
     sizes: Vec<usize>,
-    /// The nonzero coordinates of each vertex (at most rank(Ḡ) ≤ 3 of them).
+    /// The nonzero coordinates of each vertex (at most rank(Ḡ) ≤ W of them).
     lists: Vec<Vec<usize>>,
 }
 
@@ -126,9 +126,9 @@ impl VertexIndex {
     }
 
     /// The piece U ∩ K̄_X: its member vertices and description, `None` when empty.
-    pub fn describe<F: OrderedField>(
+    pub fn describe<F: OrderedField, const W: usize>(
         &self,
-        g: &GraspMatrix<F>,
+        g: &GraspMatrix<F, W>,
         x: &SignVector,
     ) -> Option<(Vec<usize>, Description)> {
         let members = self.members(x);
@@ -164,7 +164,7 @@ impl VertexIndex {
         let widest = members.iter().map(|&i| self.sizes[i]).max().unwrap_or(0);
         let dimension = dimension_of_face(&union, widest, &relint);
         // Per piece, co-occurrence counts of coordinates in the members' supports (each
-        // support has at most rank(Ḡ) ≤ 3 coordinates): the face on y_j = 0 has free
+        // support has at most rank(Ḡ) ≤ W coordinates): the face on y_j = 0 has free
         // coordinates {c : some member has c and not j} = {c : count[c] > co[c][j]}, and a
         // member of full support without j makes its dimension a count. O(|members|·r² + n²)
         // per piece instead of O(|members|·n); faces without such a member take the

@@ -865,9 +865,7 @@ fn enumerate<F: OrderedField>(
             record(g, iv, vec![F::zero(); n], &zero, out);
         }
     } else {
-        let sub = GraspMatrix {
-            columns: inf.iter().map(|&j| cols[j].clone()).collect(),
-        };
+        let sub = GraspMatrix::from_columns(inf.iter().map(|&j| cols[j].clone()).collect());
         if sub.balances(w) {
             for b in basic_on(&sub, w) {
                 solved += 1;

@@ -22,21 +22,44 @@ use crate::signs::{sign_of, SignVector};
 use polybound_exact::OrderedField;
 use std::collections::BTreeSet;
 
-/// The sorted tope sign vectors (no zeros: every ḡ_j ≠ 0 since normals are nonzero).
-///
-/// By the great-circle sweep ([`crate::sweep`]): O(k² log k) predicates, then Θ(k) per tope
-/// written out.
-pub fn topes<F: OrderedField>(g: &GraspMatrix<F>) -> Vec<SignVector> {
-    crate::sweep::sweep_of(g)
-        .topes()
-        .into_iter()
-        .map(SignVector)
-        .collect()
+/// A grasp matrix of wrench dimension W viewed as a planar one, when W = 3.
+fn as_planar<F: OrderedField, const W: usize>(g: &GraspMatrix<F, W>) -> Option<GraspMatrix<F, 3>> {
+    (W == 3).then(|| GraspMatrix {
+        columns: g
+            .columns
+            .iter()
+            .map(|c| [c[0].clone(), c[1].clone(), c[2].clone()])
+            .collect(),
+        active: g.active.clone(),
+    })
 }
 
-/// The number of topes, `topes(g).len()`, in O(k² log k) without writing any out.
-pub fn tope_count<F: OrderedField>(g: &GraspMatrix<F>) -> usize {
-    crate::sweep::sweep_of(g).tope_count()
+/// The sorted tope sign vectors (0 on inactive coordinates; a planar grasp has none).
+///
+/// Planar: by the great-circle sweep ([`crate::sweep`]): O(k² log k) predicates, then Θ(k)
+/// per tope written out. Otherwise by incremental LPs ([`crate::incremental`]).
+pub fn topes<F: OrderedField, const W: usize>(g: &GraspMatrix<F, W>) -> Vec<SignVector> {
+    match as_planar(g) {
+        Some(p) => crate::sweep::sweep_of(&p)
+            .topes()
+            .into_iter()
+            .map(SignVector)
+            .collect(),
+        None => crate::incremental::topes(g),
+    }
+}
+
+/// The number of topes, `topes(g).len()`, without writing any out: planar in O(k² log k)
+/// by the sweep, otherwise as the number of NBC sets of the normals' matroid (the kernel's
+/// [`polybound_kernel::Stream::tope_count`], docs/kernel.md).
+pub fn tope_count<F: OrderedField, const W: usize>(g: &GraspMatrix<F, W>) -> usize {
+    match as_planar(g) {
+        Some(p) => crate::sweep::sweep_of(&p).tope_count(),
+        None => match polybound_kernel::Prepared::<W>::new(&g.columns, &g.active, &[]) {
+            Ok(p) => polybound_kernel::Stream::new(p).tope_count() as usize,
+            Err(_) => 1, // no hyperplane: one cell
+        },
+    }
 }
 
 /// The first tope of `topes(g)` that `signs` conforms to, without writing the topes out.

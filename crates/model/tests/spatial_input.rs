@@ -163,18 +163,18 @@ fn triangle_embedded_is_example3_in_the_plane_plus_three_frictionless_contacts()
     assert_eq!(m.rank(), 6);
 }
 
-fn engine<F: OrderedField>(g: &Grasp3<F>) -> polybound_spatial::GraspMatrix<F> {
+fn engine<F: OrderedField>(g: &Grasp3<F>) -> polybound_geometry::GraspMatrix<F, 6> {
     let cs: Vec<_> = g
         .contacts
         .iter()
-        .map(|c| polybound_spatial::Contact {
+        .map(|c| polybound_geometry::SpatialContact {
             position: c.position.clone(),
             normal: c.normal.clone(),
             tangents: c.tangents.clone(),
             frictionless: c.frictionless,
         })
         .collect();
-    polybound_spatial::GraspMatrix::new(&cs)
+    polybound_geometry::GraspMatrix::spatial(&cs)
 }
 
 /// Does f0 + y lie in every friction cone for every vertex y of P̄ (the distinct basic
@@ -188,7 +188,7 @@ fn preload_holds(g: &Grasp3<Rational>, shrink: &Rational) -> bool {
         .expect("a sign-off fixture has a preload");
     for w in g.wrench.vertices() {
         assert!(m.balances(&w));
-        let sols = polybound_spatial::basic_solutions(&m, &w);
+        let sols = polybound_geometry::basic_solutions(&m, &w);
         assert!(!sols.is_empty());
         for s in sols {
             for (i, c) in g.contacts.iter().enumerate() {

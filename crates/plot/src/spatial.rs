@@ -4,7 +4,7 @@
 //! tangent plane.
 //!
 //! The exact part: the vertices of P̄ — the distinct basic solutions of Ḡ y = −w
-//! (`polybound_spatial::basic_solutions`) at every vertex w of the wrench set — plus the
+//! (`polybound_geometry::basic_solutions`) at every vertex w of the wrench set — plus the
 //! preload f₀ when the file gives one, all in the file's field. Only then are values turned
 //! into `f64` for drawing: the envelope of contact i is the convex hull of the tangential
 //! parts (α_u|u|, α_v|v|) of f₀ + y over those vertices (in Newtons along the unit vectors
@@ -25,7 +25,7 @@ use crate::scene::to_f64;
 use crate::{PlotError, View};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::spatial::{Grasp3, WrenchSet6};
-use polybound_spatial::{basic_solutions, Contact, GraspMatrix};
+use polybound_geometry::{basic_solutions, GraspMatrix, SpatialContact};
 use svg::node::element::{Circle, Description, Group, Title};
 use svg::Document;
 
@@ -169,17 +169,17 @@ fn build<F: OrderedField>(
     original: &Grasp3<Quadratic>,
     opts: &PlotOptions3,
 ) -> Result<Scene3, PlotError> {
-    let engine: Vec<Contact<F>> = g
+    let engine: Vec<SpatialContact<F>> = g
         .contacts
         .iter()
-        .map(|c| Contact {
+        .map(|c| SpatialContact {
             position: c.position.clone(),
             normal: c.normal.clone(),
             tangents: c.tangents.clone(),
             frictionless: c.frictionless,
         })
         .collect();
-    let m = GraspMatrix::new(&engine);
+    let m = GraspMatrix::spatial(&engine);
     let rank = m.rank();
     let wrenches = g.wrench.vertices();
     let mut points: Vec<Vec<F>> = Vec::new();

@@ -15,13 +15,13 @@ use crate::vertices::{set_vertices, SetVertex, Unbalanced};
 use polybound_exact::OrderedField;
 use polybound_signoff::span::{circular_span, linear_span, Span};
 use polybound_signoff::surd::{RationalSurd, Root};
-use polybound_spatial::GraspMatrix;
+use polybound_geometry::GraspMatrix;
 use std::cmp::Ordering;
 
 /// Everything a 3-D sign-off needs, in the engine's field.
 #[derive(Clone, Debug)]
 pub struct Setup3<F> {
-    pub grasp: GraspMatrix<F>,
+    pub grasp: GraspMatrix<F, 6>,
     /// Per contact.
     pub cones: Vec<Cone<F>>,
     /// Per contact: (u, v, n) as given.

@@ -28,7 +28,7 @@ use crate::cones::{pyramid_directions, violation, Cone, Frame, Prepared};
 use crate::vertices::SetVertex;
 use polybound_exact::OrderedField;
 use polybound_simplex::{Outcome, Problem, Relation, Sense};
-use polybound_spatial::GraspMatrix;
+use polybound_geometry::GraspMatrix;
 
 /// Sides of the inscribed pyramid that replaces a circular cone when the file gives no
 /// `friction_pyramid`.
@@ -232,7 +232,7 @@ pub struct SynthesisFailure<F> {
 
 /// The problem: Ḡ, and per contact its linear cone ([`linear_cone`]).
 pub struct PreloadProblem<'a, F> {
-    pub grasp: &'a GraspMatrix<F>,
+    pub grasp: &'a GraspMatrix<F, 6>,
     pub cones: &'a [LinearCone<F>],
 }
 
@@ -450,7 +450,7 @@ mod tests {
     use super::*;
     use crate::vertices::set_vertices;
     use polybound_exact::Rational;
-    use polybound_spatial::Contact;
+    use polybound_geometry::SpatialContact;
 
     fn r(v: i64) -> Rational {
         Rational::from_i64(v)
@@ -467,7 +467,7 @@ mod tests {
 
     /// The cube [-1, 1]³ squeezed by four frictional contacts at the centres of the faces
     /// x = ±1, y = ±1 (frames right-handed: u × v = n, all unit).
-    fn box4() -> (Vec<Contact<Rational>>, Vec<Frame<Rational>>) {
+    fn box4() -> (Vec<SpatialContact<Rational>>, Vec<Frame<Rational>>) {
         let specs = [
             (v3(1, 0, 0), v3(-1, 0, 0), v3(0, 0, -1)),
             (v3(-1, 0, 0), v3(1, 0, 0), v3(0, 0, 1)),
@@ -483,7 +483,7 @@ mod tests {
                 n[2].clone() * &u[0] - n[0].clone() * &u[2],
                 n[0].clone() * &u[1] - n[1].clone() * &u[0],
             ];
-            cs.push(Contact {
+            cs.push(SpatialContact {
                 position: p,
                 normal: n.clone(),
                 tangents: [u.clone(), v.clone()],
@@ -497,12 +497,12 @@ mod tests {
     /// The tripod of the 3-D test grasps: contacts under the object at (2,0,0), (−1,1,0),
     /// (−1,−1,0) (centroid at the origin), normals (0,0,1), the default frame u = (0,1,0),
     /// v = (−1,0,0).
-    fn tripod() -> (Vec<Contact<Rational>>, Vec<Frame<Rational>>) {
+    fn tripod() -> (Vec<SpatialContact<Rational>>, Vec<Frame<Rational>>) {
         let mut cs = Vec::new();
         let mut fs = Vec::new();
         for p in [v3(2, 0, 0), v3(-1, 1, 0), v3(-1, -1, 0)] {
             let (u, v, n) = (v3(0, 1, 0), v3(-1, 0, 0), v3(0, 0, 1));
-            cs.push(Contact {
+            cs.push(SpatialContact {
                 position: p,
                 normal: n.clone(),
                 tangents: [u.clone(), v.clone()],
@@ -587,7 +587,7 @@ mod tests {
     #[test]
     fn box4_optimal_preload_passes_the_circular_cones_exactly() {
         let (cs, fs) = box4();
-        let g = GraspMatrix::new(&cs);
+        let g = GraspMatrix::spatial(&cs);
         assert_eq!(g.rank(), 6);
         // Gravity through the centre, and a sideways push with a twist.
         let ws = vec![
@@ -654,7 +654,7 @@ mod tests {
     #[test]
     fn preload_scale_agrees_with_the_sign_offs_on_pyramids_and_bounds_it_on_circles() {
         let (cs, fs) = box4();
-        let g = GraspMatrix::new(&cs);
+        let g = GraspMatrix::spatial(&cs);
         let ws = vec![
             w6([r(0), r(0), r(-1), r(0), r(0), r(0)]),
             w6([q(1, 4), q(-1, 8), r(-1), q(1, 20), r(0), q(1, 10)]),
@@ -712,7 +712,7 @@ mod tests {
     #[test]
     fn tripod_cannot_be_preloaded_and_pure_gravity_needs_none() {
         let (cs, fs) = tripod();
-        let g = GraspMatrix::new(&cs);
+        let g = GraspMatrix::spatial(&cs);
         assert_eq!(g.rank(), 6);
         let mu = q(1, 2);
         let cones: Vec<LinearCone<Rational>> = fs

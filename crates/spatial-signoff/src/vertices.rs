@@ -3,11 +3,11 @@
 //! the wrench vertex and the basis that produced it.
 //!
 //! Cost: per wrench vertex, C(n, r) r × r eliminations (n ≤ 3k active columns, r = rank Ḡ
-//! ≤ 6; `polybound_spatial::basic_solutions`), then O(C(n, r) log C(n, r)) comparisons to
+//! ≤ 6; `polybound_geometry::basic_solutions`), then O(C(n, r) log C(n, r)) comparisons to
 //! drop repeated points.
 
 use polybound_exact::OrderedField;
-use polybound_spatial::{basic_solutions, GraspMatrix};
+use polybound_geometry::{basic_solutions, GraspMatrix};
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -50,7 +50,7 @@ impl std::error::Error for Unbalanced {}
 /// A grasp matrix of rank 0 (every column zero) has no basis; its only "basic solution" of
 /// Ḡy = 0 is y = 0 (listed with an empty basis), and it balances only w = 0.
 pub fn set_vertices<F: OrderedField>(
-    g: &GraspMatrix<F>,
+    g: &GraspMatrix<F, 6>,
     wrenches: &[[F; 6]],
 ) -> Result<Vec<SetVertex<F>>, Unbalanced> {
     let mut out = Vec::new();
@@ -79,7 +79,7 @@ pub fn set_vertices<F: OrderedField>(
 mod tests {
     use super::*;
     use polybound_exact::Rational;
-    use polybound_spatial::Contact;
+    use polybound_geometry::SpatialContact;
 
     fn r(v: i64) -> Rational {
         Rational::from_i64(v)
@@ -90,14 +90,14 @@ mod tests {
 
     /// Three vertical frictionless contacts under a table: rank 3, so a horizontal force is
     /// not balanced.
-    fn three_legs() -> GraspMatrix<Rational> {
-        let c = |x: i64, y: i64| Contact {
+    fn three_legs() -> GraspMatrix<Rational, 6> {
+        let c = |x: i64, y: i64| SpatialContact {
             position: v3(x, y, 0),
             normal: v3(0, 0, 1),
             tangents: [v3(1, 0, 0), v3(0, 1, 0)],
             frictionless: true,
         };
-        GraspMatrix::new(&[c(0, 0), c(1, 0), c(0, 1)])
+        GraspMatrix::spatial(&[c(0, 0), c(1, 0), c(0, 1)])
     }
 
     #[test]

@@ -9,7 +9,7 @@
 
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_geometry::linalg::{null_space, solve_square};
-use polybound_spatial::{Contact, GraspMatrix};
+use polybound_geometry::{GraspMatrix, SpatialContact};
 use polybound_spatial_signoff::cones::{pyramid_generators, Prepared};
 use polybound_spatial_signoff::signoff::{alpha_of, evaluate, preload_scale, sign_off3, Setup3};
 use polybound_spatial_signoff::surd::Root;
@@ -102,7 +102,7 @@ fn world_inside(cone: &Cone<Rational>, fr: &Frame<Rational>, a: &[Rational; 3]) 
 
 #[derive(Debug)]
 struct Case {
-    g: GraspMatrix<Rational>,
+    g: GraspMatrix<Rational, 6>,
     setup: Setup3<Rational>,
 }
 
@@ -160,15 +160,15 @@ fn case(
             };
         }
     }
-    let contacts: Vec<Contact<Rational>> = (0..k)
-        .map(|i| Contact {
+    let contacts: Vec<SpatialContact<Rational>> = (0..k)
+        .map(|i| SpatialContact {
             position: positions[i].clone(),
             normal: frames[i].n.clone(),
             tangents: [frames[i].u.clone(), frames[i].v.clone()],
             frictionless: frictionless[i],
         })
         .collect();
-    let g = GraspMatrix::new(&contacts);
+    let g = GraspMatrix::spatial(&contacts);
     if g.rank() != 6 {
         return None;
     }
@@ -220,7 +220,7 @@ fn case(
 }
 
 /// y = −ΣḠᵀ(ḠΣḠᵀ)⁻¹w (eq. 25).
-fn response(g: &GraspMatrix<Rational>, sigma: &[Rational], w: &[Rational; 6]) -> Vec<Rational> {
+fn response(g: &GraspMatrix<Rational, 6>, sigma: &[Rational], w: &[Rational; 6]) -> Vec<Rational> {
     let kmat: Vec<Vec<Rational>> = (0..6)
         .map(|a| {
             (0..6)
@@ -492,7 +492,7 @@ fn squeeze4(n: Rational, cone: Cone<Rational>) -> Setup3<Rational> {
     let c = |p: [i64; 3], nn: [i64; 3]| {
         let fr = default_frame(nn);
         (
-            Contact {
+            SpatialContact {
                 position: p.map(r),
                 normal: fr.n.clone(),
                 tangents: [fr.u.clone(), fr.v.clone()],
@@ -509,7 +509,7 @@ fn squeeze4(n: Rational, cone: Cone<Rational>) -> Setup3<Rational> {
     ];
     let contacts: Vec<_> = cs.iter().map(|(c, _)| c.clone()).collect();
     Setup3 {
-        grasp: GraspMatrix::new(&contacts),
+        grasp: GraspMatrix::spatial(&contacts),
         cones: vec![cone; 4],
         frames: cs.iter().map(|(_, f)| f.clone()).collect(),
         preload: Some(vec![[r(0), r(0), n]; 4]),

@@ -8,7 +8,7 @@
 
 use polybound_exact::{parse_number, OrderedField, Rational};
 use polybound_geometry::linalg::null_space;
-use polybound_spatial::{Contact, GraspMatrix};
+use polybound_geometry::{GraspMatrix, SpatialContact};
 use polybound_spatial_signoff::signoff::{sign_off3, Setup3, Violation3};
 use polybound_spatial_signoff::stream3::stream_sign_off3;
 use polybound_spatial_signoff::{Cone, Frame};
@@ -105,7 +105,7 @@ fn setup(g: &mut Rng, kind: Kind, k: usize, decimal: bool) -> Option<Setup3<Rati
                 _ => Cone::Circular { mu },
             },
         };
-        contacts.push(Contact {
+        contacts.push(SpatialContact {
             position: p,
             normal: frame.n.clone(),
             tangents: [frame.u.clone(), frame.v.clone()],
@@ -114,7 +114,7 @@ fn setup(g: &mut Rng, kind: Kind, k: usize, decimal: bool) -> Option<Setup3<Rati
         cones.push(cone);
         frames.push(frame);
     }
-    let grasp = GraspMatrix::new(&contacts);
+    let grasp = GraspMatrix::spatial(&contacts);
     let nw = g.int(1, 2) as usize;
     let mut wrenches: Vec<[Rational; 6]> = Vec::new();
     for _ in 0..nw {

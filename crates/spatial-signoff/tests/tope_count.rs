@@ -7,8 +7,8 @@ use polybound_exact::{parse_number, OrderedField, Quadratic, Rational};
 use polybound_geometry::topes::{tope_count, topes_generic};
 use polybound_geometry::{GraspMatrix as Planar, PointContact};
 use polybound_kernel::{Prepared, Stream};
-use polybound_spatial::topes::{topes, topes_brute_force};
-use polybound_spatial::{Contact, GraspMatrix};
+use polybound_geometry::incremental::{topes, topes_brute_force};
+use polybound_geometry::{GraspMatrix, SpatialContact};
 
 struct Rng(u64);
 impl Rng {
@@ -95,7 +95,7 @@ fn spatial_counts_equal_the_incremental_and_brute_force_enumerations() {
     let r = Rational::from_i64;
     for trial in 0..40 {
         let k = g.int(1, 3) as usize;
-        let contacts: Vec<Contact<Rational>> = (0..k)
+        let contacts: Vec<SpatialContact<Rational>> = (0..k)
             .map(|_| {
                 // Axis-aligned frames (grid-like, many dependencies) or random normals with
                 // the default frame of the model.
@@ -107,7 +107,7 @@ fn spatial_counts_equal_the_incremental_and_brute_force_enumerations() {
                     1 => ([r(0), r(0), r(1)], [r(1), r(0), r(0)]),
                     _ => ([r(1), r(0), r(0)], [r(0), r(1), r(0)]),
                 };
-                Contact {
+                SpatialContact {
                     position: [r(g.int(-2, 2)), r(g.int(-2, 2)), r(g.int(-2, 2))],
                     normal: n,
                     tangents: [u, v],
@@ -115,7 +115,7 @@ fn spatial_counts_equal_the_incremental_and_brute_force_enumerations() {
                 }
             })
             .collect();
-        let gm = GraspMatrix::new(&contacts);
+        let gm = GraspMatrix::spatial(&contacts);
         let c = count(&gm.columns, &gm.active);
         let listed = topes(&gm).len() as u64;
         assert_eq!(c, listed, "trial {trial}: incremental");

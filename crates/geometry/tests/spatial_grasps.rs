@@ -2,12 +2,13 @@
 //! planar bound on its planar coordinates; the tripod's bound is derived by hand; box4
 //! against the brute-force routes.
 
+#[path = "spatial_common/mod.rs"]
 mod common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::SignVector;
-use polybound_spatial::topes::topes_brute_force;
-use polybound_spatial::{bound3, Algorithm};
+use polybound_geometry::incremental::topes_brute_force;
+use polybound_geometry::{bound, Algorithm};
 
 /// The planar contacts' coordinates in the 3-D vector: (u_i, n_i) ↔ planar (t_i, n_i).
 fn planar_index(pj: usize) -> usize {
@@ -19,7 +20,7 @@ fn triangle_embedded_reproduces_the_planar_bound() {
     let (g, w) = triangle_embedded();
     let (pg, pw) = planar_of_triangle();
     assert_eq!(g.rank(), 6);
-    let b = bound3(&g, &w, Algorithm::Basis).unwrap();
+    let b = bound(&g, &w, Algorithm::Basis).unwrap();
     let p = polybound_geometry::bound(&pg, &pw, polybound_geometry::Algorithm::Basis).unwrap();
     assert!(!p.pieces.is_empty());
     let planar_coords: Vec<usize> = (0..6).map(planar_index).collect();
@@ -67,7 +68,7 @@ fn triangle_embedded_reproduces_the_planar_bound() {
     // an open orthant only where the out-of-plane coordinates could be nonzero: never
     assert_eq!(b.interior_quadrants, 0);
     assert_eq!(b.kernel_dimension, 12 - 6);
-    assert_eq!(b, bound3(&g, &w, Algorithm::Simplex).unwrap());
+    assert_eq!(b, bound(&g, &w, Algorithm::Simplex).unwrap());
 }
 
 /// The tripod by hand. Ḡ splits into the in-plane block (f_x, f_y, τ_z), holding the six
@@ -86,7 +87,7 @@ fn triangle_embedded_reproduces_the_planar_bound() {
 fn tripod_by_hand() {
     let (g, w) = tripod();
     assert_eq!(g.rank(), 6);
-    let b = bound3(&g, &w, Algorithm::Basis).unwrap();
+    let b = bound(&g, &w, Algorithm::Basis).unwrap();
     let point: Vec<Rational> = [0, 0, 1, 0, 0, 1, 0, 0, 1].iter().map(|&v| r(v)).collect();
     assert_eq!(b.vertices, vec![point.clone()]);
     assert_eq!(b.pieces.len(), 1);
@@ -96,8 +97,8 @@ fn tripod_by_hand() {
     assert_eq!(b.pieces[0].vertices, vec![point]);
     assert_eq!(b.interior_quadrants, 0);
     assert_eq!(b.kernel_dimension, 3);
-    let in_plane = polybound_geometry::GraspMatrix {
-        columns: [0usize, 1, 3, 4, 6, 7]
+    let in_plane = polybound_geometry::GraspMatrix::from_columns(
+        [0usize, 1, 3, 4, 6, 7]
             .iter()
             .map(|&j| {
                 [
@@ -107,24 +108,24 @@ fn tripod_by_hand() {
                 ]
             })
             .collect(),
-    };
+    );
     let planar_topes = polybound_geometry::topes::topes(&in_plane).len();
     assert_eq!(b.topes.len(), planar_topes * 8);
     assert_eq!(b.topes, topes_brute_force(&g).unwrap());
-    assert_eq!(b, bound3(&g, &w, Algorithm::Simplex).unwrap());
+    assert_eq!(b, bound(&g, &w, Algorithm::Simplex).unwrap());
 }
 
 /// box4 against the LP route and the brute-force topes; equilibrium at every vertex.
 #[test]
 fn box4_against_brute_force() {
     let (g, w) = box4();
-    let b = bound3(&g, &w, Algorithm::Basis).unwrap();
+    let b = bound(&g, &w, Algorithm::Basis).unwrap();
     assert_eq!(b.topes, topes_brute_force(&g).unwrap());
     for v in &b.vertices {
         let back = g.apply(v);
         assert!(back.iter().zip(&w).all(|(a, c)| (a.clone() + c).is_zero()));
     }
-    assert_eq!(b, bound3(&g, &w, Algorithm::Simplex).unwrap());
+    assert_eq!(b, bound(&g, &w, Algorithm::Simplex).unwrap());
     eprintln!(
         "box4: topes {}, interior {}, pieces {}, vertices {}",
         b.topes.len(),
@@ -154,8 +155,8 @@ fn a_different_tangent_frame_gives_a_different_bound() {
         std::array::from_fn(|a| (r(3) * &u[a] + r(4) * &v[a]) / &five),
         std::array::from_fn(|a| (r(-4) * &u[a] + r(3) * &v[a]) / &five),
     ];
-    let g2 = polybound_spatial::GraspMatrix::new(&turned);
-    let world = |cs: &[polybound_spatial::Contact<Rational>], y: &Vec<Rational>| -> Vec<Rational> {
+    let g2 = polybound_geometry::GraspMatrix::spatial(&turned);
+    let world = |cs: &[polybound_geometry::SpatialContact<Rational>], y: &Vec<Rational>| -> Vec<Rational> {
         cs.iter()
             .enumerate()
             .flat_map(|(i, c)| {
@@ -167,8 +168,8 @@ fn a_different_tangent_frame_gives_a_different_bound() {
             })
             .collect()
     };
-    let b1 = bound3(&g, &w, Algorithm::Basis).unwrap();
-    let b2 = bound3(&g2, &w, Algorithm::Basis).unwrap();
+    let b1 = bound(&g, &w, Algorithm::Basis).unwrap();
+    let b2 = bound(&g2, &w, Algorithm::Basis).unwrap();
     let mut f1: Vec<Vec<Rational>> = b1.vertices.iter().map(|y| world(&base, y)).collect();
     let mut f2: Vec<Vec<Rational>> = b2.vertices.iter().map(|y| world(&turned, y)).collect();
     f1.sort();

@@ -1,19 +1,19 @@
 //! The 3-D bound: the basis route against the LP route, LP-vertices, interior quadrants by
 //! vertex supports, equilibrium of every vertex, the unbalanced-wrench error.
 
+#[path = "spatial_common/mod.rs"]
 mod common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::SignVector;
 use polybound_simplex::{Outcome, Problem, Relation, Sense};
-use polybound_spatial::topes::hyperplanes;
-use polybound_spatial::{bound3, Algorithm, Bound3, BoundError3, GraspMatrix};
+use polybound_geometry::{bound, Algorithm, Bound, BoundError, GraspMatrix};
 use proptest::prelude::*;
 
 /// max c·y over U ∩ K̄_X by the simplex (free y on X's nonzero coordinates, 0 elsewhere):
 /// (value, optimal point) or `None` if empty.
 fn lp_max(
-    g: &GraspMatrix<Rational>,
+    g: &GraspMatrix<Rational, 6>,
     w: &[Rational; 6],
     x: &SignVector,
     c: &[Rational],
@@ -46,8 +46,8 @@ fn dot(a: &[Rational], b: &[Rational]) -> Rational {
 }
 
 /// Checks the structural facts of a bound that do not depend on the route.
-fn check_structure(g: &GraspMatrix<Rational>, w: &[Rational; 6], b: &Bound3<Rational>) {
-    let hyps = hyperplanes(g);
+fn check_structure(g: &GraspMatrix<Rational, 6>, w: &[Rational; 6], b: &Bound<Rational>) {
+    let hyps = g.hyperplanes();
     for v in &b.vertices {
         let back = g.apply(v);
         assert!(
@@ -105,9 +105,9 @@ fn check_structure(g: &GraspMatrix<Rational>, w: &[Rational; 6], b: &Bound3<Rati
 /// Every vertex the basis route finds is an LP vertex of its tope's U ∩ K̄_X, and the LP
 /// optimum of random objectives is one of them, with the same value as the best vertex.
 fn check_lp_vertices(
-    g: &GraspMatrix<Rational>,
+    g: &GraspMatrix<Rational, 6>,
     w: &[Rational; 6],
-    b: &Bound3<Rational>,
+    b: &Bound<Rational>,
     objectives: &[Vec<i64>],
 ) {
     for x in &b.topes {
@@ -169,8 +169,8 @@ proptest! {
 
     #[test]
     fn basis_route_equals_lp_route((g, w) in random_grasp(2..=3)) {
-        let a = bound3(&g, &w, Algorithm::Basis).unwrap();
-        let s = bound3(&g, &w, Algorithm::Simplex).unwrap();
+        let a = bound(&g, &w, Algorithm::Basis).unwrap();
+        let s = bound(&g, &w, Algorithm::Simplex).unwrap();
         check_structure(&g, &w, &a);
         prop_assert_eq!(a, s);
     }
@@ -180,7 +180,7 @@ proptest! {
         (g, w) in random_grasp(2..=3),
         objectives in prop::collection::vec(prop::collection::vec(-5i64..=5, 9), 3),
     ) {
-        let b = bound3(&g, &w, Algorithm::Basis).unwrap();
+        let b = bound(&g, &w, Algorithm::Basis).unwrap();
         let objectives: Vec<Vec<i64>> =
             objectives.into_iter().map(|mut c| { c.resize(g.dim(), 1); c }).collect();
         check_lp_vertices(&g, &w, &b, &objectives);
@@ -192,7 +192,7 @@ fn unbalanced_wrench_is_an_error() {
     // Two contacts on the x-axis: every column is a line through p1 or p2, so its moment
     // about the x-axis vanishes: τ_x = (p × v)_x = 0 for p = (p_x, 0, 0). The τ_x row of Ḡ is
     // zero (rank 5) and the pure torque (0,0,0,1,0,0) is outside the range.
-    let g = GraspMatrix::new(&[
+    let g = GraspMatrix::spatial(&[
         contact([1, 0, 0], [-1, 1, 0], false),
         contact([-1, 0, 0], [1, 0, -1], false),
     ]);
@@ -200,26 +200,26 @@ fn unbalanced_wrench_is_an_error() {
     // axis p1p2 is the x-axis through the origin: the moment about it is τ_x
     let w = wrench([0, 0, 0, 1, 0, 0]);
     assert_eq!(
-        bound3(&g, &w, Algorithm::Basis),
-        Err(BoundError3::Unbalanced { rank: 5 })
+        bound(&g, &w, Algorithm::Basis),
+        Err(BoundError::Unbalanced { rank: 5 })
     );
     assert_eq!(
-        bound3(&g, &w, Algorithm::Simplex),
-        Err(BoundError3::Unbalanced { rank: 5 })
+        bound(&g, &w, Algorithm::Simplex),
+        Err(BoundError::Unbalanced { rank: 5 })
     );
     // a force along the axis is balanced
     let w = wrench([1, 0, 0, 0, 0, 0]);
-    let b = bound3(&g, &w, Algorithm::Basis).unwrap();
+    let b = bound(&g, &w, Algorithm::Basis).unwrap();
     check_structure(&g, &w, &b);
-    assert_eq!(b, bound3(&g, &w, Algorithm::Simplex).unwrap());
+    assert_eq!(b, bound(&g, &w, Algorithm::Simplex).unwrap());
 }
 
 #[test]
 fn box4_routes_agree_and_vertices_balance() {
     let (g, w) = box4();
     assert_eq!(g.rank(), 6);
-    let b = bound3(&g, &w, Algorithm::Basis).unwrap();
+    let b = bound(&g, &w, Algorithm::Basis).unwrap();
     check_structure(&g, &w, &b);
-    assert_eq!(b, bound3(&g, &w, Algorithm::Simplex).unwrap());
+    assert_eq!(b, bound(&g, &w, Algorithm::Simplex).unwrap());
     check_lp_vertices(&g, &w, &b, &[vec![1, -2, 3, 0, 1, -1, 2, 0, -3, 1, 1, -1]]);
 }

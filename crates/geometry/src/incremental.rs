@@ -1,7 +1,9 @@
-//! Topes of the central arrangement {p ∈ R⁶ : ḡ_j · p = 0} over the active coordinates j
-//! with a nonzero column (MATH.md facts 1 and 7): the closed orthants closure(V) occupies.
+//! Topes of the central arrangement {p ∈ R^W : ḡ_j · p = 0} over the active coordinates j
+//! with a nonzero column (MATH.md facts 1 and 7): the closed orthants closure(V) occupies,
+//! in any wrench dimension (the planar grasps use the faster great-circle sweep,
+//! [`crate::sweep`]; this is their cross-check and the spatial route).
 //!
-//! A tope is written over all 3k coordinates; an inactive coordinate (the tangential ones of
+//! A tope is written over all coordinates; an inactive coordinate (the tangential ones of
 //! a frictionless contact, whose column is zero) has sign 0 in every tope.
 //!
 //! # Algorithm: incremental construction
@@ -9,35 +11,27 @@
 //! together with a point p strictly inside it. When hyperplane j is added, a tope whose
 //! point has ḡ_j·p ≠ 0 keeps that side for free (p is still strictly inside the refined
 //! cell); the other side — both sides when ḡ_j·p = 0 — exists iff the exact LP
-//!   free p ∈ R⁶,  X_i ḡ_i·p ≥ 1 (the hyperplanes so far),  s ḡ_j·p ≥ 1
+//!   free p ∈ R^W,  X_i ḡ_i·p ≥ 1 (the hyperplanes so far),  s ḡ_j·p ≥ 1
 //! is feasible (open cones are invariant under scaling, so "> 0" may be written "≥ 1"), and
 //! its solution is the new cell's interior point. Every tope of the refined arrangement
 //! restricts to a tope of the coarser one, so nothing is missed; parallel or repeated
-//! hyperplanes (the LP of the impossible side is infeasible) and rank < 6 (cells are then
+//! hyperplanes (the LP of the impossible side is infeasible) and rank < W (cells are then
 //! products with a line space, which the free p absorbs) need no special case.
 //!
 //! # Cost
 //! With T_j topes after j hyperplanes, step j solves at most T_{j−1} LPs (2 for a cell whose
 //! point lies on the new hyperplane, which happens only for the first hyperplane and for
-//! degenerate data), each with j rows and 6 free variables (12 standard-form columns plus
-//! j slacks). T_n ≤ 2 Σ_{i<r} C(n−1, i) = O(n^{r−1}) for n hyperplanes of rank r ≤ 6
-//! (equality in general position), so at most n·T_n LPs of ≤ n rows: O(n⁶) LPs for n = 3k.
+//! degenerate data), each with j rows and W free variables (2W standard-form columns plus
+//! j slacks). T_n ≤ 2 Σ_{i<r} C(n−1, i) = O(n^{r−1}) for n hyperplanes of rank r ≤ W
+//! (equality in general position), so at most n·T_n LPs of ≤ n rows.
 //! [`topes_brute_force`] (2ⁿ LPs of n rows) is the reference for tests.
 
 use crate::grasp::GraspMatrix;
+use crate::signs::{sign_of, SignVector};
 use polybound_exact::OrderedField;
-use polybound_geometry::signs::sign_of;
-use polybound_geometry::SignVector;
 use polybound_simplex::{Outcome, Problem, Relation};
 
-/// The coordinates that are hyperplanes of the arrangement: active, with a nonzero column.
-pub fn hyperplanes<F: OrderedField>(g: &GraspMatrix<F>) -> Vec<usize> {
-    (0..g.dim())
-        .filter(|&j| g.active[j] && g.columns[j].iter().any(|x| !x.is_zero()))
-        .collect()
-}
-
-pub(crate) fn dot6<F: OrderedField>(a: &[F; 6], p: &[F; 6]) -> F {
+pub(crate) fn dot<F: OrderedField, const W: usize>(a: &[F; W], p: &[F; W]) -> F {
     a.iter().zip(p).fold(
         F::zero(),
         |s, (x, y)| if x.is_zero() { s } else { s + x.clone() * y },
@@ -45,14 +39,17 @@ pub(crate) fn dot6<F: OrderedField>(a: &[F; 6], p: &[F; 6]) -> F {
 }
 
 /// A point p with s_i ḡ_{j_i}·p ≥ 1 for every (j_i, s_i) in `sides`, if there is one.
-pub fn strict_point<F: OrderedField>(g: &GraspMatrix<F>, sides: &[(usize, i8)]) -> Option<[F; 6]> {
-    let mut lp = Problem::new(6);
-    for v in 0..6 {
+pub fn strict_point<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
+    sides: &[(usize, i8)],
+) -> Option<[F; W]> {
+    let mut lp = Problem::new(W);
+    for v in 0..W {
         lp.set_free(v);
     }
     for &(j, s) in sides {
         let s = F::from_i64(s as i64);
-        let row: Vec<(usize, F)> = (0..6)
+        let row: Vec<(usize, F)> = (0..W)
             .filter(|&r| !g.columns[j][r].is_zero())
             .map(|r| (r, s.clone() * &g.columns[j][r]))
             .collect();
@@ -65,14 +62,16 @@ pub fn strict_point<F: OrderedField>(g: &GraspMatrix<F>, sides: &[(usize, i8)]) 
 }
 
 /// The topes with an interior point each, in the order of construction.
-pub fn topes_with_points<F: OrderedField>(g: &GraspMatrix<F>) -> Vec<(SignVector, [F; 6])> {
-    let hyps = hyperplanes(g);
+pub fn topes_with_points<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
+) -> Vec<(SignVector, [F; W])> {
+    let hyps = g.hyperplanes();
     // Each cell: its signs on hyps[..done] and a strict interior point.
-    let mut cells: Vec<(Vec<i8>, [F; 6])> = vec![(Vec::new(), std::array::from_fn(|_| F::zero()))];
+    let mut cells: Vec<(Vec<i8>, [F; W])> = vec![(Vec::new(), std::array::from_fn(|_| F::zero()))];
     for (done, &j) in hyps.iter().enumerate() {
         let mut next = Vec::with_capacity(cells.len() * 2);
         for (signs, p) in cells {
-            let here = sign_of(&dot6(&g.columns[j], &p));
+            let here = sign_of(&dot(&g.columns[j], &p));
             for s in [1i8, -1] {
                 if here == s {
                     let mut t = signs.clone();
@@ -111,7 +110,7 @@ fn spread(n: usize, hyps: &[usize], signs: &[i8]) -> SignVector {
 }
 
 /// The sorted tope sign vectors (see the module doc for the algorithm and its cost).
-pub fn topes<F: OrderedField>(g: &GraspMatrix<F>) -> Vec<SignVector> {
+pub fn topes<F: OrderedField, const W: usize>(g: &GraspMatrix<F, W>) -> Vec<SignVector> {
     let mut out: Vec<SignVector> = topes_with_points(g).into_iter().map(|(s, _)| s).collect();
     out.sort();
     out
@@ -119,8 +118,10 @@ pub fn topes<F: OrderedField>(g: &GraspMatrix<F>) -> Vec<SignVector> {
 
 /// The reference: every one of the 2ⁿ sign vectors over the n hyperplanes, one LP each.
 /// For tests (n ≤ 12 or so); `None` when n > 20.
-pub fn topes_brute_force<F: OrderedField>(g: &GraspMatrix<F>) -> Option<Vec<SignVector>> {
-    let hyps = hyperplanes(g);
+pub fn topes_brute_force<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
+) -> Option<Vec<SignVector>> {
+    let hyps = g.hyperplanes();
     let n = hyps.len();
     if n > 20 {
         return None;

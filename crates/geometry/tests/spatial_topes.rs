@@ -1,19 +1,20 @@
 //! Topes of the arrangement in R⁶: the incremental construction against the brute force,
 //! the general-position count, the product structure of triangle-embedded, rank 5.
 
+#[path = "spatial_common/mod.rs"]
 mod common;
 use common::*;
 use polybound_exact::OrderedField;
 use polybound_geometry::linalg::rank;
 use polybound_geometry::signs::sign_of;
 use polybound_geometry::SignVector;
-use polybound_spatial::topes::{hyperplanes, topes, topes_brute_force, topes_with_points};
-use polybound_spatial::GraspMatrix;
+use polybound_geometry::incremental::{topes, topes_brute_force, topes_with_points};
+use polybound_geometry::GraspMatrix;
 use proptest::prelude::*;
 
 /// Every point returned is strictly inside its tope.
-fn points_are_interior(g: &GraspMatrix<polybound_exact::Rational>) {
-    let hyps = hyperplanes(g);
+fn points_are_interior(g: &GraspMatrix<polybound_exact::Rational, 6>) {
+    let hyps = g.hyperplanes();
     for (x, p) in topes_with_points(g) {
         for j in 0..g.dim() {
             let d = g.columns[j]
@@ -30,7 +31,7 @@ fn points_are_interior(g: &GraspMatrix<polybound_exact::Rational>) {
 }
 
 /// Is every r-subset of the columns independent (r = rank)?
-fn general_position(g: &GraspMatrix<polybound_exact::Rational>) -> bool {
+fn general_position(g: &GraspMatrix<polybound_exact::Rational, 6>) -> bool {
     let n = g.dim();
     let r = g.rank();
     let mut pick: Vec<usize> = (0..r).collect();
@@ -109,7 +110,7 @@ fn repeated_and_opposite_hyperplanes() {
 /// 5 dimensions (the line p1p2 lies in both triples' spans).
 #[test]
 fn rank_five_two_contacts() {
-    let g = GraspMatrix::new(&[
+    let g = GraspMatrix::spatial(&[
         contact([1, 0, 0], [-1, 1, 0], false),
         contact([-1, 1, 2], [1, 0, -1], false),
     ]);
@@ -141,7 +142,7 @@ fn triangle_embedded_topes_are_a_product() {
     let (planar, _) = planar_of_triangle();
     let in_rows = [0usize, 1, 5];
     let out_rows = [2usize, 3, 4];
-    let hyps = hyperplanes(&g);
+    let hyps = g.hyperplanes();
     let (mut in_cols, mut out_cols) = (Vec::new(), Vec::new());
     for &j in &hyps {
         let c = &g.columns[j];
@@ -160,12 +161,12 @@ fn triangle_embedded_topes_are_a_product() {
         let c: [_; 3] = std::array::from_fn(|i| g.columns[j][in_rows[i]].clone());
         assert_eq!(c, planar.columns[pj]);
     }
-    let out_g = polybound_geometry::GraspMatrix {
-        columns: out_cols
+    let out_g = polybound_geometry::GraspMatrix::<_, 3>::from_columns(
+        out_cols
             .iter()
             .map(|&j| std::array::from_fn(|i| g.columns[j][out_rows[i]].clone()))
             .collect(),
-    };
+    );
     let pt = polybound_geometry::topes::topes(&planar);
     let ot = polybound_geometry::topes::topes(&out_g);
     let t = topes(&g);

@@ -2,12 +2,13 @@
 //! diagonal Σ lies in P̄, and responses with Σ concentrated on a basis approach the
 //! vertices.
 
+#[path = "spatial_common/mod.rs"]
 mod common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::SignVector;
-use polybound_spatial::response::{min_norm_solution, response};
-use polybound_spatial::{basic_solutions, bound3, Algorithm, Bound3, GraspMatrix};
+use polybound_geometry::response::response;
+use polybound_geometry::{basic_solutions, bound, Algorithm, Bound, GraspMatrix};
 use proptest::prelude::*;
 
 fn frac(p: i64, q: i64) -> Rational {
@@ -21,9 +22,9 @@ fn dot(a: &[Rational], b: &[Rational]) -> Rational {
 /// y ∈ P̄: in U, conforming to some tope, and in the hull of the vertices of U ∩ K̄_X for
 /// every tope X it conforms to (that piece is the hull of its vertices: it is bounded).
 fn assert_in_bound(
-    g: &GraspMatrix<Rational>,
+    g: &GraspMatrix<Rational, 6>,
     w: &[Rational; 6],
-    b: &Bound3<Rational>,
+    b: &Bound<Rational>,
     y: &[Rational],
 ) {
     let back = g.apply(y);
@@ -56,13 +57,13 @@ proptest! {
         (g, w) in random_grasp(2..=3),
         sigmas in prop::collection::vec(prop::collection::vec((1i64..=40, 1i64..=40), 9), 6),
     ) {
-        let b = bound3(&g, &w, Algorithm::Basis).unwrap();
+        let b = bound(&g, &w, Algorithm::Basis).unwrap();
         for s in &sigmas {
             let sigma: Vec<Rational> = s.iter().take(g.dim()).map(|&(p, q)| frac(p, q)).collect();
             let y = response(&g, &sigma, &w).unwrap();
             assert_in_bound(&g, &w, &b, &y);
         }
-        assert_in_bound(&g, &w, &b, &min_norm_solution(&g, &w).unwrap());
+        assert_in_bound(&g, &w, &b, &g.min_norm_solution(&w).unwrap());
     }
 
     /// σ_j ∈ [1, 2] on a basis B and ε·[1, 2] elsewhere (ε = 10⁻¹⁸): y → y_B as ε → 0 (on
@@ -76,7 +77,7 @@ proptest! {
         c in prop::collection::vec(-5i64..=5, 9),
         jitter in prop::collection::vec(1i64..=8, 9),
     ) {
-        let b = bound3(&g, &w, Algorithm::Basis).unwrap();
+        let b = bound(&g, &w, Algorithm::Basis).unwrap();
         prop_assume!(!b.vertices.is_empty());
         let c: Vec<Rational> = (0..g.dim()).map(|j| r(c[j % c.len()])).collect();
         let eps = frac(1, 1_000_000_000_000_000_000);

@@ -4,7 +4,7 @@
 
 use polybound_exact::{OrderedField, Rational};
 use polybound_simplex::feasible_point;
-use polybound_spatial::{Contact, GraspMatrix};
+use polybound_geometry::{GraspMatrix, SpatialContact};
 use proptest::prelude::*;
 
 pub fn r(v: i64) -> Rational {
@@ -39,9 +39,9 @@ pub fn default_frame(n: &[Rational; 3]) -> [[Rational; 3]; 2] {
     [u, v]
 }
 
-pub fn contact(p: [i64; 3], n: [i64; 3], frictionless: bool) -> Contact<Rational> {
+pub fn contact(p: [i64; 3], n: [i64; 3], frictionless: bool) -> SpatialContact<Rational> {
     let n = v3(n);
-    Contact {
+    SpatialContact {
         position: v3(p),
         tangents: default_frame(&n),
         normal: n,
@@ -55,8 +55,8 @@ pub fn wrench(w: [i64; 6]) -> [Rational; 6] {
 
 /// box4: the cube [-1,1]³ held at the centres of four faces (±x, +y, −z), normals inward;
 /// gravity (0,0,−1) at the origin. Rank 6 (checked in the tests).
-pub fn box4() -> (GraspMatrix<Rational>, [Rational; 6]) {
-    let g = GraspMatrix::new(&[
+pub fn box4() -> (GraspMatrix<Rational, 6>, [Rational; 6]) {
+    let g = GraspMatrix::spatial(&[
         contact([1, 0, 0], [-1, 0, 0], false),
         contact([-1, 0, 0], [1, 0, 0], false),
         contact([0, 1, 0], [0, -1, 0], false),
@@ -67,8 +67,8 @@ pub fn box4() -> (GraspMatrix<Rational>, [Rational; 6]) {
 
 /// tripod: three contacts under the object at (2,0,0), (−1,2,0), (−1,−2,0) (a triangle
 /// in z = 0 with centroid 0), normals (0,0,1); gravity (0,0,−3) at the centroid: τ = 0.
-pub fn tripod() -> (GraspMatrix<Rational>, [Rational; 6]) {
-    let g = GraspMatrix::new(&[
+pub fn tripod() -> (GraspMatrix<Rational, 6>, [Rational; 6]) {
+    let g = GraspMatrix::spatial(&[
         contact([2, 0, 0], [0, 0, 1], false),
         contact([-1, 2, 0], [0, 0, 1], false),
         contact([-1, -2, 0], [0, 0, 1], false),
@@ -80,11 +80,11 @@ pub fn tripod() -> (GraspMatrix<Rational>, [Rational; 6]) {
 /// (SPEC's t), v = n × u = −|n|² e_z — what the default frame gives too (ties of the
 /// smallest |n_i| go to e_z), written out so that the planar correspondence of the tests
 /// does not depend on the tie rule.
-pub fn planar_contact(p: [i64; 2], n: [i64; 2]) -> Contact<Rational> {
+pub fn planar_contact(p: [i64; 2], n: [i64; 2]) -> SpatialContact<Rational> {
     let n3 = v3([n[0], n[1], 0]);
     let u = v3([n[1], -n[0], 0]);
     let v = cross(&n3, &u);
-    Contact {
+    SpatialContact {
         position: v3([p[0], p[1], 0]),
         normal: n3,
         tangents: [u, v],
@@ -101,14 +101,14 @@ pub const PLANAR_WRENCH: [i64; 3] = [1, -2, 1];
 /// triangle-embedded: the planar grasp [`PLANAR`] at z = 0 plus three frictionless contacts
 /// with normals ±z at non-collinear points of z = 0 (fixing z, roll and pitch); wrench
 /// (f_x, f_y, 0, 0, 0, τ).
-pub fn triangle_embedded() -> (GraspMatrix<Rational>, [Rational; 6]) {
-    let mut cs: Vec<Contact<Rational>> =
+pub fn triangle_embedded() -> (GraspMatrix<Rational, 6>, [Rational; 6]) {
+    let mut cs: Vec<SpatialContact<Rational>> =
         PLANAR.iter().map(|&(p, n)| planar_contact(p, n)).collect();
     cs.push(contact([1, 2, 0], [0, 0, 1], true));
     cs.push(contact([-2, 1, 0], [0, 0, 1], true));
     cs.push(contact([0, -2, 0], [0, 0, -1], true));
     let [fx, fy, t] = PLANAR_WRENCH;
-    (GraspMatrix::new(&cs), wrench([fx, fy, 0, 0, 0, t]))
+    (GraspMatrix::spatial(&cs), wrench([fx, fy, 0, 0, 0, t]))
 }
 
 /// The planar grasp of triangle-embedded in the planar engine.
@@ -130,7 +130,7 @@ pub fn planar_of_triangle() -> (polybound_geometry::GraspMatrix<Rational>, [Rati
 /// balanced wrench w = −Ḡ y0 for a random integer y0.
 pub fn random_grasp(
     k: std::ops::RangeInclusive<usize>,
-) -> impl Strategy<Value = (GraspMatrix<Rational>, [Rational; 6])> {
+) -> impl Strategy<Value = (GraspMatrix<Rational, 6>, [Rational; 6])> {
     let contact_s = (
         prop::array::uniform3(-3i64..=3),
         prop::array::uniform3(-2i64..=2)
@@ -143,7 +143,7 @@ pub fn random_grasp(
             (Just(cs), prop::collection::vec(-3i64..=3, n))
         })
         .prop_map(|(cs, y0)| {
-            let g = GraspMatrix::new(
+            let g = GraspMatrix::spatial(
                 &cs.iter()
                     .map(|&(p, n, f)| contact(p, n, f == 0))
                     .collect::<Vec<_>>(),
@@ -159,7 +159,7 @@ pub fn random_grasp(
 /// with high probability.
 pub fn random_columns(
     n: std::ops::RangeInclusive<usize>,
-) -> impl Strategy<Value = GraspMatrix<Rational>> {
+) -> impl Strategy<Value = GraspMatrix<Rational, 6>> {
     prop::collection::vec(prop::array::uniform6(-4i64..=4), n).prop_map(|cols| GraspMatrix {
         active: vec![true; cols.len()],
         columns: cols
