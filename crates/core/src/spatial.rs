@@ -9,9 +9,9 @@
 use crate::spatial_common::{grasp_matrix3, labels3, require_balanced};
 use crate::CoreError;
 use polybound_exact::{approx_decimal, OrderedField, Quadratic, Rational};
+use polybound_geometry::{bound, Algorithm, Bound};
 use polybound_model::report::PieceReport;
 use polybound_model::spatial::{Grasp3, Wrench6, WrenchSet6};
-use polybound_geometry::{bound, Algorithm, Bound};
 use serde::Serialize;
 
 /// `polybound bound --json` for a 3-D file. Keys: `dimension` (3), then SPEC's planar

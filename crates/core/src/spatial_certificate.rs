@@ -10,8 +10,8 @@ use crate::spatial_common::{grasp_matrix3, labels3};
 use crate::CoreError;
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::spatial::{Grasp3, WrenchSet6};
-use polybound_spatial_signoff::cones::{pyramid_directions, violation, Cone, Frame, Violated};
-use polybound_spatial_signoff::vertices::{set_vertices, Unbalanced};
+use polybound_signoff::spatial::cones::{pyramid_directions, violation, Cone, Frame, Violated};
+use polybound_signoff::spatial::vertices::{set_vertices, Unbalanced};
 use serde_json::{json, Value};
 
 fn s<F: OrderedField>(x: &F) -> Value {

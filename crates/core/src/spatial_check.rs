@@ -13,11 +13,11 @@ use crate::CoreError;
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::report::AttainedAt;
 use polybound_model::spatial::Grasp3;
-use polybound_spatial_signoff::cones::Frame;
-use polybound_spatial_signoff::signoff::{
+use polybound_signoff::spatial::cones::Frame;
+use polybound_signoff::spatial::evaluate::{
     alpha_of, root_text, sign_off3, ScaleError, Setup3, Signoff3,
 };
-use polybound_spatial_signoff::stream3::stream_sign_off3;
+use polybound_signoff::spatial::stream::stream_sign_off3;
 use serde::Serialize;
 
 /// `polybound check --json` for a three-dimensional file. SPEC's planar keys first (same

@@ -3,8 +3,8 @@
 
 use crate::CoreError;
 use polybound_exact::OrderedField;
-use polybound_model::spatial::Grasp3;
 use polybound_geometry::{GraspMatrix, SpatialContact};
+use polybound_model::spatial::Grasp3;
 
 /// The engine's view of the contacts.
 pub fn engine_contacts<F: OrderedField>(g: &Grasp3<F>) -> Vec<SpatialContact<F>> {

@@ -272,7 +272,7 @@ pub fn check_report3_float(
     use crate::floats::float_text;
     use crate::spatial_check::{CheckReport3, CheckWitness3, ContactCheck3, FrameReport};
     use polybound_model::report::AttainedAt;
-    use polybound_spatial_signoff::Violated;
+    use polybound_signoff::spatial::Violated;
     let c = float_check3(g)?;
     let (s, r) = (&c.setup, &c.signoff);
     let k = s.grasp.contacts.len();

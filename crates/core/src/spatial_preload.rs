@@ -21,13 +21,13 @@ use crate::spatial_common::{grasp_matrix3, labels3};
 use crate::{CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::spatial::Grasp3;
-use polybound_spatial_signoff::cones::{violation, Cone, Prepared};
-use polybound_spatial_signoff::signoff::{preload_scale as check_scale, root_text};
-use polybound_spatial_signoff::synthesis::{
+use polybound_signoff::spatial::cones::{violation, Cone, Prepared};
+use polybound_signoff::spatial::evaluate::{preload_scale as check_scale, root_text};
+use polybound_signoff::spatial::synthesis::{
     linear_cone, preload_scale, synthesize, LinearCone, LinearKind, Objective, PreloadProblem,
     SynthesisFailure, DEFAULT_SIDES,
 };
-use polybound_spatial_signoff::vertices::set_vertices;
+use polybound_signoff::spatial::vertices::set_vertices;
 use serde::Serialize;
 
 /// `polybound preload --json` for a three-dimensional file.

@@ -14,7 +14,7 @@ fn main() {
     let gq = g.convert::<Rational>().unwrap();
     let s = setup3(&gq).unwrap();
     let t = Instant::now();
-    let r = polybound_spatial_signoff::stream3::stream_sign_off3(&s, false)
+    let r = polybound_signoff::spatial::stream::stream_sign_off3(&s, false)
         .unwrap()
         .unwrap();
     let el = t.elapsed();
@@ -26,7 +26,7 @@ fn main() {
     );
     if materialised {
         let t = Instant::now();
-        let m = polybound_spatial_signoff::signoff::sign_off3(&s).unwrap();
+        let m = polybound_signoff::spatial::evaluate::sign_off3(&s).unwrap();
         println!(
             "  materialised {:?}: {} vertices",
             t.elapsed(),

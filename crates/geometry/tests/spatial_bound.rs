@@ -6,8 +6,8 @@ mod common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::SignVector;
-use polybound_simplex::{Outcome, Problem, Relation, Sense};
 use polybound_geometry::{bound, Algorithm, Bound, BoundError, GraspMatrix};
+use polybound_simplex::{Outcome, Problem, Relation, Sense};
 use proptest::prelude::*;
 
 /// max c·y over U ∩ K̄_X by the simplex (free y on X's nonzero coordinates, 0 elsewhere):

@@ -6,8 +6,8 @@
 mod common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
-use polybound_geometry::SignVector;
 use polybound_geometry::incremental::topes_brute_force;
+use polybound_geometry::SignVector;
 use polybound_geometry::{bound, Algorithm};
 
 /// The planar contacts' coordinates in the 3-D vector: (u_i, n_i) ↔ planar (t_i, n_i).
@@ -156,18 +156,19 @@ fn a_different_tangent_frame_gives_a_different_bound() {
         std::array::from_fn(|a| (r(-4) * &u[a] + r(3) * &v[a]) / &five),
     ];
     let g2 = polybound_geometry::GraspMatrix::spatial(&turned);
-    let world = |cs: &[polybound_geometry::SpatialContact<Rational>], y: &Vec<Rational>| -> Vec<Rational> {
-        cs.iter()
-            .enumerate()
-            .flat_map(|(i, c)| {
-                (0..3).map(move |a| {
-                    y[3 * i].clone() * &c.tangents[0][a]
-                        + y[3 * i + 1].clone() * &c.tangents[1][a]
-                        + y[3 * i + 2].clone() * &c.normal[a]
+    let world =
+        |cs: &[polybound_geometry::SpatialContact<Rational>], y: &Vec<Rational>| -> Vec<Rational> {
+            cs.iter()
+                .enumerate()
+                .flat_map(|(i, c)| {
+                    (0..3).map(move |a| {
+                        y[3 * i].clone() * &c.tangents[0][a]
+                            + y[3 * i + 1].clone() * &c.tangents[1][a]
+                            + y[3 * i + 2].clone() * &c.normal[a]
+                    })
                 })
-            })
-            .collect()
-    };
+                .collect()
+        };
     let b1 = bound(&g, &w, Algorithm::Basis).unwrap();
     let b2 = bound(&g2, &w, Algorithm::Basis).unwrap();
     let mut f1: Vec<Vec<Rational>> = b1.vertices.iter().map(|y| world(&base, y)).collect();

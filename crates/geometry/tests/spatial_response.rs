@@ -6,8 +6,8 @@
 mod common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
-use polybound_geometry::SignVector;
 use polybound_geometry::response::response;
+use polybound_geometry::SignVector;
 use polybound_geometry::{basic_solutions, bound, Algorithm, Bound, GraspMatrix};
 use proptest::prelude::*;
 

@@ -5,11 +5,11 @@
 mod common;
 use common::*;
 use polybound_exact::OrderedField;
+use polybound_geometry::incremental::{topes, topes_brute_force, topes_with_points};
 use polybound_geometry::linalg::rank;
 use polybound_geometry::signs::sign_of;
-use polybound_geometry::SignVector;
-use polybound_geometry::incremental::{topes, topes_brute_force, topes_with_points};
 use polybound_geometry::GraspMatrix;
+use polybound_geometry::SignVector;
 use proptest::prelude::*;
 
 /// Every point returned is strictly inside its tope.

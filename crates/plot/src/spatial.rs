@@ -24,8 +24,8 @@ use crate::draw::{
 use crate::scene::to_f64;
 use crate::{PlotError, View};
 use polybound_exact::{OrderedField, Quadratic, Rational};
-use polybound_model::spatial::{Grasp3, WrenchSet6};
 use polybound_geometry::{basic_solutions, GraspMatrix, SpatialContact};
+use polybound_model::spatial::{Grasp3, WrenchSet6};
 use svg::node::element::{Circle, Description, Group, Title};
 use svg::Document;
 

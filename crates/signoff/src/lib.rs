@@ -24,6 +24,7 @@
 pub mod cones;
 pub mod planar;
 pub mod span;
+pub mod spatial;
 pub mod stiffness;
 pub mod stream;
 pub mod surd;

@@ -3,8 +3,8 @@
 #![allow(dead_code)]
 
 use polybound_exact::{OrderedField, Rational};
-use polybound_simplex::feasible_point;
 use polybound_geometry::{GraspMatrix, SpatialContact};
+use polybound_simplex::feasible_point;
 use proptest::prelude::*;
 
 pub fn r(v: i64) -> Rational {

@@ -10,10 +10,10 @@
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_geometry::linalg::{null_space, solve_square};
 use polybound_geometry::{GraspMatrix, SpatialContact};
-use polybound_spatial_signoff::cones::{pyramid_generators, Prepared};
-use polybound_spatial_signoff::signoff::{alpha_of, evaluate, preload_scale, sign_off3, Setup3};
-use polybound_spatial_signoff::surd::Root;
-use polybound_spatial_signoff::{violation, Cone, Frame, SetVertex};
+use polybound_signoff::spatial::cones::{pyramid_generators, Prepared};
+use polybound_signoff::spatial::evaluate::{alpha_of, evaluate, preload_scale, sign_off3, Setup3};
+use polybound_signoff::spatial::{violation, Cone, Frame, SetVertex};
+use polybound_signoff::surd::Root;
 use proptest::prelude::*;
 
 fn r(v: i64) -> Rational {

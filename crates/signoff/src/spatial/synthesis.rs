@@ -24,11 +24,11 @@
 //! constraints conflict (k + 1 feasibility LPs), and a margin LP says how far the best
 //! equilibrium preload is from the cones' interiors.
 
-use crate::cones::{pyramid_directions, violation, Cone, Frame, Prepared};
-use crate::vertices::SetVertex;
+use crate::spatial::cones::{pyramid_directions, violation, Cone, Frame, Prepared};
+use crate::spatial::vertices::SetVertex;
 use polybound_exact::OrderedField;
-use polybound_simplex::{Outcome, Problem, Relation, Sense};
 use polybound_geometry::GraspMatrix;
+use polybound_simplex::{Outcome, Problem, Relation, Sense};
 
 /// Sides of the inscribed pyramid that replaces a circular cone when the file gives no
 /// `friction_pyramid`.
@@ -448,7 +448,7 @@ pub fn preload_scale<F: OrderedField>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vertices::set_vertices;
+    use crate::spatial::vertices::set_vertices;
     use polybound_exact::Rational;
     use polybound_geometry::SpatialContact;
 
@@ -691,7 +691,7 @@ mod tests {
                 .zip(&fs)
                 .map(|(c, f)| Prepared::new(c, f))
                 .collect();
-            let theirs = crate::signoff::preload_scale(&prepared, None, &vs, &f0)
+            let theirs = crate::spatial::evaluate::preload_scale(&prepared, None, &vs, &f0)
                 .unwrap()
                 .unwrap()
                 .least;
@@ -701,7 +701,7 @@ mod tests {
                 .iter()
                 .map(|f| Prepared::new(&Cone::Circular { mu: mu.clone() }, f))
                 .collect();
-            let circle = crate::signoff::preload_scale(&circles, None, &vs, &f0)
+            let circle = crate::spatial::evaluate::preload_scale(&circles, None, &vs, &f0)
                 .unwrap()
                 .unwrap()
                 .least;

@@ -10,11 +10,11 @@
 //! intervals, each from one quadratic (circular) or O(N) linear terms (pyramid), combined by
 //! O(V·k) exact comparisons of values a + b√d ([`crate::surd::Root`]).
 
-use crate::cones::{Cone, Frame, Prepared, Violated};
-use crate::vertices::{set_vertices, SetVertex, Unbalanced};
+use crate::span::{circular_span, linear_span, Span};
+use crate::spatial::cones::{Cone, Frame, Prepared, Violated};
+use crate::spatial::vertices::{set_vertices, SetVertex, Unbalanced};
+use crate::surd::{RationalSurd, Root};
 use polybound_exact::OrderedField;
-use polybound_signoff::span::{circular_span, linear_span, Span};
-use polybound_signoff::surd::{RationalSurd, Root};
 use polybound_geometry::GraspMatrix;
 use std::cmp::Ordering;
 

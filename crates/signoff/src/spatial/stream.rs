@@ -1,19 +1,17 @@
-//! The three-dimensional sign-off by the stream ([`polybound_signoff::stream`], the engine
+//! The three-dimensional sign-off by the stream ([`crate::stream`], the engine
 //! both dimensions share): a [`Setup3`] as a stream setup (coordinates u, v, n per contact;
 //! circular cones, inscribed pyramids, frictionless contacts) and the streamed results as
 //! the [`Signoff3`] the materialised route gives, holding only the vertices the results
 //! name, with their positions in the full list.
 
-use crate::cones::{Cone, Prepared, Violated};
-use crate::signoff::{
+use crate::spatial::cones::{Cone, Prepared, Violated};
+use crate::spatial::evaluate::{
     lemma_5_1_squared, overall_worst3, Evaluation3, Extremes3, PreloadScale3, Setup3, Signoff3,
     Violation3,
 };
-use crate::vertices::{SetVertex, Unbalanced};
+use crate::spatial::vertices::{SetVertex, Unbalanced};
+use crate::stream::{sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats};
 use polybound_exact::OrderedField;
-use polybound_signoff::stream::{
-    sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats,
-};
 
 /// A 3-D sign-off from the stream: `signoff.vertices` holds the named vertices (in list
 /// order), `index[i]` the 0-based position of `signoff.vertices[i]` in the full list of

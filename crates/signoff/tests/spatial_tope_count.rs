@@ -4,11 +4,11 @@
 //! (parallel and repeated columns), rank-deficient and frictionless grasps, in Q and Q(√3).
 
 use polybound_exact::{parse_number, OrderedField, Quadratic, Rational};
+use polybound_geometry::incremental::{topes, topes_brute_force};
 use polybound_geometry::topes::{tope_count, topes_generic};
 use polybound_geometry::{GraspMatrix as Planar, PointContact};
-use polybound_kernel::{Prepared, Stream};
-use polybound_geometry::incremental::{topes, topes_brute_force};
 use polybound_geometry::{GraspMatrix, SpatialContact};
+use polybound_kernel::{Prepared, Stream};
 
 struct Rng(u64);
 impl Rng {

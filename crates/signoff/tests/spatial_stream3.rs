@@ -9,9 +9,9 @@
 use polybound_exact::{parse_number, OrderedField, Rational};
 use polybound_geometry::linalg::null_space;
 use polybound_geometry::{GraspMatrix, SpatialContact};
-use polybound_spatial_signoff::signoff::{sign_off3, Setup3, Violation3};
-use polybound_spatial_signoff::stream3::stream_sign_off3;
-use polybound_spatial_signoff::{Cone, Frame};
+use polybound_signoff::spatial::evaluate::{sign_off3, Setup3, Violation3};
+use polybound_signoff::spatial::stream::stream_sign_off3;
+use polybound_signoff::spatial::{Cone, Frame};
 
 struct Rng(u64);
 impl Rng {
@@ -236,7 +236,7 @@ fn compare(s: &Setup3<Rational>, what: &str) -> bool {
         f.evaluation.violations, full.evaluation.violations,
         "{what}: violations"
     );
-    let scale = |x: &polybound_spatial_signoff::signoff::Signoff3<Rational>| {
+    let scale = |x: &polybound_signoff::spatial::evaluate::Signoff3<Rational>| {
         x.preload_scale
             .as_ref()
             .unwrap()

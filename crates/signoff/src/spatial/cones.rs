@@ -44,10 +44,10 @@
 //! pyramid; the pyramid's directions are computed once per N (O(N) fixed-point series of
 //! O(1) terms each) and cached.
 
+use crate::surd::{exact_sqrt_in, sign_two_surds};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use polybound_exact::{OrderedField, Rational};
-use polybound_signoff::surd::{exact_sqrt_in, sign_two_surds};
 use std::cmp::Ordering;
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
