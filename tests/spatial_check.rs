@@ -114,7 +114,7 @@ fn squeeze4_wrench_box_summary() {
     let v = json(&o);
     assert_eq!(v["wrench_vertices"], 8);
     // A circular λ over Q, a root of a quadratic: printed exactly (brute-forced in
-    // crates/spatial-signoff/tests/signoff3.rs on random grasps).
+    // crates/signoff/tests/spatial_signoff3.rs on random grasps).
     assert_eq!(v["min_preload_scale"], "3/100+1/50*sqrt(26)");
     insta::assert_snapshot!(stdout(&o));
 }

@@ -10,7 +10,7 @@ use polybound_core::float_signoff::{check_report_strings, float_check_with};
 use polybound_core::{check_report, CheckOptions, Engine};
 use polybound_exact::Rational;
 use polybound_exact::{approx_decimal, parse_number};
-use polybound_model::report::{CheckReport, ContactCheck};
+use polybound_model::report::{CheckReport, ContactCheck, Statistics};
 use polybound_model::Grasp;
 use polybound_signoff::planar::{fast_sign_off_with, FastOptions};
 use polybound_signoff::Setup;
@@ -37,70 +37,22 @@ pub struct CheckArgs {
     /// be read or checked.
     #[arg(long, conflicts_with_all = ["certificate", "summary"])]
     pub batch: bool,
+    /// The exact engine's route: `auto` (the stream where it applies) or `generic`
+    ///
+    /// `auto` streams every basis through the filtered number kernel (no vertex list; every
+    /// file without stiffness knowledge, unless --certificate); `generic` lists every vertex
+    /// in exact field arithmetic, the reference route (slower, and refused by the memory
+    /// guard on large grasps). Both give the same report; only `--summary --json`'s filter
+    /// statistics are the stream's alone.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub route: RouteArg,
 }
 
-/// The sign-off report by the stream (the kernel's filtered basis enumeration, Q and Q(√d))
-/// when it applies — every file without stiffness knowledge — else `None`. `full` also
-/// computes the stiffness witness and the vertex positions the full report prints.
-pub fn fast_report(
-    g: &Grasp<polybound_exact::Quadratic>,
-    full: bool,
-) -> Option<CheckReport<String>> {
-    if polybound_core::stiffness::is_known(g) {
-        return None;
-    }
-    match g.radicand {
-        None => fast_report_in::<Rational>(g, full),
-        Some(_) => fast_report_in::<polybound_exact::Quadratic>(g, full),
-    }
-}
-
-fn fast_report_in<F: polybound_exact::OrderedField>(
-    g: &Grasp<polybound_exact::Quadratic>,
-    full: bool,
-) -> Option<CheckReport<String>> {
-    let s: Setup<F> = polybound_core::check::setup(g, "check").ok()?;
-    let opts = FastOptions {
-        witness: full,
-        positions: full,
-    };
-    let fs = fast_sign_off_with(&s, opts).ok()??;
-    if !full {
-        // Only the verdict and the scales are read (and the extremes' values).
-        let mut r = polybound_core::check::report(g, &s, &with_witness_placeholder(fs.signoff));
-        r.vertex_count = fs.vertex_count;
-        r.witness = None;
-        return Some(r);
-    }
-    let mut r = polybound_core::check::report(g, &s, &fs.signoff);
-    let pos = |i: usize| fs.index[i] + 1;
-    for (c, e) in r.contacts.iter_mut().zip(&fs.signoff.extremes) {
-        c.min_normal_change_at.vertex = pos(e.min_normal_at);
-        c.max_tangential_change_at.vertex = pos(e.max_tangential_at);
-    }
-    if let (Some(w), Some(v)) = (r.witness.as_mut(), fs.signoff.evaluation.worst.as_ref()) {
-        w.vertex = pos(v.vertex);
-    }
-    r.vertex_count = fs.vertex_count;
-    Some(r)
-}
-
-/// The report builder expects a witness for a failure; the summary does not print it, so an
-/// empty one (no stiffness found) stands in.
-fn with_witness_placeholder<F: polybound_exact::OrderedField>(
-    mut r: polybound_signoff::Signoff<F>,
-) -> polybound_signoff::Signoff<F> {
-    if r.evaluation.worst.is_some() && r.stiffness_witness.is_none() {
-        r.stiffness_witness = Some(polybound_signoff::StiffnessWitness {
-            tope: None,
-            stiffness: None,
-            epsilon_exponent: None,
-            response: None,
-            distance: None,
-            tolerance: F::zero(),
-        });
-    }
-    r
+/// `check --route`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum RouteArg {
+    Auto,
+    Generic,
 }
 
 /// Bytes the generic route holds per vertex coordinate, at the least: the exact value in
@@ -176,8 +128,18 @@ fn size_guard(a: &CheckArgs, g: &Grasp<polybound_exact::Quadratic>) -> Result<()
 }
 
 pub fn run(a: CheckArgs) -> Result<u8, String> {
+    if a.common.engine.engine() == Engine::Float && a.route == RouteArg::Generic {
+        return Err(format!(
+            "{}: --route generic is a route of the exact engine: drop --engine float",
+            a.common.file.display()
+        ));
+    }
     if a.batch {
-        return batch::run(&a.common.file, a.common.engine.engine());
+        return batch::run(
+            &a.common.file,
+            a.common.engine.engine(),
+            a.route == RouteArg::Generic,
+        );
     }
     let file = &a.common.file;
     // A three-dimensional file goes to its own module (docs/spatial.md); a planar file
@@ -205,13 +167,18 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
         let fc = float_check_with(&g, super::available_memory() / 2, !a.summary)
             .map_err(core_err(file))?;
         let readable = check_report_strings(&fc.report);
-        return Ok(finish(&a, &g, &fc.report, &readable));
+        return Ok(finish(&a, &g, &fc.report, &readable, None));
     }
-    if a.certificate.is_none() {
-        if let Some(r) = fast_report(&g, !a.summary) {
-            return Ok(finish(&a, &g, &r, &r));
+    if a.certificate.is_none() && a.route == RouteArg::Auto {
+        let streamed =
+            polybound_core::check::stream_report(&g, !a.summary).map_err(core_err(file))?;
+        if let Some((r, stats)) = streamed {
+            return Ok(finish(&a, &g, &r, &r, Some(stats)));
         }
     }
+    // Input errors (a contact without friction) before the size guard.
+    polybound_core::check::setup::<polybound_exact::Quadratic>(&g, "check")
+        .map_err(core_err(file))?;
     size_guard(&a, &g)?;
     let opts = CheckOptions { engine };
     let out = check_report(&g, &opts).map_err(core_err(file))?;
@@ -234,17 +201,19 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
         std::fs::write(path, json)
             .map_err(|e| format!("{}: cannot write the certificate: {e}", path.display()))?;
     }
-    Ok(finish(&a, &g, &out.report, &out.report))
+    Ok(finish(&a, &g, &out.report, &out.report, None))
 }
 
 /// Writes the report (full or summary, text or JSON); the exit code of its verdict. `r` is
 /// the machine report (exact strings, or the float engine's numbers), `readable` the same
-/// report with every value as a string in the input grammar, for the text.
+/// report with every value as a string in the input grammar, for the text; `stats` the
+/// stream's filter statistics when the stream computed it (`--summary --json` prints them).
 fn finish<V: serde::Serialize>(
     a: &CheckArgs,
     g: &Grasp<polybound_exact::Quadratic>,
     r: &CheckReport<V>,
     readable: &CheckReport<String>,
+    stats: Option<Statistics>,
 ) -> u8 {
     match (a.summary, a.common.json) {
         (false, true) => {
@@ -259,7 +228,7 @@ fn finish<V: serde::Serialize>(
             }
         }
         (true, true) => {
-            let s = crate::cmd::report_json(&summary_json(r));
+            let s = crate::cmd::report_json(&summary_json(r, stats));
             crate::cmd::emit(&polybound_core::stiffness::annotate_json(s, g));
         }
         (true, false) => crate::cmd::emit(&summary_text(g, readable)),
@@ -271,9 +240,13 @@ fn finish<V: serde::Serialize>(
     }
 }
 
-/// The `--summary --json` object: counts and extremes only.
-pub fn summary_json<V: serde::Serialize>(r: &CheckReport<V>) -> serde_json::Value {
-    serde_json::json!({
+/// The `--summary --json` object: counts and extremes only, and the filter's statistics
+/// when the stream computed the report.
+pub fn summary_json<V: serde::Serialize>(
+    r: &CheckReport<V>,
+    stats: Option<Statistics>,
+) -> serde_json::Value {
+    let mut v = serde_json::json!({
         "verdict": r.verdict,
         "field": r.field,
         "contacts": r.contacts.len(),
@@ -288,7 +261,11 @@ pub fn summary_json<V: serde::Serialize>(r: &CheckReport<V>) -> serde_json::Valu
             "min_normal_change": c.min_normal_change,
             "max_tangential_change": c.max_tangential_change,
         })).collect::<Vec<_>>(),
-    })
+    });
+    if let Some(st) = stats {
+        v["statistics"] = serde_json::json!(st);
+    }
+    v
 }
 
 /// The `--summary` text: counts and extremes only.
@@ -501,52 +478,59 @@ pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> S
             approx(&w.force[1]),
             w.friction
         );
-        let st = &w.stiffness;
-        if let (true, Some(sigma)) = (st.found, &st.sigma) {
-            let _ = writeln!(
-                s,
-                "  a stiffness that produces it (α coordinates, eq. 25; tope {}, ε = {} × smallest):",
-                st.tope.as_deref().unwrap_or("?"),
-                st.epsilon.as_deref().unwrap_or("?")
-            );
-            let _ = writeln!(
-                s,
-                "    σ = ({})",
-                sigma
-                    .iter()
-                    .map(|x| approx(x))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            );
-            let _ = writeln!(
-                s,
-                "    response within 1 %: max |y(Σ) − y| = {} ≤ {}; the response itself {} the inequality",
-                approx(st.distance.as_deref().unwrap_or("?")),
-                approx(&st.tolerance),
-                if st.response_violates == Some(true) {
-                    "violates"
-                } else {
-                    "does not violate"
-                }
-            );
-        } else {
-            let _ = writeln!(
-                s,
-                "  no stiffness within 1 % of this vertex was found (ε down to 1e-{})",
-                if float {
-                    polybound_core::float_signoff::FLOAT_MAX_EPSILON_EXPONENT
-                } else {
-                    polybound_signoff::witness::MAX_EPSILON_EXPONENT
-                }
-            );
-        }
+        stiffness_lines(&mut s, &w.stiffness, float);
     }
     s
 }
 
+/// The witness's stiffness lines of a text report (planar and 3-D alike).
+pub fn stiffness_lines(
+    s: &mut String,
+    st: &polybound_model::report::StiffnessReport<String>,
+    float: bool,
+) {
+    if let (true, Some(sigma)) = (st.found, &st.sigma) {
+        let _ = writeln!(
+            s,
+            "  a stiffness that produces it (α coordinates, eq. 25; tope {}, ε = {} × smallest):",
+            st.tope.as_deref().unwrap_or("?"),
+            st.epsilon.as_deref().unwrap_or("?")
+        );
+        let _ = writeln!(
+            s,
+            "    σ = ({})",
+            sigma
+                .iter()
+                .map(|x| approx(x))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        let _ = writeln!(
+            s,
+            "    response within 1 %: max |y(Σ) − y| = {} ≤ {}; the response itself {} the inequality",
+            approx(st.distance.as_deref().unwrap_or("?")),
+            approx(&st.tolerance),
+            if st.response_violates == Some(true) {
+                "violates"
+            } else {
+                "does not violate"
+            }
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "  no stiffness within 1 % of this vertex was found (ε down to 1e-{})",
+            if float {
+                polybound_core::float_signoff::FLOAT_MAX_EPSILON_EXPONENT
+            } else {
+                polybound_signoff::witness::MAX_EPSILON_EXPONENT
+            }
+        );
+    }
+}
+
 /// `check --batch`: many grasps on all cores, one JSON line each.
 pub mod batch {
-    use super::fast_report;
     use polybound_core::float_signoff::float_check_with;
     use polybound_core::{check_report, CheckOptions, Engine};
     use rayon::prelude::*;
@@ -586,8 +570,9 @@ pub mod batch {
             .collect())
     }
 
-    /// 0 pass, 1 fail, 2 error; and the JSON line.
-    fn one(item: &Item, engine: Engine) -> (u8, serde_json::Value) {
+    /// 0 pass, 1 fail, 2 error; and the JSON line. `generic`: the exact engine's listing
+    /// route (`--route generic`) instead of the stream.
+    fn one(item: &Item, engine: Engine, generic: bool) -> (u8, serde_json::Value) {
         let start = Instant::now();
         let (name, loaded) = match item {
             Item::File(p) => (p.display().to_string(), crate::cmd::load_any(p)),
@@ -606,6 +591,8 @@ pub mod batch {
                 polybound_model::spatial::AnyGrasp::Spatial(g3) => {
                     let r = if engine == Engine::Float {
                         polybound_core::spatial_float::check_report3_float(&g3)
+                    } else if generic {
+                        polybound_core::spatial_check::check_report3_listed(&g3)
                     } else {
                         polybound_core::spatial_check::check_report3_with(&g3, false)
                     }
@@ -626,8 +613,14 @@ pub mod batch {
                     })
                     .map_err(|e| format!("{name}: {e}"));
             }
-            let r = match fast_report(&g, false) {
-                Some(r) => r,
+            let streamed = if generic {
+                None
+            } else {
+                polybound_core::check::stream_report(&g, false)
+                    .map_err(|e| format!("{name}: {e}"))?
+            };
+            let r = match streamed {
+                Some((r, _)) => r,
                 None => check_report(&g, &CheckOptions { engine })
                     .map(|o| o.report)
                     .map_err(|e| format!("{name}: {e}"))?,
@@ -658,7 +651,7 @@ pub mod batch {
         }
     }
 
-    pub fn run(path: &Path, engine: Engine) -> Result<u8, String> {
+    pub fn run(path: &Path, engine: Engine, generic: bool) -> Result<u8, String> {
         let items = items(path)?;
         let bar = if std::io::stderr().is_terminal() {
             let b = indicatif::ProgressBar::new(items.len() as u64);
@@ -677,7 +670,7 @@ pub mod batch {
         let results: Vec<(u8, serde_json::Value)> = items
             .par_iter()
             .map(|it| {
-                let r = one(it, engine);
+                let r = one(it, engine, generic);
                 bar.inc(1);
                 r
             })

@@ -5,9 +5,10 @@
 
 use super::check::{approx, tuple, CheckArgs};
 use super::core_err;
-use polybound_core::spatial_check::{check_report3_with, CheckReport3, ContactCheck3};
+use polybound_core::spatial_check::{check_report3_streamed, CheckReport3, ContactCheck3};
 use polybound_core::Engine;
 use polybound_exact::{parse_number, OrderedField, Quadratic};
+use polybound_model::report::Statistics;
 use polybound_model::spatial::Grasp3;
 use std::fmt::Write;
 
@@ -19,10 +20,12 @@ pub fn run(a: &CheckArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
     }
     // The float mirror (polybound_float::spatial) fills the same report, its values the
     // doubles' exact p/q text and `"engine": "float"`; not certified.
-    let r = if float {
-        polybound_core::spatial_float::check_report3_float(g)
+    let (r, stats) = if float {
+        polybound_core::spatial_float::check_report3_float(g).map(|r| (r, None))
+    } else if a.route == super::check::RouteArg::Generic {
+        polybound_core::spatial_check::check_report3_listed(g).map(|r| (r, None))
     } else {
-        check_report3_with(g, !a.summary)
+        check_report3_streamed(g, !a.summary)
     }
     .map_err(core_err(file))?;
     if let Some(path) = &a.certificate {
@@ -34,15 +37,16 @@ pub fn run(a: &CheckArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
     match (a.summary, a.common.json) {
         (false, true) => crate::cmd::emit(&crate::cmd::report_json(&r)),
         (false, false) => crate::cmd::emit(&text(g, &r)),
-        (true, true) => crate::cmd::emit(&crate::cmd::report_json(&summary_json(&r))),
+        (true, true) => crate::cmd::emit(&crate::cmd::report_json(&summary_json(&r, stats))),
         (true, false) => crate::cmd::emit(&summary_text(g, &r)),
     }
     Ok(if r.verdict == "pass" { 0 } else { 1 })
 }
 
-/// The `--summary --json` object of a 3-D file: counts and extremes only.
-pub fn summary_json(r: &CheckReport3) -> serde_json::Value {
-    serde_json::json!({
+/// The `--summary --json` object of a 3-D file: counts and extremes only, and the filter's
+/// statistics when the stream computed the report.
+pub fn summary_json(r: &CheckReport3, stats: Option<Statistics>) -> serde_json::Value {
+    let mut v = serde_json::json!({
         "dimension": 3,
         "verdict": r.verdict,
         "field": r.field,
@@ -59,7 +63,11 @@ pub fn summary_json(r: &CheckReport3) -> serde_json::Value {
             "min_normal_change": c.min_normal_change,
             "max_tangential_change_squared": c.max_tangential_change_squared,
         })).collect::<Vec<_>>(),
-    })
+    });
+    if let Some(st) = stats {
+        v["statistics"] = serde_json::json!(st);
+    }
+    v
 }
 
 fn header(s: &mut String, g: &Grasp3<Quadratic>, r: &CheckReport3) {
@@ -272,6 +280,9 @@ pub fn text(g: &Grasp3<Quadratic>, r: &CheckReport3) -> String {
                 .map(|m| format!(", mu = {m}"))
                 .unwrap_or_default()
         );
+        if let Some(st) = &w.stiffness {
+            super::check::stiffness_lines(&mut s, st, false);
+        }
     }
     s
 }

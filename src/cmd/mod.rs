@@ -97,7 +97,7 @@ pub fn load(path: &Path) -> Result<Grasp<polybound_exact::Quadratic>, String> {
     parse_grasp(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-#[allow(dead_code)] // used by the 3-D commands (issue 8, in progress)
+#[allow(dead_code)] // used by the 3-D commands (in progress)
 /// Reads and validates a grasp file of either dimension (docs/spatial.md); the error names
 /// the file. A planar file reads exactly as with [`load`].
 pub fn load_any(path: &Path) -> Result<polybound_model::spatial::AnyGrasp, String> {

@@ -8,7 +8,7 @@ use super::preload::{ObjectiveArg, PreloadArgs};
 use polybound_core::spatial_preload::{preload_report3, Preload3Report};
 use polybound_exact::Quadratic;
 use polybound_model::spatial::Grasp3;
-use polybound_spatial_signoff::synthesis::Objective;
+use polybound_signoff::spatial::synthesis::Objective;
 use std::fmt::Write;
 
 pub fn run(a: &PreloadArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {

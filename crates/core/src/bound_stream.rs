@@ -1,4 +1,4 @@
-//! `bound --json` written piece by piece (issue 7: large reports stream).
+//! `bound --json` written piece by piece (large reports stream).
 //!
 //! The report of [`crate::bound_report`] holds every piece with its own vertex list: at
 //! k = 40 some 3·10⁷ vertex entries of 80 values, more than this machine's memory. Here the

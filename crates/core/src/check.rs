@@ -6,7 +6,7 @@ use crate::{grasp_matrix, CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::report::{
     AttainedAt, Certificate, CertificateContact, CertificateVertex, CertificateWitness,
-    CheckReport, CheckWitness, ContactCheck, StiffnessReport,
+    CheckReport, CheckWitness, ContactCheck, Statistics, StiffnessReport,
 };
 use polybound_model::{coordinate_labels, Grasp, WrenchSet};
 use polybound_signoff::{sign_off, Setup, Signoff, Unbalanced};
@@ -252,4 +252,84 @@ pub fn certificate<F: OrderedField>(
         }),
         min_preload_scale: r.preload_scale.as_ref().map(|p| p.least.exact_string()),
     }
+}
+
+/// The sign-off report by the stream (the kernel's filtered basis enumeration, Q and Q(√d))
+/// with its filter statistics, when it applies — every file without stiffness knowledge —
+/// else `Ok(None)`. `full` also computes the stiffness witness and the vertex positions the
+/// full report prints. Input errors (a contact without friction) and an unbalanced wrench
+/// are errors here, with the generic route's messages, so that they come before any size
+/// guard of a caller.
+pub fn stream_report(
+    g: &Grasp<polybound_exact::Quadratic>,
+    full: bool,
+) -> Result<Option<(CheckReport<String>, Statistics)>, CoreError> {
+    if crate::stiffness::is_known(g) {
+        return Ok(None);
+    }
+    match g.radicand {
+        None => stream_report_in::<Rational>(g, full),
+        Some(_) => stream_report_in::<polybound_exact::Quadratic>(g, full),
+    }
+}
+
+fn stream_report_in<F: polybound_exact::OrderedField>(
+    g: &Grasp<polybound_exact::Quadratic>,
+    full: bool,
+) -> Result<Option<(CheckReport<String>, Statistics)>, CoreError> {
+    let s: Setup<F> = setup(g, "check")?;
+    let opts = polybound_signoff::planar::FastOptions {
+        witness: full,
+        positions: full,
+    };
+    let Some(fs) = polybound_signoff::planar::fast_sign_off_with(&s, opts)
+        .map_err(|e| unbalanced_error(g, &e))?
+    else {
+        return Ok(None);
+    };
+    let stats = statistics(&fs.stats);
+    if !full {
+        // Only the verdict and the scales are read (and the extremes' values).
+        let mut r = report(g, &s, &with_witness_placeholder(fs.signoff));
+        r.vertex_count = fs.vertex_count;
+        r.witness = None;
+        return Ok(Some((r, stats)));
+    }
+    let mut r = report(g, &s, &fs.signoff);
+    let pos = |i: usize| fs.index[i] + 1;
+    for (c, e) in r.contacts.iter_mut().zip(&fs.signoff.extremes) {
+        c.min_normal_change_at.vertex = pos(e.min_normal_at);
+        c.max_tangential_change_at.vertex = pos(e.max_tangential_at);
+    }
+    if let (Some(w), Some(v)) = (r.witness.as_mut(), fs.signoff.evaluation.worst.as_ref()) {
+        w.vertex = pos(v.vertex);
+    }
+    r.vertex_count = fs.vertex_count;
+    Ok(Some((r, stats)))
+}
+
+/// The report's view of the stream's counters (the schedule-independent ones).
+pub fn statistics(s: &polybound_signoff::stream::StreamStats) -> Statistics {
+    Statistics {
+        bases: s.bases,
+        filter_failures: s.exact_solves,
+    }
+}
+
+/// The report builder expects a witness for a failure; the summary does not print it, so an
+/// empty one (no stiffness found) stands in.
+fn with_witness_placeholder<F: polybound_exact::OrderedField>(
+    mut r: polybound_signoff::Signoff<F>,
+) -> polybound_signoff::Signoff<F> {
+    if r.evaluation.worst.is_some() && r.stiffness_witness.is_none() {
+        r.stiffness_witness = Some(polybound_signoff::StiffnessWitness {
+            tope: None,
+            stiffness: None,
+            epsilon_exponent: None,
+            response: None,
+            distance: None,
+            tolerance: F::zero(),
+        });
+    }
+    r
 }

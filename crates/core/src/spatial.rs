@@ -1,4 +1,4 @@
-//! `polybound bound` for three-dimensional files (issue 8): the exact bound P̄ of a
+//! `polybound bound` for three-dimensional files: the exact bound P̄ of a
 //! [`Grasp3`] as the report of docs/spatial.md "bound" — SPEC's planar bound report with
 //! labels u/v/n, `"dimension": 3` and the tangent frame of every contact.
 //!

@@ -1,5 +1,5 @@
 //! `polybound check` for a three-dimensional file: the exact sign-off of
-//! `polybound-spatial-signoff` (set vertices, extremes, closed-cone verdict, least preload
+//! `polybound_signoff::spatial` (set vertices, extremes, closed-cone verdict, least preload
 //! scale, squared rule (18), witness) as a report with SPEC's planar keys where they mean
 //! the same (docs/spatial.md, "`check`"). Here the field is chosen — Q, or Q(√d) when the
 //! file has a square root — and values are written out as exact strings.
@@ -11,13 +11,14 @@ use crate::spatial_certificate::{cone_name, cones_and_frames, unbalanced_error3}
 use crate::spatial_common::{grasp_matrix3, labels3};
 use crate::CoreError;
 use polybound_exact::{OrderedField, Quadratic, Rational};
-use polybound_model::report::AttainedAt;
+use polybound_model::report::{AttainedAt, Statistics, StiffnessReport};
 use polybound_model::spatial::Grasp3;
-use polybound_signoff::spatial::cones::Frame;
+use polybound_signoff::spatial::cones::{Frame, Prepared};
 use polybound_signoff::spatial::evaluate::{
     alpha_of, root_text, sign_off3, ScaleError, Setup3, Signoff3,
 };
 use polybound_signoff::spatial::stream::stream_sign_off3;
+use polybound_signoff::witness::{stiffness_witness, StiffnessWitness};
 use serde::Serialize;
 
 /// `polybound check --json` for a three-dimensional file. SPEC's planar keys first (same
@@ -116,6 +117,11 @@ pub struct CheckWitness3 {
     /// The same force as a world vector α_u u + α_v v + α_n n.
     pub world_force: Vec<String>,
     pub friction: Option<String>,
+    /// A stiffness that produces (within 1 %) this force change, as in the planar report
+    /// (α coordinates; σ = 0 on a frictionless contact's tangential coordinates). Not in
+    /// `--summary`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stiffness: Option<StiffnessReport<String>>,
 }
 
 /// Signs the 3-D file's grasp off over its wrench set (exact engine): by the stream
@@ -126,6 +132,15 @@ pub fn check_report3_with(
     g: &Grasp3<Quadratic>,
     positions: bool,
 ) -> Result<CheckReport3, CoreError> {
+    check_report3_streamed(g, positions).map(|(r, _)| r)
+}
+
+/// [`check_report3_with`] with the stream's filter statistics (`None` when the listing
+/// route answered).
+pub fn check_report3_streamed(
+    g: &Grasp3<Quadratic>,
+    positions: bool,
+) -> Result<(CheckReport3, Option<Statistics>), CoreError> {
     match g.radicand {
         None => {
             let gq = g.convert::<Rational>().ok_or_else(|| {
@@ -150,9 +165,9 @@ pub fn check_report3_listed(g: &Grasp3<Quadratic>) -> Result<CheckReport3, CoreE
             let gq = g.convert::<Rational>().ok_or_else(|| {
                 CoreError::at("", "internal: a value outside Q in a rational file")
             })?;
-            check_in(&gq, g, None)
+            check_in(&gq, g, None).map(|(r, _)| r)
         }
-        Some(_) => check_in(g, g, None),
+        Some(_) => check_in(g, g, None).map(|(r, _)| r),
     }
 }
 
@@ -182,17 +197,35 @@ fn check_in<F: OrderedField>(
     g: &Grasp3<F>,
     file: &Grasp3<Quadratic>,
     stream: Option<bool>,
-) -> Result<CheckReport3, CoreError> {
+) -> Result<(CheckReport3, Option<Statistics>), CoreError> {
     let s = setup3(g)?;
     if let Some(positions) = stream {
         let streamed = stream_sign_off3(&s, positions).map_err(|e| unbalanced_error3(file, &e))?;
         if let Some(st) = streamed {
-            return report3_at(g, &s, &st.signoff, &st.index, st.vertex_count);
+            let witness = positions
+                .then(|| stiffness_witness3(&s, &st.signoff))
+                .flatten();
+            let r = report3_at(g, &s, &st.signoff, &st.index, st.vertex_count, witness)?;
+            return Ok((r, Some(crate::check::statistics(&st.stats))));
         }
     }
     let r = sign_off3(&s).map_err(|e| unbalanced_error3(file, &e))?;
     let index: Vec<usize> = (0..r.vertices.len()).collect();
-    report3_at(g, &s, &r, &index, r.vertices.len())
+    let witness = stiffness_witness3(&s, &r);
+    Ok((
+        report3_at(g, &s, &r, &index, r.vertices.len(), witness)?,
+        None,
+    ))
+}
+
+/// The stiffness realising the worst violation's vertex (docs/signoff.md, "witness").
+fn stiffness_witness3<F: OrderedField>(
+    s: &Setup3<F>,
+    r: &Signoff3<F>,
+) -> Option<StiffnessWitness<F>> {
+    let v = r.evaluation.worst.as_ref()?;
+    let vx = &r.vertices[v.vertex];
+    Some(stiffness_witness(&s.grasp, &vx.y, &s.wrenches[vx.wrench]))
 }
 
 /// Why a λ cannot be printed in a Q(√d) file.
@@ -212,7 +245,7 @@ pub fn report3<F: OrderedField>(
     r: &Signoff3<F>,
 ) -> Result<CheckReport3, CoreError> {
     let index: Vec<usize> = (0..r.vertices.len()).collect();
-    report3_at(g, s, r, &index, r.vertices.len())
+    report3_at(g, s, r, &index, r.vertices.len(), stiffness_witness3(s, r))
 }
 
 /// [`report3`] of a sign-off whose `vertices` are the named ones: `index[i]` is the
@@ -223,6 +256,7 @@ pub fn report3_at<F: OrderedField>(
     r: &Signoff3<F>,
     index: &[usize],
     vertex_count: usize,
+    stiffness: Option<StiffnessWitness<F>>,
 ) -> Result<CheckReport3, CoreError> {
     let k = s.contacts();
     let f0 = s.preload_or_zero();
@@ -308,6 +342,27 @@ pub fn report3_at<F: OrderedField>(
             force: strings(a),
             world_force: strings(&world),
             friction: s.cones[v.contact].mu().map(|m| m.exact_string()),
+            stiffness: stiffness.as_ref().map(|sw| {
+                let prepared = Prepared::new(&s.cones[v.contact], &s.frames[v.contact]);
+                let response_violates = sw.response.as_ref().map(|y| {
+                    let i = v.contact;
+                    let a: [F; 3] = std::array::from_fn(|t| f0[i][t].clone() + &y[3 * i + t]);
+                    prepared.fails(v.inequality, &a)
+                });
+                StiffnessReport {
+                    found: sw.found(),
+                    tope: sw.tope.as_ref().map(|t| t.to_string()),
+                    sigma: sw
+                        .stiffness
+                        .as_ref()
+                        .map(|v| v.iter().map(|x| x.exact_string()).collect()),
+                    epsilon: sw.epsilon_exponent.map(|e| format!("1e-{e}")),
+                    response: sw.response.as_ref().map(|v| strings(v)),
+                    distance: sw.distance.as_ref().map(|x| x.exact_string()),
+                    tolerance: sw.tolerance.exact_string(),
+                    response_violates,
+                }
+            }),
         }
     });
     Ok(CheckReport3 {

@@ -1,4 +1,4 @@
-//! What every three-dimensional report shares (issue 8): the engine's view of a
+//! What every three-dimensional report shares: the engine's view of a
 //! [`Grasp3`], coordinate labels, the balance test with its error.
 
 use crate::CoreError;

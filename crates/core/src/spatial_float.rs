@@ -1,4 +1,4 @@
-//! The float mirror for three-dimensional files (issue 8): a `Grasp3<Quadratic>` rounded to
+//! The float mirror for three-dimensional files: a `Grasp3<Quadratic>` rounded to
 //! f64 at the float engine's door, and the plain results of `polybound_float::spatial`
 //! ([`float_bound3`], [`float_check3`]) that the cross-check compares with the exact
 //! engine and that `--engine float` reports are built from.
@@ -344,6 +344,8 @@ pub fn check_report3_float(
             force: texts(&a),
             world_force: texts(&world),
             friction: (!ct.frictionless).then(|| float_text(s.friction[v.contact])),
+            // The float mirror computes no stiffness witness in 3-D.
+            stiffness: None,
         }
     });
     Ok(CheckReport3 {

@@ -1,5 +1,5 @@
 //! `polybound preload` for a three-dimensional file: the least scale of the file's preload
-//! and an optimal equilibrium preload (`polybound-spatial-signoff::synthesis`), as a report
+//! and an optimal equilibrium preload (`polybound_signoff::spatial::synthesis`), as a report
 //! mirroring the planar one (`"dimension": 3`, three components per contact).
 //!
 //! The optimal preload is an LP, so it is computed over linear cones: a circular cone is

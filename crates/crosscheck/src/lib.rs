@@ -9,9 +9,11 @@
 //!   (the margin), which decides whether a disagreement is a bug or expected.
 //! - [`compare`]: runs both engines and compares topes, pieces (signs, dimensions,
 //!   facets) and vertices (one-to-one [`matching`], worst relative error).
+//! - [`families`]: generated grasp files (integer, 4-decimal CAD, Q(√3), 2-D and 3-D) for
+//!   the benchmarks.
 //! - [`report`]: markdown table and JSON, with the parameter at which float stops agreeing.
 //!
-//! - [`spatial`]: the same for three-dimensional grasps (issue 8): fixtures3d, generated
+//! - [`spatial`]: the same for three-dimensional grasps: fixtures3d, generated
 //!   and near-parallel 3-D grasps, exact `polybound-spatial` against `polybound_float::spatial`.
 //!
 //! The binary `polybound-crosscheck` runs a sweep and prints the report; see
@@ -20,6 +22,7 @@
 pub mod cases;
 pub mod compare;
 pub mod conditioning;
+pub mod families;
 pub mod matching;
 pub mod report;
 pub mod rng;

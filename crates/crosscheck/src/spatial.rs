@@ -1,6 +1,6 @@
-//! The three-dimensional cross-check (issue 8): the exact 3-D engine (`polybound-spatial`
+//! The three-dimensional cross-check: the exact 3-D engine (`polybound-geometry`
 //! topes and basic solutions, the exact circular-cone verdict of
-//! `polybound-spatial-signoff`) against the f64 mirror (`polybound_float::spatial`, reached
+//! `polybound_signoff::spatial`) against the f64 mirror (`polybound_float::spatial`, reached
 //! through `polybound_core::spatial_float` exactly as `--engine float` reaches it), on the
 //! 3-D fixtures and on seeded generated grasps.
 //!

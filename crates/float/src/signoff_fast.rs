@@ -80,7 +80,7 @@
 //! O(`LOW`) when it is among the least slacks so far), O(k) state per thread besides the
 //! degenerate set; the stiffness witness is the route's own (topes, O(k³)), and the
 //! degenerate clusters cost O(g²) per group of g distinct values. The declines only make
-//! the fast path answer less often: `tests/signoff_fast.rs` compares both routes.
+//! the fast path answer less often: `crates/crosscheck/tests/float_signoff_fast.rs` compares both routes.
 
 use crate::prepare::Prepared;
 use crate::signoff::{

@@ -1,4 +1,4 @@
-//! The f64 mirror of the three-dimensional engine (`polybound-spatial`, issue 8): the
+//! The f64 mirror of the three-dimensional engine (`polybound-spatial`): the
 //! grasp matrix Ḡ (6 × 3k), its rank, the basic solutions and distinct vertices of P̄, the
 //! topes of the arrangement {q ∈ R⁶ : ḡ_j · q = 0}, the pieces of P̄ with their dimensions and
 //! facets, −Ḡ†w, and the sign-off with circular

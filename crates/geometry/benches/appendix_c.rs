@@ -1,7 +1,7 @@
 //! The paper's Appendix C (`appendix_c::touching_lists`: topes, one LP per tope, 2k LPs
 //! per occupied tope; lists of touching hyperplanes, no vertices) against polybound's
 //! basis route (`bound(…, Algorithm::Basis)`: pieces, true facets and vertices), on the
-//! generated grasps of benches/bound.rs, k = 5, 10, 20 (issue 7). k = 40 takes minutes per
+//! generated grasps of benches/bound.rs, k = 5, 10, 20. k = 40 takes minutes per
 //! run for Appendix C, too long for criterion's ten samples: `examples/appendix_c_once.rs`
 //! times one run of each there. Results: docs/performance.md.
 //!

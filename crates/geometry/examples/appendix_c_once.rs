@@ -1,7 +1,7 @@
 //! One timed run each of the paper's Appendix C (`appendix_c::touching_lists`) and of
 //! polybound's lean basis route (`lean::lean_bound`: topes, basic solutions, every piece
 //! described) on the generated grasp of benches/appendix_c.rs, for k where criterion's ten
-//! samples take too long (issue 7; docs/performance.md records the output).
+//! samples take too long (docs/performance.md records the output).
 //!
 //! Run: `cargo run --release -p polybound-geometry --example appendix_c_once -- 40`.
 

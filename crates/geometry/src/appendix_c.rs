@@ -1,4 +1,4 @@
-//! The paper's Appendix C, step by step, for benchmarking against (issue 7).
+//! The paper's Appendix C, step by step, for benchmarking against.
 //!
 //! Steps 2–5 (the cells of the great-circle arrangement and their sign vectors Z_i) are
 //! [`crate::topes::topes`] (the sweep). Step 6 calls ASK(2k, U, Z_i) per tope: U ∩ K̄_{Z_i}

@@ -1,4 +1,4 @@
-//! P̄ without per-piece vertex lists, for reports too large to hold (issue 7).
+//! P̄ without per-piece vertex lists, for reports too large to hold.
 //!
 //! [`crate::bound`] gives every piece its own copy of its vertices: Σ over pieces of their
 //! vertex counts × 2k values, which at k = 40 is some 3·10⁷ vertex entries — more than this

@@ -1,4 +1,4 @@
-//! The three fixed grasps of issue 8 at the engine level: triangle-embedded reproduces the
+//! The three fixed grasps at the engine level: triangle-embedded reproduces the
 //! planar bound on its planar coordinates; the tripod's bound is derived by hand; box4
 //! against the brute-force routes.
 

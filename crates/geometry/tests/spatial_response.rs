@@ -1,4 +1,4 @@
-//! Random stiffness sampling (issue 8): every eq. (25) response with a random positive
+//! Random stiffness sampling: every eq. (25) response with a random positive
 //! diagonal Σ lies in P̄, and responses with Σ concentrated on a basis approach the
 //! vertices.
 

@@ -110,6 +110,9 @@ impl<A, const W: usize, T: Fn(&mut A, &Sv<W>) + Sync> Sink<A, W> for T {
 /// How often the filter could not decide (statistics for reports and benchmarks).
 #[derive(Debug, Default)]
 pub struct Stats {
+    /// Bases the enumeration visited at the last level (each one the filter tried, exactly
+    /// singular ones included).
+    pub bases: AtomicU64,
     /// Bases whose signs needed the exact solver.
     pub exact_solves: AtomicU64,
     /// Comparisons of coordinates that needed the exact solver.
@@ -346,6 +349,9 @@ impl<const W: usize> Stream<W> {
         let r = R;
         let p = &self.prep;
         let lv = &levels[l];
+        self.stats
+            .bases
+            .fetch_add(range.len() as u64, AtomicOrdering::Relaxed);
         // Leaf vectors: X_i · v is the determinant with v appended to form i.
         let mut x = [[0.0f64; W]; MAX_RANK];
         for i in 0..r {

@@ -11,7 +11,7 @@ use serde_json::{Map, Value};
 use std::fmt;
 
 /// Most contacts a file may have. The limit bounds what a file can ask for, not the work:
-/// grasps with hundreds of contacts are a use case (issue 7: topes to k = 400, `check` at
+/// grasps with hundreds of contacts are a use case (topes to k = 400, `check` at
 /// k = 200), while the exact work of `check` and `bound` grows much faster than k. That work
 /// is bounded by the global `--timeout` (exit 2 with a message), and the size of `bound`'s
 /// report by its own guard (`size_guard` in `src/cmd/bound.rs`: `--summary` past half the

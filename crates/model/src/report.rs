@@ -69,6 +69,16 @@ pub struct CheckReport<V> {
     pub violations: usize,
 }
 
+/// How the exact route's f64 filter fared (`check --summary --json`, docs/kernel.md): the
+/// bases the stream visited and how many of them the filter could not decide, so that their
+/// signs were computed in exact integer arithmetic. Both counts are independent of the
+/// thread schedule.
+#[derive(Serialize, Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Statistics {
+    pub bases: u64,
+    pub filter_failures: u64,
+}
+
 /// One contact of a check report.
 #[derive(Serialize, Debug, Clone, PartialEq)]
 pub struct ContactCheck<V> {

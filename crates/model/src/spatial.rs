@@ -1,4 +1,4 @@
-//! The three-dimensional grasp file (issue 8; docs/spatial.md): the planar file of SPEC.md
+//! The three-dimensional grasp file (docs/spatial.md): the planar file of SPEC.md
 //! with 3-vectors, `"dimension": 3` (or inferred from the vectors; mixing is an error), an
 //! optional tangent frame per contact and a wrench (f, τ) ∈ R⁶.
 //!

@@ -11,8 +11,18 @@
 //!
 //! σ is reported in α coordinates (V = −ΣḠᵀq̇ on α components). Values outside Q (in a
 //! Q(√d) file) are rounded to 15 significant digits, which the 1 % test then covers.
+//!
+//! Planar and spatial alike. The tope and p: in the plane the first tope of the sorted
+//! list that y conforms to (the great-circle sweep) and its interior point by the LP's dual;
+//! in any dimension ([`cell_of`]) p from exact LPs: strictly on the side −sign(y_j) of
+//! every support hyperplane (s ḡ_j·p ≥ 1), then, in order, strictly on one side of every
+//! other hyperplane that p lies on (the positive side when the LP allows it) — every
+//! hyperplane through p meets the open cell, so one side always remains — and X is
+//! −sign(ḡ·p). An inactive coordinate (a frictionless contact's tangential one) gets σ = 0:
+//! it transmits no force.
 
 use polybound_exact::{approx_decimal, parse_number, OrderedField, Rational};
+use polybound_geometry::incremental::strict_point;
 use polybound_geometry::linalg::solve_square;
 use polybound_geometry::response::response;
 use polybound_geometry::topes::{first_conforming_tope, interior_point, interior_point_lp, topes};
@@ -77,10 +87,10 @@ fn max_abs<F: OrderedField>(v: impl Iterator<Item = F>) -> F {
 /// the same point either way), and eq. (25) per ε from Ḡ diag(σ) Ḡᵀ = Σ_supp σ_j ḡ_jḡ_jᵀ +
 /// ε (ḠḠᵀ − Σ_supp ḡ_jḡ_jᵀ), O(1) per ε after one O(k) pass. The result equals
 /// [`stiffness_witness_reference`]'s.
-pub fn stiffness_witness<F: OrderedField>(
-    g: &GraspMatrix<F>,
+pub fn stiffness_witness<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
     y: &[F],
-    w: &[F; 3],
+    w: &[F; W],
 ) -> StiffnessWitness<F> {
     let size = max_abs(y.iter().cloned());
     let hundred = F::from_i64(100);
@@ -97,20 +107,14 @@ pub fn stiffness_witness<F: OrderedField>(
         distance: None,
         tolerance,
     };
-    let signs = SignVector::of(y);
-    // The first conforming tope of the sorted list, found without writing the list out.
-    let Some(x) = first_conforming_tope(g, &signs) else {
+    let Some((x, p)) = cell_of(g, y) else {
         return out;
     };
-    out.tope = Some(x.clone());
-    let Some(p) = interior_point(g, &x.negated()) else {
+    out.tope = Some(x);
+    let Some(p) = p else {
         return out;
     };
-    let gp: Vec<F> = g
-        .columns
-        .iter()
-        .map(|c| c[0].clone() * &p[0] + c[1].clone() * &p[1] + c[2].clone() * &p[2])
-        .collect();
+    let gp: Vec<F> = g.columns.iter().map(|c| dot(c, &p)).collect();
     // σ on the support of y (positive: sign y_j = X_j = −sign ḡ_j·p).
     let support: Vec<Option<Rational>> = y
         .iter()
@@ -134,7 +138,12 @@ pub fn stiffness_witness<F: OrderedField>(
         eps /= &ten;
         let sigma: Vec<Rational> = support
             .iter()
-            .map(|s| s.clone().unwrap_or_else(|| eps.clone()))
+            .zip(&g.active)
+            .map(|(s, &active)| match s {
+                Some(s) => s.clone(),
+                None if active => eps.clone(),
+                None => Rational::from_i64(0),
+            })
             .collect();
         let sigma_f: Vec<F> = sigma.iter().map(F::from_rational).collect();
         let eps_f = F::from_rational(&eps);
@@ -151,6 +160,67 @@ pub fn stiffness_witness<F: OrderedField>(
         return out;
     }
     out
+}
+
+fn dot<F: OrderedField, const W: usize>(c: &[F; W], p: &[F; W]) -> F {
+    c.iter().zip(p).fold(
+        F::zero(),
+        |s, (a, b)| if a.is_zero() { s } else { s + a.clone() * b },
+    )
+}
+
+/// A tope X that y conforms to and a point strictly inside the cell of −X (module doc);
+/// the point is `None` when the interior-point LP fails (a logic error), the whole `None`
+/// when no tope is found.
+fn cell_of<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
+    y: &[F],
+) -> Option<(SignVector, Option<[F; W]>)> {
+    let signs = SignVector::of(y);
+    if W == 3 {
+        // The planar route: the first conforming tope of the sorted list, found without
+        // writing the list out, and the interior point by the 4-row dual.
+        let planar = GraspMatrix::<F, 3>::from_columns(
+            g.columns
+                .iter()
+                .map(|c| [c[0].clone(), c[1].clone(), c[2].clone()])
+                .collect(),
+        );
+        let x = first_conforming_tope(&planar, &signs)?;
+        let p = interior_point(&planar, &x.negated())
+            .map(|p| std::array::from_fn(|i| if i < 3 { p[i].clone() } else { F::zero() }));
+        return Some((x, p));
+    }
+    let hyps = g.hyperplanes();
+    let mut sides: Vec<(usize, i8)> = hyps
+        .iter()
+        .filter(|&&j| !y[j].is_zero())
+        .map(|&j| (j, if y[j].is_positive() { -1 } else { 1 }))
+        .collect();
+    let mut p = strict_point(g, &sides)?;
+    for &j in &hyps {
+        if !y[j].is_zero() || !dot(&g.columns[j], &p).is_zero() {
+            continue;
+        }
+        let mut with = sides.clone();
+        with.push((j, 1));
+        let q = match strict_point(g, &with) {
+            Some(q) => {
+                sides = with;
+                q
+            }
+            None => {
+                sides.push((j, -1));
+                strict_point(g, &sides)?
+            }
+        };
+        p = q;
+    }
+    let mut x = vec![0i8; g.dim()];
+    for &j in &hyps {
+        x[j] = -polybound_geometry::signs::sign_of(&dot(&g.columns[j], &p));
+    }
+    Some((SignVector(x), Some(p)))
 }
 
 /// [`stiffness_witness`] the direct way (all topes written out, the primal LP for the
@@ -224,27 +294,31 @@ pub fn stiffness_witness_reference<F: OrderedField>(
     out
 }
 
-/// Ḡ diag(σ) Ḡᵀ for σ_j fixed on a support and σ_j = ε elsewhere, split as
-/// `support + ε · rest` so that each ε costs O(1) field operations.
+/// Ḡ diag(σ) Ḡᵀ for σ_j fixed on a support and σ_j = ε elsewhere (0 on inactive
+/// coordinates), split as `support + ε · rest` so that each ε costs O(W²) field operations,
+/// solved on rank(Ḡ) independent rows.
 struct SplitGram<F> {
-    support: [[F; 3]; 3],
-    rest: [[F; 3]; 3],
+    rows: Vec<usize>,
+    support: Vec<Vec<F>>,
+    rest: Vec<Vec<F>>,
 }
 
 impl<F: OrderedField> SplitGram<F> {
-    fn new(g: &GraspMatrix<F>, sigma: &[Option<F>]) -> Self {
-        let z = || {
-            [
-                [F::zero(), F::zero(), F::zero()],
-                [F::zero(), F::zero(), F::zero()],
-                [F::zero(), F::zero(), F::zero()],
-            ]
+    fn new<const W: usize>(g: &GraspMatrix<F, W>, sigma: &[Option<F>]) -> Self {
+        let rows = if W == 3 && g.rank() == 3 {
+            vec![0, 1, 2]
+        } else {
+            g.independent_rows()
         };
-        let (mut support, mut rest) = (z(), z());
-        for (c, s) in g.columns.iter().zip(sigma) {
-            for a in 0..3 {
-                for b in 0..3 {
-                    let p = c[a].clone() * &c[b];
+        let r = rows.len();
+        let (mut support, mut rest) = (vec![vec![F::zero(); r]; r], vec![vec![F::zero(); r]; r]);
+        for ((c, s), &active) in g.columns.iter().zip(sigma).zip(&g.active) {
+            if !active {
+                continue;
+            }
+            for (a, &ra) in rows.iter().enumerate() {
+                for (b, &rb) in rows.iter().enumerate() {
+                    let p = c[ra].clone() * &c[rb];
                     match s {
                         Some(s) => support[a][b] = support[a][b].clone() + &(p * s),
                         None => rest[a][b] = rest[a][b].clone() + &p,
@@ -252,16 +326,20 @@ impl<F: OrderedField> SplitGram<F> {
                 }
             }
         }
-        SplitGram { support, rest }
+        SplitGram {
+            rows,
+            support,
+            rest,
+        }
     }
 
     /// The eq.-(25) response if it exists and is within `tol` of `y` in the max norm.
-    fn response_within(
+    fn response_within<const W: usize>(
         &self,
-        g: &GraspMatrix<F>,
+        g: &GraspMatrix<F, W>,
         sigma: &[F],
         eps: &F,
-        w: &[F; 3],
+        w: &[F; W],
         y: &[F],
         tol: &F,
     ) -> Option<Vec<F>> {
@@ -272,8 +350,12 @@ impl<F: OrderedField> SplitGram<F> {
         };
         let r = |j: usize| {
             let c = &g.columns[j];
-            -(sigma[j].clone()
-                * &(c[0].clone() * &q[0] + c[1].clone() * &q[1] + c[2].clone() * &q[2]))
+            let d = self
+                .rows
+                .iter()
+                .zip(&q)
+                .fold(F::zero(), |s, (&a, qa)| s + c[a].clone() * qa);
+            -(sigma[j].clone() * &d)
         };
         // The support first: while ε is too large, those are the coordinates out of the
         // tolerance (off the support the response is O(ε)), so a rejected ε costs O(1)
@@ -297,15 +379,17 @@ impl<F: OrderedField> SplitGram<F> {
         )
     }
 
-    /// q with Ḡ diag(σ) Ḡᵀ q = w, if that matrix is nonsingular.
-    fn solve(&self, eps: &F, w: &[F; 3]) -> Option<Vec<F>> {
-        let k: Vec<Vec<F>> = (0..3)
+    /// q with the split Gram matrix times q = w (on the rows), if it is nonsingular.
+    fn solve<const W: usize>(&self, eps: &F, w: &[F; W]) -> Option<Vec<F>> {
+        let r = self.rows.len();
+        let k: Vec<Vec<F>> = (0..r)
             .map(|a| {
-                (0..3)
+                (0..r)
                     .map(|b| self.support[a][b].clone() + &(self.rest[a][b].clone() * eps))
                     .collect()
             })
             .collect();
-        solve_square(&k, w)
+        let rhs: Vec<F> = self.rows.iter().map(|&a| w[a].clone()).collect();
+        solve_square(&k, &rhs)
     }
 }

@@ -297,3 +297,61 @@ fn inscribed_pyramids() {
 fn frictionless_and_circular_mixed() {
     sweep(Kind::Mixed, false, 4, 40);
 }
+
+/// The 3-D stiffness witness: for failing grasps, the reported σ is positive on every active
+/// coordinate and 0 on inactive ones, its eq.-(25) response — recomputed here from Ḡ, σ and
+/// w by `GraspMatrix::response` — is the reported one and lies within 1 % of the vertex,
+/// and the tope is one the vertex conforms to.
+#[test]
+fn stiffness_witness_reproduces_the_failing_vertex() {
+    use polybound_signoff::witness::stiffness_witness;
+    let mut g = Rng(77);
+    let (mut checked, mut found) = (0, 0);
+    for _ in 0..300 {
+        if checked >= 25 {
+            break;
+        }
+        let k = g.int(2, 4) as usize;
+        let kind = [Kind::Circular, Kind::Mixed][g.int(0, 1) as usize];
+        let Some(s) = setup(&mut g, kind, k, false) else {
+            continue;
+        };
+        let Some(st) = stream_sign_off3(&s, false).expect("balanced") else {
+            continue;
+        };
+        let Some(v) = st.signoff.evaluation.worst.as_ref() else {
+            continue;
+        };
+        let vx = &st.signoff.vertices[v.vertex];
+        let w = &s.wrenches[vx.wrench];
+        let sw = stiffness_witness(&s.grasp, &vx.y, w);
+        checked += 1;
+        let x = sw.tope.as_ref().expect("a tope");
+        assert!(
+            polybound_geometry::SignVector::of(&vx.y).conforms_to(x),
+            "tope {x} vs {:?}",
+            vx.y
+        );
+        let Some(sigma) = &sw.stiffness else { continue };
+        found += 1;
+        for (j, sj) in sigma.iter().enumerate() {
+            if s.grasp.active[j] {
+                assert!(sj.is_positive(), "σ_{j} = {sj}");
+            } else {
+                assert!(sj.is_zero(), "inactive σ_{j} = {sj}");
+            }
+        }
+        let resp = s.grasp.response(sigma, w).expect("a response");
+        assert_eq!(Some(&resp), sw.response.as_ref());
+        let dist = resp
+            .iter()
+            .zip(&vx.y)
+            .map(|(a, b)| (a.clone() - b).abs())
+            .fold(Rational::from_i64(0), |m, d| if d > m { d } else { m });
+        assert!(dist <= sw.tolerance, "{dist} > {}", sw.tolerance);
+    }
+    assert!(
+        checked >= 20 && found * 10 >= checked * 9,
+        "{found} of {checked} found"
+    );
+}

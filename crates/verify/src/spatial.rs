@@ -1,6 +1,6 @@
 //! Independent re-check of a three-dimensional sign-off certificate (docs/spatial.md,
 //! "Certificates"). Like the planar verifier it shares no code with the engine
-//! (`polybound-spatial`, `polybound-spatial-signoff`, `polybound-geometry`,
+//! (`polybound-geometry`, `polybound-signoff`,
 //! `polybound-simplex`): it reads the certificate's embedded grasp with its own small reader
 //! (numbers through `polybound-exact`'s grammar), and does everything else itself:
 //!

@@ -1,4 +1,4 @@
-//! Shared helpers for the spatial engine's tests: the three fixed grasps of issue 8 built in
+//! Shared helpers for the spatial engine's tests: the three fixed grasps built in
 //! code, random integer grasps, and an exact convex-hull membership LP.
 #![allow(dead_code)]
 

@@ -215,6 +215,21 @@ impl<F: OrderedField> Prepared<F> {
             + h[2].clone() * &alpha[2]
     }
 
+    /// Does α fail inequality `q` (as [`Prepared::violation`] would name it)?
+    pub fn fails(&self, q: Violated, alpha: &[F; 3]) -> bool {
+        match (q, &self.cone) {
+            (Violated::Normal, _) => alpha[2].is_negative(),
+            (Violated::Frictionless, _) => !alpha[0].is_zero() || !alpha[1].is_zero(),
+            (Violated::Circular, Cone::Circular { mu }) => {
+                self.circular_slack(mu, alpha).is_negative()
+            }
+            (Violated::Face { face, .. }, Cone::Pyramid { .. }) => {
+                self.face_sign(face as usize, alpha) == Ordering::Less
+            }
+            _ => false,
+        }
+    }
+
     pub fn violation(&self, alpha: &[F; 3]) -> Option<Violated> {
         if alpha[2].is_negative() {
             return Some(Violated::Normal);

@@ -94,8 +94,11 @@ pub struct StreamViolation<F> {
 /// How often the filter could not decide.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct StreamStats {
-    /// Bases enumerated (nonsingular ones counted; over every pass).
+    /// Bases the stream visited (each one tried by the f64 filter).
+    pub bases: u64,
+    /// Bases whose signs the filter could not decide, solved exactly.
     pub exact_solves: u64,
+    /// Comparisons of coordinates the filter could not decide.
     pub exact_comparisons: u64,
     pub exact_values: u64,
 }
@@ -518,6 +521,7 @@ fn finish<F: OrderedField, const W: usize>(
         violations,
         preload_scale,
         stats: StreamStats {
+            bases: Stats::get(&s.stats.bases),
             exact_solves: Stats::get(&s.stats.exact_solves),
             exact_comparisons: Stats::get(&s.stats.exact_comparisons),
             exact_values: Stats::get(&s.stats.exact_values),

@@ -1,0 +1,169 @@
+//! `check`'s two exact routes give the same answer: the stream (the filtered number kernel,
+//! the default) and `--route generic` (every vertex listed in exact field arithmetic, the
+//! reference), on every fixture (planar and 3-D) and on generated files of each kind —
+//! small integers, 4-decimal CAD coordinates, Q(√3), integer and 4-decimal spheres — in
+//! text, JSON and `--summary --json`. The only difference allowed is the stream's
+//! `statistics` block, which the generic route does not have. And input errors come before
+//! the routes' resource guards.
+
+use polybound_crosscheck::families::family;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const BIN: &str = env!("CARGO_BIN_EXE_polybound");
+
+fn run(args: &[&str]) -> (Option<i32>, String, String) {
+    let o = Command::new(BIN).args(args).output().expect("runs");
+    (
+        o.status.code(),
+        String::from_utf8(o.stdout).expect("utf-8"),
+        String::from_utf8(o.stderr).expect("utf-8"),
+    )
+}
+
+fn files() -> Vec<PathBuf> {
+    let mut v = Vec::new();
+    let mut stack = vec![PathBuf::from("fixtures"), PathBuf::from("fixtures3d")];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).expect("fixture directory") {
+            let p = e.expect("entry").path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "json") {
+                let name = p.to_string_lossy().to_lowercase();
+                if !name.contains("certificate") && !name.contains("expected") {
+                    v.push(p);
+                }
+            }
+        }
+    }
+    let dir = std::env::temp_dir().join(format!("polybound-routes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    for (name, k) in [
+        ("bench", 6),
+        ("ring-int", 7),
+        ("ring-cad", 7),
+        ("ring-sqrt3", 6),
+        ("sphere-int", 4),
+        ("sphere-cad", 4),
+        ("sphere-int", 5),
+    ] {
+        let p = dir.join(format!("{name}-{k}.json"));
+        let text = family(name, k, 0).expect("known family").to_string();
+        std::fs::write(&p, text).expect("write");
+        v.push(p);
+    }
+    v.sort();
+    v
+}
+
+fn without_statistics(text: &str) -> (serde_json::Value, bool) {
+    let mut v: serde_json::Value = serde_json::from_str(text).expect("JSON");
+    let had = v
+        .as_object_mut()
+        .expect("an object")
+        .remove("statistics")
+        .is_some();
+    (v, had)
+}
+
+fn compare(file: &Path, mode: &[&str]) {
+    let f = file.to_str().expect("utf-8 path");
+    let mut a = vec!["check", f];
+    a.extend_from_slice(mode);
+    let mut b = a.clone();
+    b.extend_from_slice(&["--route", "generic"]);
+    let (ca, sa, ea) = run(&a);
+    let (cb, sb, eb) = run(&b);
+    assert_eq!(ca, cb, "{a:?}: exit codes differ ({ea} / {eb})");
+    assert_eq!(ea, eb, "{a:?}: stderr differs");
+    if ca == Some(2) {
+        return; // the same refusal by both routes
+    }
+    if mode.contains(&"--summary") {
+        let (va, stream_stats) = without_statistics(&sa);
+        let (vb, generic_stats) = without_statistics(&sb);
+        assert_eq!(va, vb, "{a:?}: summaries differ");
+        assert!(
+            !generic_stats,
+            "{b:?}: the generic route has no filter statistics"
+        );
+        let known = std::fs::read_to_string(file)
+            .expect("read")
+            .contains("stiffness");
+        assert_eq!(
+            stream_stats, !known,
+            "{a:?}: statistics exactly when the stream answered"
+        );
+    } else {
+        assert_eq!(sa, sb, "{a:?}: reports differ");
+    }
+}
+
+#[test]
+fn stream_and_generic_route_agree_on_every_fixture_and_generated_file() {
+    let files = files();
+    assert!(files.len() >= 30, "fixtures found: {}", files.len());
+    for f in &files {
+        for mode in [&["--json"][..], &["--summary", "--json"], &[]] {
+            compare(f, mode);
+        }
+    }
+}
+
+#[test]
+fn generic_route_is_refused_with_the_float_engine() {
+    let (code, out, err) = run(&[
+        "check",
+        "fixtures/paper/example3.json",
+        "--engine",
+        "float",
+        "--route",
+        "generic",
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(out.is_empty());
+    assert_eq!(
+        err.trim_end(),
+        "polybound: fixtures/paper/example3.json: --route generic is a route of the exact engine: drop --engine float"
+    );
+}
+
+/// 200 frictionless contacts: both routes' memory guard would refuse the grasp (C(400, 3)
+/// bases), but the missing friction coefficient is the error a user must see first.
+#[test]
+fn input_errors_come_before_the_size_guard() {
+    let contacts: Vec<String> = (0..200)
+        .map(|i| {
+            let (x, y) = ((i % 20) as i64 - 10, (i / 20) as i64 - 5);
+            format!(
+                r#"{{"position": ["{x}", "{y}"], "normal": ["{}", "1"]}}"#,
+                i % 3
+            )
+        })
+        .collect();
+    let text = format!(
+        r#"{{"contacts": [{}], "wrench": ["0", "-1", "0"]}}"#,
+        contacts.join(", ")
+    );
+    let dir = std::env::temp_dir().join(format!("polybound-order-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let p = dir.join("frictionless.json");
+    std::fs::write(&p, text).expect("write");
+    let f = p.to_str().expect("utf-8");
+    let cert = dir.join("cert.json");
+    let cert = cert.to_str().expect("utf-8");
+    for extra in [&[][..], &["--route", "generic"], &["--certificate", cert]] {
+        let mut args = vec!["check", f];
+        args.extend_from_slice(extra);
+        let (code, out, err) = run(&args);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert!(out.is_empty());
+        assert!(
+            err.starts_with(&format!(
+                "polybound: {f}: contacts[0].friction: `check` needs a friction coefficient"
+            )),
+            "{args:?}: {err}"
+        );
+    }
+}
