@@ -6,7 +6,8 @@
 //! - `check2/summary/FAMILY/K`: `check --summary` (`polybound_core::check::stream_report`);
 //! - `check2/float/FAMILY/K`: `check --summary --engine float` (the mirror's stream);
 //! - `check3/FAMILY/K`: `check` in 3-D, the full report with its witness (positions and
-//!   stiffness) (`check_report3_with(g, true)`), and `check3/float/FAMILY/K` its mirror;
+//!   stiffness) (`check_report3_with(g, true)`); the float mirror only in the table, up to
+//!   k = 6 (it lists topes and takes minutes at k = 8);
 //! - `bound3/summary/FAMILY/K`: `bound --summary` in 3-D.
 //!
 //! After criterion, single timed runs over a range of K per family, printed as markdown
@@ -78,6 +79,10 @@ fn float3(g: &polybound_model::spatial::Grasp3<polybound_exact::Quadratic>) -> u
         .vertex_count
 }
 
+/// The largest 3-D grasp the float mirror is timed on (it takes 4 s at k = 6 and more than
+/// two minutes at k = 8: it enumerates the topes instead of streaming the bases).
+const FLOAT3_MAX_K: usize = 6;
+
 fn once<T>(f: impl FnOnce() -> T) -> (f64, T) {
     let t = Instant::now();
     let out = black_box(f());
@@ -127,9 +132,6 @@ fn main() {
             c.bench_function(&format!("check3/{name}/{k}"), |b| {
                 b.iter(|| check3(black_box(&g)))
             });
-            c.bench_function(&format!("check3/float/{name}/{k}"), |b| {
-                b.iter(|| float3(black_box(&g)))
-            });
         }
         let g = spatial(name, 6);
         c.bench_function(&format!("bound3/summary/{name}/6"), |b| {
@@ -173,11 +175,16 @@ fn main() {
             for &k in ks {
                 let g = spatial(name, k);
                 let (t, _) = once(|| check3(&g));
-                let (tf, _) = once(|| float3(&g));
+                // The float mirror lists the topes (not streaming): minutes beyond k = 6.
+                let float = if k <= FLOAT3_MAX_K {
+                    let (tf, _) = once(|| float3(&g));
+                    format!("{tf:.4} | {:.3}", t / tf)
+                } else {
+                    "— | —".to_string()
+                };
                 let (ts, (_, bases, failed)) = once(|| summary3(&g));
                 println!(
-                    "| {name} | {k} | {t:.4} | {tf:.4} | {:.1} | {ts:.4} | {bases} | {:.3e} | {:.2e} |",
-                    t / tf,
+                    "| {name} | {k} | {t:.4} | {float} | {ts:.4} | {bases} | {:.3e} | {:.2e} |",
                     bases as f64 / ts,
                     failed as f64 / bases.max(1) as f64
                 );

@@ -46,6 +46,59 @@ pub fn integer_columns<F: OrderedField>(cols: &[[F; 3]], max_bits: u64) -> Optio
     Some(out)
 }
 
+/// The columns scaled by positive integers (the lcm of each column's denominators) to
+/// unbounded integers, or `None` for a value with √d. The sweep on these decides the same
+/// signs as on the field's columns without a gcd per operation.
+pub fn big_integer_columns<F: OrderedField>(cols: &[[F; 3]]) -> Option<Vec<[BigInt; 3]>> {
+    let mut out = Vec::with_capacity(cols.len());
+    for c in cols {
+        let q: Vec<_> = c.iter().map(|x| x.to_quadratic()).collect();
+        let r: Vec<_> = q
+            .iter()
+            .map(|x| x.as_rational().cloned())
+            .collect::<Option<_>>()?;
+        let m = r.iter().fold(BigInt::from(1), |m, x| lcm(&m, x.denom()));
+        out.push(std::array::from_fn(|t| r[t].numer() * (&m / r[t].denom())));
+    }
+    Some(out)
+}
+
+/// The columns of a Q(√d) grasp scaled by positive integers (the lcm of each column's
+/// denominators) into Z[√d], or `None` when some entry is outside Q(√d) for one d.
+pub fn surd_integer_columns<F: OrderedField>(
+    cols: &[[F; 3]],
+) -> Option<Vec<[crate::sweep::InZSqrt; 3]>> {
+    let qs: Vec<[polybound_exact::Quadratic; 3]> = cols
+        .iter()
+        .map(|c| c.clone().map(|x| x.to_quadratic()))
+        .collect();
+    let d = qs.iter().flatten().find_map(|x| x.radicand())?;
+    if qs
+        .iter()
+        .flatten()
+        .any(|x| x.radicand().is_some_and(|e| e != d))
+    {
+        return None;
+    }
+    let d = i64::try_from(d).ok()?;
+    let mut out = Vec::with_capacity(qs.len());
+    for c in &qs {
+        let m = c.iter().fold(BigInt::from(1), |m, x| {
+            lcm(
+                &lcm(&m, x.rational_part().denom()),
+                x.sqrt_coefficient().denom(),
+            )
+        });
+        let scaled = |x: &polybound_exact::BigRational| x.numer() * (&m / x.denom());
+        out.push(std::array::from_fn(|t| crate::sweep::InZSqrt {
+            a: scaled(c[t].rational_part()),
+            b: scaled(c[t].sqrt_coefficient()),
+            d,
+        }));
+    }
+    Some(out)
+}
+
 fn cross(u: &[i128; 3], v: &[i128; 3]) -> [i128; 3] {
     [
         u[1] * v[2] - u[2] * v[1],

@@ -58,6 +58,74 @@ impl Exact for i128 {
     }
 }
 
+impl Exact for polybound_exact::BigInt {
+    fn mul(&self, o: &Self) -> Self {
+        self * o
+    }
+    fn sub(&self, o: &Self) -> Self {
+        self - o
+    }
+    fn add(&self, o: &Self) -> Self {
+        self + o
+    }
+    fn sign(&self) -> i8 {
+        match self.cmp(&polybound_exact::BigInt::default()) {
+            std::cmp::Ordering::Less => -1,
+            std::cmp::Ordering::Equal => 0,
+            std::cmp::Ordering::Greater => 1,
+        }
+    }
+}
+
+/// An element a + b√d of Z[√d] (d > 0 not a square) as an [`Exact`] ring element; its
+/// sign by the squaring rule: when a and b differ in sign, a + b√d has a's sign iff
+/// a² > d·b².
+#[derive(Clone, Debug)]
+pub struct InZSqrt {
+    pub a: polybound_exact::BigInt,
+    pub b: polybound_exact::BigInt,
+    pub d: i64,
+}
+
+impl Exact for InZSqrt {
+    fn mul(&self, o: &Self) -> Self {
+        InZSqrt {
+            a: &self.a * &o.a + &self.b * &o.b * self.d,
+            b: &self.a * &o.b + &self.b * &o.a,
+            d: self.d,
+        }
+    }
+    fn sub(&self, o: &Self) -> Self {
+        InZSqrt {
+            a: &self.a - &o.a,
+            b: &self.b - &o.b,
+            d: self.d,
+        }
+    }
+    fn add(&self, o: &Self) -> Self {
+        InZSqrt {
+            a: &self.a + &o.a,
+            b: &self.b + &o.b,
+            d: self.d,
+        }
+    }
+    fn sign(&self) -> i8 {
+        let (sa, sb) = (Exact::sign(&self.a), Exact::sign(&self.b));
+        if sb == 0 || sa == sb {
+            return sa;
+        }
+        if sa == 0 {
+            return sb;
+        }
+        let (a2, db2) = (&self.a * &self.a, &self.b * &self.b * self.d);
+        if a2 > db2 {
+            sa
+        } else {
+            sb
+        }
+    }
+}
+
 /// A field element as an [`Exact`] ring element.
 #[derive(Clone, Debug)]
 pub struct InField<F>(pub F);
@@ -353,14 +421,21 @@ fn circle<T: Exact>(
 }
 
 /// The sweep of a grasp matrix's columns: by `i128` predicates when the columns scale to
-/// small integers, in the field otherwise.
+/// small integers, by `BigInt` ones when they scale to larger integers, in Z[√d] for a
+/// Q(√d) grasp, in the field otherwise (never, for the fields polybound reads).
 pub fn sweep_of<F: OrderedField>(g: &crate::GraspMatrix<F>) -> Sweep {
-    match crate::fast::integer_columns(&g.columns, crate::fast::TOPE_ENTRY_BITS) {
-        Some(ints) => Sweep::new(&ints),
-        None => {
-            let cols: Vec<[InField<F>; 3]> =
-                g.columns.iter().map(|c| c.clone().map(InField)).collect();
-            Sweep::new(&cols)
-        }
+    if let Some(ints) = crate::fast::integer_columns(&g.columns, crate::fast::TOPE_ENTRY_BITS) {
+        return Sweep::new(&ints);
     }
+    // Rational entries too large for i128 (decimal CAD data): scaled to integers all the
+    // same (a positive factor per column changes no sign), so no operation reduces a
+    // fraction.
+    if let Some(big) = crate::fast::big_integer_columns(&g.columns) {
+        return Sweep::new(&big);
+    }
+    if let Some(surd) = crate::fast::surd_integer_columns(&g.columns) {
+        return Sweep::new(&surd);
+    }
+    let cols: Vec<[InField<F>; 3]> = g.columns.iter().map(|c| c.clone().map(InField)).collect();
+    Sweep::new(&cols)
 }
