@@ -3,8 +3,11 @@
 //! Each column of Ḡ is multiplied by a positive integer (the lcm of its denominators). That
 //! changes no sign of Ḡᵀp for any p, so the topes are those of the integer columns. With
 //! entries of at most [`TOPE_ENTRY_BITS`] bits every predicate below is exact in `i128`
-//! without overflow (bounds in the comments); larger entries, or a field with √d, take the
-//! generic route. No floating point.
+//! without overflow (bounds in the comments). The tope sweep (`sweep_of`) also takes
+//! larger rational entries as scaled `BigInt` columns ([`big_integer_columns`]) and Q(√d)
+//! entries as scaled Z[√d] columns ([`surd_integer_columns`]), so that no operation reduces
+//! a fraction (tested against the field's lexicographic construction in
+//! `tests/sweep_rings.rs`). No floating point.
 
 use polybound_exact::{BigInt, OrderedField};
 use std::collections::HashSet;

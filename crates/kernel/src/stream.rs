@@ -620,17 +620,32 @@ impl<const W: usize> Stream<W> {
                 o
             } else if ju < jv {
                 p += 1;
-                // nonzero on the support: its sign is certain
-                u.y[p - 1].sign().expect("a support value")
+                self.support_sign(u, p - 1)
             } else {
                 q += 1;
-                v.y[q - 1].sign().expect("a support value").reverse()
+                self.support_sign(v, q - 1).reverse()
             };
             if o != Ordering::Equal {
                 return o;
             }
         }
         Ordering::Equal
+    }
+
+    /// The sign of support coordinate `t` of `v` (nonzero by definition): from its enclosure,
+    /// or, when the enclosure is too wide to exclude 0 (a numerator barely above its error
+    /// bound over a poorly conditioned denominator), from the exact solver. y_j = κ_j·N_j/D
+    /// with κ_j > 0 and D normalised positive, so the sign is N_j's.
+    pub fn support_sign(&self, v: &Sv<W>, t: usize) -> Ordering {
+        if let Some(s) = v.y[t].sign() {
+            return s;
+        }
+        Stats::bump(&self.stats.exact_values);
+        let (signs, _) = self
+            .solver
+            .signs_and_quotients(v.r as usize, v.basis())
+            .expect("a nonsingular basis");
+        signs[v.pos[t] as usize]
     }
 
     /// The exact coordinates of a basic solution on its support, in the field F.

@@ -305,3 +305,27 @@ fn degenerate_solutions() {
     let w = [num("-2"), num("0"), num("0")];
     check::<3>(&cols, &[w]);
 }
+
+/// A grasp at 1e7 with perturbations of 1e−8 (entries past 2⁵³ after scaling): found by
+/// the sign-off's filter-edge property test, where the stream's least Δα_n differed from
+/// the exact route's.
+#[test]
+fn large_entries_with_tiny_perturbations() {
+    let num = |s: &str| parse_number(s).unwrap().value;
+    let contacts = [
+        (("20000000.1", "-1e7"), ("-1", "2.00000001")),
+        (("2e7", "0"), ("-1", "1")),
+        (("-2e7", "-1e7"), ("1", "2")),
+    ];
+    let mut cols: Vec<[Q; 3]> = Vec::new();
+    for ((px, py), (nx, ny)) in contacts {
+        let (px, py, nx, ny) = (num(px), num(py), num(nx), num(ny));
+        let t = [ny.clone(), -nx.clone()];
+        for v in [t, [nx.clone(), ny.clone()]] {
+            let m = px.clone() * &v[1] - py.clone() * &v[0];
+            cols.push([v[0].clone(), v[1].clone(), m]);
+        }
+    }
+    let w = [num("0"), num("0"), num("-1e7")];
+    check::<3>(&cols, &[w]);
+}

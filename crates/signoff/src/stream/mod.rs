@@ -363,7 +363,8 @@ fn finish<F: OrderedField, const W: usize>(
         let zn = state.coord.missing(jn);
         let pc = &state.per[i];
         let mn = match (pc.min_n, zn) {
-            (Some(m), _) if m.sv.y[m.t as usize].sign() == Some(Ordering::Less) => {
+            // The sign exactly: the enclosure can straddle 0 for a value the filter decided.
+            (Some(m), _) if s.support_sign(&m.sv, m.t as usize) == Ordering::Less => {
                 (value(&m.sv, m.t as usize), m.sv)
             }
             (_, Some(z)) => (F::zero(), z),
@@ -392,7 +393,7 @@ fn finish<F: OrderedField, const W: usize>(
         let separation = if c.normal_unloaded {
             state.per[i]
                 .min_n
-                .filter(|m| m.sv.y[m.t as usize].sign() == Some(Ordering::Less))
+                .filter(|m| s.support_sign(&m.sv, m.t as usize) == Ordering::Less)
                 .map(|m| {
                     (
                         0u8,

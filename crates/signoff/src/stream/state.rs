@@ -229,13 +229,15 @@ impl<F: OrderedField, const W: usize> State<F, W> {
             && self.per[i]
                 .min_n
                 .as_ref()
-                .is_some_and(|m| m.sv.y[m.t as usize].hi < 0.0);
+                .is_some_and(|m| ctx.s.support_sign(&m.sv, m.t as usize) == Ordering::Less);
         let mut exact_f: Option<Vec<F>> = None;
         let mut f: Option<[Interval; 3]> = None;
         for q in 0..c.nq {
             if q == 0 && c.normal_unloaded {
                 // slack κ_n·N_n/D: its sign is the support's.
-                if pos[per - 1].is_some() && qv[per - 1].hi < 0.0 {
+                // (the enclosure can straddle 0 when the filter only just decided the sign)
+                if pos[per - 1].is_some_and(|t| ctx.s.support_sign(v, t as usize) == Ordering::Less)
+                {
                     fails += 1;
                 }
                 continue;
