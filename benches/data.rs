@@ -19,11 +19,14 @@
 //! `cargo bench --bench data` (all); a filter argument selects criterion's benchmarks as
 //! usual and the tables whose name (`check2`, `check3`) it is part of.
 
+mod support;
+
 use criterion::Criterion;
 use polybound_crosscheck::families::family;
 use polybound_model::spatial::{parse_any, AnyGrasp};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
+use support::{fit, wanted};
 
 fn file(name: &str, k: usize) -> AnyGrasp {
     let v = family(name, k, 0).expect("a known family");
@@ -87,25 +90,6 @@ fn once<T>(f: impl FnOnce() -> T) -> (f64, T) {
     let t = Instant::now();
     let out = black_box(f());
     (t.elapsed().as_secs_f64(), out)
-}
-
-fn fit(points: &[(usize, f64)]) -> f64 {
-    let xs: Vec<f64> = points.iter().map(|p| (p.0 as f64).ln()).collect();
-    let ys: Vec<f64> = points.iter().map(|p| p.1.ln()).collect();
-    let n = xs.len() as f64;
-    let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
-    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
-    let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
-    sxy / sxx
-}
-
-/// Whether `name` runs under the command line's filter (the first argument that is not a
-/// flag, as criterion reads it), if any.
-fn wanted(name: &str) -> bool {
-    let filter = std::env::args()
-        .skip(1)
-        .find(|a| !a.starts_with('-') && a != "bench");
-    filter.map_or(true, |f| name.contains(&f) || f.contains(name))
 }
 
 fn main() {

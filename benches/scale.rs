@@ -15,6 +15,8 @@
 //! as usual and also skips the tables whose name (`check`, `topes`, `paper`) it is not
 //! part of.
 
+mod support;
+
 use criterion::Criterion;
 use polybound_crosscheck::cases::benchmark_grasp;
 use polybound_crosscheck::exact::Rational;
@@ -27,6 +29,7 @@ use polybound_signoff::planar::{fast_sign_off_with, FastOptions};
 use polybound_signoff::Setup;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
+use support::{fit, wanted};
 
 fn setup(k: usize) -> Setup<Rational> {
     let case = benchmark_grasp(k);
@@ -63,25 +66,6 @@ fn once<T>(f: impl FnOnce() -> T) -> f64 {
     let t = Instant::now();
     black_box(f());
     t.elapsed().as_secs_f64()
-}
-
-fn fit(points: &[(usize, f64)]) -> f64 {
-    let xs: Vec<f64> = points.iter().map(|p| (p.0 as f64).ln()).collect();
-    let ys: Vec<f64> = points.iter().map(|p| p.1.ln()).collect();
-    let n = xs.len() as f64;
-    let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
-    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
-    let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
-    sxy / sxx
-}
-
-/// Whether the table `name` runs under the command line's filter (the first argument that is
-/// not a flag, as criterion reads it), if any.
-fn wanted(name: &str) -> bool {
-    let filter = std::env::args()
-        .skip(1)
-        .find(|a| !a.starts_with('-') && a != "bench");
-    filter.map_or(true, |f| name.contains(&f) || f.contains(name))
 }
 
 fn main() {

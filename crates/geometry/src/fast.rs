@@ -28,25 +28,23 @@ fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
 /// The columns scaled by positive integers to integers of at most `max_bits` bits, or
 /// `None` (a value with √d, or entries too large).
 pub fn integer_columns<F: OrderedField>(cols: &[[F; 3]], max_bits: u64) -> Option<Vec<[i128; 3]>> {
-    let mut out = Vec::with_capacity(cols.len());
-    for c in cols {
-        let q: Vec<_> = c.iter().map(|x| x.to_quadratic()).collect();
-        let r: Vec<_> = q
-            .iter()
-            .map(|x| x.as_rational().cloned())
-            .collect::<Option<_>>()?;
-        let m = r.iter().fold(BigInt::from(1), |m, x| lcm(&m, x.denom()));
-        let mut col = [0i128; 3];
-        for (t, x) in r.iter().enumerate() {
-            let v = x.numer() * (&m / x.denom());
-            if v.bits() > max_bits {
-                return None;
+    narrow(&big_integer_columns(cols)?, max_bits)
+}
+
+/// Integer columns as `i128`, or `None` when some entry has more than `max_bits` bits.
+pub fn narrow(cols: &[[BigInt; 3]], max_bits: u64) -> Option<Vec<[i128; 3]>> {
+    cols.iter()
+        .map(|c| {
+            let mut col = [0i128; 3];
+            for (t, v) in c.iter().enumerate() {
+                if v.bits() > max_bits {
+                    return None;
+                }
+                col[t] = i128::try_from(v).ok()?;
             }
-            col[t] = i128::try_from(&v).ok()?;
-        }
-        out.push(col);
-    }
-    Some(out)
+            Some(col)
+        })
+        .collect()
 }
 
 /// The columns scaled by positive integers (the lcm of each column's denominators) to

@@ -424,13 +424,13 @@ fn circle<T: Exact>(
 /// small integers, by `BigInt` ones when they scale to larger integers, in Z[√d] for a
 /// Q(√d) grasp, in the field otherwise (never, for the fields polybound reads).
 pub fn sweep_of<F: OrderedField>(g: &crate::GraspMatrix<F>) -> Sweep {
-    if let Some(ints) = crate::fast::integer_columns(&g.columns, crate::fast::TOPE_ENTRY_BITS) {
-        return Sweep::new(&ints);
-    }
-    // Rational entries too large for i128 (decimal CAD data): scaled to integers all the
-    // same (a positive factor per column changes no sign), so no operation reduces a
-    // fraction.
     if let Some(big) = crate::fast::big_integer_columns(&g.columns) {
+        if let Some(ints) = crate::fast::narrow(&big, crate::fast::TOPE_ENTRY_BITS) {
+            return Sweep::new(&ints);
+        }
+        // Rational entries too large for i128 (decimal CAD data): scaled to integers all
+        // the same (a positive factor per column changes no sign), so no operation reduces
+        // a fraction.
         return Sweep::new(&big);
     }
     if let Some(surd) = crate::fast::surd_integer_columns(&g.columns) {
