@@ -8,7 +8,9 @@
 //! - `check3/FAMILY/K`: `check` in 3-D, the full report with its witness (positions and
 //!   stiffness) (`check_report3_with(g, true)`); the float mirror only in the table, up to
 //!   k = 6 (it lists topes and takes minutes at k = 8);
-//! - `bound3/summary/FAMILY/K`: `bound --summary` in 3-D.
+//! - `bound3/summary/FAMILY/K`: `bound --summary` in 3-D;
+//! - `preload2/FAMILY/K`: `preload --json` in 2-D (`polybound_core::preload_report`: the
+//!   streamed requirements, the exact LP, the streamed re-check).
 //!
 //! After criterion, single timed runs over a range of K per family, printed as markdown
 //! tables with the growth exponent p of t ∝ k^p (least squares on log–log), the bases per
@@ -82,6 +84,20 @@ fn float3(g: &polybound_model::spatial::Grasp3<polybound_exact::Quadratic>) -> u
         .vertex_count
 }
 
+/// `preload` (objective max) by the stream (`generic` false) or the vertex list.
+fn preload2(g: &polybound_model::Grasp<polybound_exact::Quadratic>, generic: bool) -> bool {
+    let opts = polybound_core::PreloadOptions {
+        engine: polybound_core::Engine::Exact,
+        objective: polybound_core::Objective::Max,
+        generic,
+    };
+    polybound_core::preload_report(g, &opts)
+        .expect("generated files are valid")
+        .report
+        .optimal
+        .feasible
+}
+
 /// The largest 3-D grasp the float mirror is timed on (it takes 4 s at k = 6 and more than
 /// two minutes at k = 8: it enumerates the topes instead of streaming the bases).
 const FLOAT3_MAX_K: usize = 6;
@@ -124,6 +140,35 @@ fn main() {
                     .expect("3-D bound summary")
             })
         });
+    }
+    for name in ["ring-int", "ring-cad", "ring-sqrt3"] {
+        let g = planar(name, 20);
+        c.bench_function(&format!("preload2/{name}/20"), |b| {
+            b.iter(|| preload2(black_box(&g), false))
+        });
+    }
+    if wanted("preload2") {
+        println!(
+            "\n| family | k | preload (s) | listed route (s) | listed/stream |\n|---|---|---|---|---|"
+        );
+        for name in ["ring-int", "ring-cad", "ring-sqrt3"] {
+            let mut pts = Vec::new();
+            for k in [10usize, 20, 30, 40] {
+                let g = planar(name, k);
+                let (t, _) = once(|| preload2(&g, false));
+                // The listed route holds every vertex and evaluates the optimum on each:
+                // minutes past k = 20 on decimal data.
+                let listed = if k <= 20 {
+                    let (tg, _) = once(|| preload2(&g, true));
+                    format!("{tg:.3} | {:.1}", tg / t)
+                } else {
+                    "— | —".to_string()
+                };
+                println!("| {name} | {k} | {t:.3} | {listed} |");
+                pts.push((k, t));
+            }
+            println!("| {name} | growth exponent | {:.2} | | |", fit(&pts));
+        }
     }
     if wanted("check2") {
         println!(

@@ -56,10 +56,12 @@ fn float_setup(k: usize) -> FloatSetup {
 const SUMMARY: FastOptions = FastOptions {
     witness: false,
     positions: false,
+    requirements: false,
 };
 const POSITIONS: FastOptions = FastOptions {
     witness: false,
     positions: true,
+    requirements: false,
 };
 
 fn once<T>(f: impl FnOnce() -> T) -> f64 {

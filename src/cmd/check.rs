@@ -87,6 +87,7 @@ fn size_guard(a: &CheckArgs, g: &Grasp<polybound_exact::Quadratic>) -> Result<()
         let opts = FastOptions {
             witness: false,
             positions: false,
+            requirements: false,
         };
         fast_sign_off_with(&s, opts)
             .ok()

@@ -1,7 +1,7 @@
 //! `polybound preload FILE`: preload synthesis — the least scale of the file's preload and an
 //! optimal equilibrium preload.
 
-use super::check::{approx, tuple};
+use super::check::{approx, tuple, RouteArg};
 use super::{core_err, load_any, Common};
 use clap::ValueEnum;
 use polybound_core::float_signoff::{float_preload, preload_report_strings};
@@ -27,10 +27,26 @@ pub struct PreloadArgs {
     /// What the optimal preload minimises.
     #[arg(long, value_enum, default_value_t = ObjectiveArg::Max)]
     pub objective: ObjectiveArg,
+    /// The exact engine's route: `auto` (the stream where it applies) or `generic`
+    ///
+    /// `auto` takes what the synthesis needs of the vertices (per contact and cone
+    /// inequality the least slack, and the least scale of the file's preload) from the
+    /// filtered number kernel's stream, without a vertex list, and re-checks the optimum
+    /// the same way; `generic` lists every vertex in exact field arithmetic, the reference
+    /// route. Both give the same report. Files with stiffness knowledge and
+    /// three-dimensional files take the listed route either way.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub route: RouteArg,
 }
 
 pub fn run(a: PreloadArgs) -> Result<u8, String> {
     let file = &a.common.file;
+    if a.common.engine.engine() == Engine::Float && a.route == RouteArg::Generic {
+        return Err(format!(
+            "{}: --route generic is a route of the exact engine: drop --engine float",
+            file.display()
+        ));
+    }
     let g = match load_any(file)? {
         AnyGrasp::Planar(g) => g,
         AnyGrasp::Spatial(g3) => return super::preload3::run(&a, &g3),
@@ -41,6 +57,7 @@ pub fn run(a: PreloadArgs) -> Result<u8, String> {
             ObjectiveArg::Max => Objective::Max,
             ObjectiveArg::Sum => Objective::Sum,
         },
+        generic: a.route == RouteArg::Generic,
     };
     if opts.engine == Engine::Float {
         // JSON: each value a string, the double as p/q (cmd::report_json); text: short decimals.

@@ -281,6 +281,7 @@ fn stream_report_in<F: polybound_exact::OrderedField>(
     let opts = polybound_signoff::planar::FastOptions {
         witness: full,
         positions: full,
+        requirements: false,
     };
     let Some(fs) = polybound_signoff::planar::fast_sign_off_with(&s, opts)
         .map_err(|e| unbalanced_error(g, &e))?

@@ -1044,6 +1044,7 @@ mod tests {
             let opts = PreloadOptions {
                 engine: Engine::Exact,
                 objective: obj,
+                generic: false,
             };
             let (Ok(e), Ok(f)) = (preload_report(&g, &opts), float_preload(&g, obj)) else {
                 continue;

@@ -6,14 +6,19 @@ use crate::{CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::report::{OptimalPreload, PreloadEntry, PreloadReport, PreloadRequirement};
 use polybound_model::{coordinate_labels, Grasp};
+use polybound_signoff::planar::{fast_sign_off_with, FastOptions};
+use polybound_signoff::synthesis::requirements;
 use polybound_signoff::{
-    evaluate, min_preload_scale, synthesize, vertices, Objective, Setup, SynthesisFailure,
+    evaluate, min_preload_scale, synthesize_for, vertices, Objective, Setup, SynthesisFailure,
+    Unbalanced, Vertex,
 };
 
 #[derive(Clone, Debug, Default)]
 pub struct PreloadOptions {
     pub engine: Engine,
     pub objective: Objective,
+    /// List every vertex (the reference route) instead of streaming what synthesis needs.
+    pub generic: bool,
 }
 
 /// The preload report; `optimal_passes` re-checks the optimal preload with the sign-off's
@@ -35,8 +40,8 @@ pub fn preload_report(
         return crate::float_signoff::preload_output(g, opts.objective);
     }
     match g.radicand {
-        None => preload_in::<Rational>(g, opts.objective),
-        Some(_) => preload_in::<Quadratic>(g, opts.objective),
+        None => preload_in::<Rational>(g, opts.objective, opts.generic),
+        Some(_) => preload_in::<Quadratic>(g, opts.objective, opts.generic),
     }
 }
 
@@ -56,26 +61,31 @@ fn world_force<F: OrderedField>(normal: &[F; 2], p: &[F; 2]) -> [F; 2] {
 fn preload_in<F: OrderedField>(
     g: &Grasp<Quadratic>,
     objective: Objective,
+    generic: bool,
 ) -> Result<PreloadOutput, CoreError> {
     let s: Setup<F> = setup(g, "preload")?;
     let gf: Grasp<F> = g
         .convert()
         .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
-    let vs = match crate::stiffness::intervals(&gf) {
-        None => vertices(&s.grasp, &s.wrench_vertices).map_err(|e| unbalanced_error(g, &e))?,
-        // Over P̄_S(W): the LP optima of every decision form (polybound_signoff::stiffness)
-        // give the same requirements as the whole sharpened bound.
-        Some(iv) => polybound_signoff::stiffness::attainers(&s, &iv)
-            .map_err(|e| crate::stiffness::error(g, &e))?
-            .into_iter()
-            .map(|a| a.vertex)
-            .collect(),
-    };
     let k = s.contacts();
-    let scale = s
-        .preload
-        .as_ref()
-        .and_then(|p| min_preload_scale(&vs, &s.friction, p));
+    // Without stiffness intervals the stream gives all synthesis needs of the vertices
+    // (the requirements, the least scale) without a vertex list; with them, or where the
+    // stream does not apply, the vertex list does.
+    let streamed = match crate::stiffness::intervals(&gf) {
+        None if !generic => streamed_needs(&s).map_err(|e| unbalanced_error(g, &e))?,
+        _ => None,
+    };
+    let (scale, req, vs) = match streamed {
+        Some((scale, req)) => (scale, req, None),
+        None => {
+            let vs = vertex_list(g, &gf, &s)?;
+            let scale = s
+                .preload
+                .as_ref()
+                .and_then(|p| min_preload_scale(&vs, &s.friction, p));
+            (scale, requirements(&vs, &s.friction), Some(vs))
+        }
+    };
     let scaled = match (&s.preload, &scale) {
         (Some(p), Some(l)) => Some(
             p.iter()
@@ -89,7 +99,7 @@ fn preload_in<F: OrderedField>(
         ),
         _ => None,
     };
-    let result = synthesize(&s.grasp, &vs, &s.friction, objective);
+    let result = synthesize_for(&s.grasp, req, &s.friction, objective);
     let req = match &result {
         Ok(x) => x.requirements.clone(),
         Err(f) => f.requirements.clone(),
@@ -107,7 +117,7 @@ fn preload_in<F: OrderedField>(
         .collect();
     let (optimal, optimal_passes) = match result {
         Ok(x) => {
-            let passes = evaluate(&vs, &s.friction, &x.preload).worst.is_none();
+            let passes = passes(g, &gf, &s, vs.as_deref(), &x.preload)?;
             let entries = x
                 .preload
                 .iter()
@@ -150,6 +160,74 @@ fn preload_in<F: OrderedField>(
         },
         optimal_passes,
     })
+}
+
+/// The list of distinct vertices of P̄(W), or with stiffness intervals the LP optima of every
+/// decision form over P̄_S(W) (polybound_signoff::stiffness), which give the same
+/// requirements as the whole sharpened bound.
+fn vertex_list<F: OrderedField>(
+    g: &Grasp<Quadratic>,
+    gf: &Grasp<F>,
+    s: &Setup<F>,
+) -> Result<Vec<Vertex<F>>, CoreError> {
+    Ok(match crate::stiffness::intervals(gf) {
+        None => vertices(&s.grasp, &s.wrench_vertices).map_err(|e| unbalanced_error(g, &e))?,
+        Some(iv) => polybound_signoff::stiffness::attainers(s, &iv)
+            .map_err(|e| crate::stiffness::error(g, &e))?
+            .into_iter()
+            .map(|a| a.vertex)
+            .collect(),
+    })
+}
+
+/// The least scale of the file's preload and the synthesis requirements by one streaming
+/// pass; `None` where the stream does not apply.
+#[allow(clippy::type_complexity)]
+fn streamed_needs<F: OrderedField>(
+    s: &Setup<F>,
+) -> Result<Option<(Option<F>, Vec<[F; 3]>)>, Unbalanced> {
+    let opts = FastOptions {
+        witness: false,
+        positions: false,
+        requirements: true,
+    };
+    Ok(fast_sign_off_with(s, opts)?.map(|fs| {
+        let scale = s
+            .preload
+            .as_ref()
+            .and_then(|_| fs.signoff.preload_scale.map(|p| p.least));
+        (scale, fs.requirements.expect("asked for"))
+    }))
+}
+
+/// Does `f0` pass the sign-off (closed cones, every vertex)? On the vertex list when there
+/// is one, else by the stream (the vertex list where the stream does not apply).
+fn passes<F: OrderedField>(
+    g: &Grasp<Quadratic>,
+    gf: &Grasp<F>,
+    s: &Setup<F>,
+    vs: Option<&[Vertex<F>]>,
+    f0: &[[F; 2]],
+) -> Result<bool, CoreError> {
+    if let Some(vs) = vs {
+        return Ok(evaluate(vs, &s.friction, f0).worst.is_none());
+    }
+    let with = Setup {
+        preload: Some(f0.to_vec()),
+        ..s.clone()
+    };
+    let opts = FastOptions {
+        witness: false,
+        positions: false,
+        requirements: false,
+    };
+    match fast_sign_off_with(&with, opts).map_err(|e| unbalanced_error(g, &e))? {
+        Some(fs) => Ok(fs.signoff.passes()),
+        None => {
+            let vs = vertex_list(g, gf, s)?;
+            Ok(evaluate(&vs, &s.friction, f0).worst.is_none())
+        }
+    }
 }
 
 /// Why no equilibrium preload exists, for both engines: `conflicting` 0-based contacts,

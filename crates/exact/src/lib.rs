@@ -12,6 +12,7 @@
 mod decimal;
 mod parse;
 mod quadratic;
+pub mod ratio;
 mod rational;
 
 pub use decimal::approx_decimal;
@@ -89,6 +90,14 @@ pub trait OrderedField:
     }
     /// Rough size of the value in bits (numerators and denominators), for limits on growth.
     fn bit_size(&self) -> u64;
+    /// self − a·b (the simplex's elimination step); fields may compute it with less work.
+    fn sub_mul(self, a: &Self, b: &Self) -> Self {
+        self - a.clone() * b
+    }
+    /// self / p for p ≠ 0; fields may compute it with less work.
+    fn div_by(self, p: &Self) -> Self {
+        self / p
+    }
 }
 
 /// The sign of `v` as a character of a sign vector: `+`, `-` or `0`.

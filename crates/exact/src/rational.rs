@@ -47,6 +47,12 @@ impl OrderedField for BigRational {
     fn bit_size(&self) -> u64 {
         self.numer().bits() + self.denom().bits()
     }
+    fn sub_mul(self, a: &Self, b: &Self) -> Self {
+        crate::ratio::sub_mul(&self, a, b)
+    }
+    fn div_by(self, p: &Self) -> Self {
+        crate::ratio::div(&self, p)
+    }
 }
 
 /// `p/q` in lowest terms, `p` alone when q = 1.

@@ -37,6 +37,11 @@ pub struct Interval {
 
 impl Interval {
     pub const ZERO: Interval = Interval { lo: 0.0, hi: 0.0 };
+    /// Every real: the enclosure of a value the filter does not know.
+    pub const ENTIRE: Interval = Interval {
+        lo: f64::NEG_INFINITY,
+        hi: f64::INFINITY,
+    };
 
     /// An exactly known value.
     #[inline]

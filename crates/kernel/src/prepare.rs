@@ -143,8 +143,10 @@ pub fn big_interval(x: &BigInt) -> Interval {
     let scale = 2f64.powi(shift.min(2000) as i32);
     let lo = (top as f64).next_down() * scale;
     let hi = ((top as f64) + 1.0).next_up() * scale;
+    // Past f64's range the lower end is f64::MAX (top · 2^shift overflows to ∞, which is no
+    // lower bound of a finite value).
     let i = Interval {
-        lo: lo.max(0.0),
+        lo: lo.max(0.0).min(f64::MAX),
         hi,
     };
     if x.is_negative() {
@@ -170,8 +172,40 @@ pub fn surd_interval(x: &Surd<BigInt>, d: Option<u64>) -> Interval {
 
 /// An enclosure of p/q for BigInts (q > 0).
 pub fn ratio_interval(p: &BigInt, q: &BigInt) -> Interval {
-    let qi = big_interval(q);
-    big_interval(p) * qi.recip().expect("q > 0")
+    // Numerators and denominators past f64's range (a synthesised preload, say): drop the
+    // same s low bits of both, so that |p|/2^s ∈ [p', p' + 1] and q/2^s ∈ [q', q' + 1]
+    // with p' = ⌊|p|/2^s⌋, q' = ⌊q/2^s⌋ below 2^1000.
+    let s = p.bits().max(q.bits()).saturating_sub(1000);
+    if s == 0 {
+        let qi = big_interval(q);
+        return big_interval(p) * qi.recip().expect("q > 0");
+    }
+    let (pt, qt) = (p.abs() >> s, q >> s);
+    let pi = Interval {
+        lo: big_interval(&pt).lo,
+        hi: big_interval(&(&pt + 1u32)).hi,
+    };
+    let qi = Interval {
+        lo: big_interval(&qt).lo,
+        hi: big_interval(&(&qt + 1u32)).hi,
+    };
+    let r = match qi.recip() {
+        Some(inv) => pi * inv,
+        // q < 2^s: |p|/q > p'.
+        None => Interval {
+            lo: pi.lo,
+            hi: f64::INFINITY,
+        },
+    };
+    let r = Interval {
+        lo: r.lo.max(0.0),
+        hi: r.hi,
+    };
+    if p.is_negative() {
+        -r
+    } else {
+        r
+    }
 }
 
 /// An enclosure of an exact field value.
@@ -392,6 +426,7 @@ impl<const W: usize> Prepared<W> {
 mod tests {
     use super::*;
     use polybound_exact::{parse_number, Rational};
+    use std::cmp::Ordering;
 
     fn q(s: &str) -> Quadratic {
         parse_number(s).unwrap().value
@@ -419,6 +454,47 @@ mod tests {
         }
         let r = field_interval(&q("sqrt(3)/2"));
         assert!(r.lo < 0.8660254037844386 + 1e-15 && r.hi > 0.8660254037844386 - 1e-15);
+    }
+
+    /// Fractions past f64's range: every enclosure holds the value (checked exactly where
+    /// its ends are finite), keeps the sign where the value is within range, and is never
+    /// an interval of infinities or NaN.
+    #[test]
+    fn ratio_intervals_past_the_range_of_f64_enclose() {
+        let ten = BigInt::from(10);
+        let cases: Vec<(BigInt, BigInt)> = vec![
+            (ten.pow(400) + 7u32, ten.pow(399) * 3u32), // ≈ 3.33, 1 330-bit parts
+            (-(ten.pow(320) * 5u32 + 1u32), ten.pow(321)), // ≈ −0.5
+            (ten.pow(400), BigInt::from(1)),            // above f64::MAX
+            (BigInt::from(-1), ten.pow(400)),           // below the least subnormal
+            (ten.pow(350), ten.pow(30) + 1u32),         // ≈ 1e320: past f64::MAX
+            (ten.pow(2000) + 1u32, ten.pow(2000)),      // shift far past 2^1023
+        ];
+        for (p, q) in cases {
+            let i = ratio_interval(&p, &q);
+            assert!(
+                !i.lo.is_nan() && !i.hi.is_nan() && i.lo <= i.hi,
+                "{p}/{q}: {i:?}"
+            );
+            let x = Rational::new(p.clone(), q.clone());
+            if i.lo.is_finite() {
+                assert!(Rational::from_float(i.lo).unwrap() <= x, "{p}/{q}: {i:?}");
+            }
+            if i.hi.is_finite() {
+                assert!(x <= Rational::from_float(i.hi).unwrap(), "{p}/{q}: {i:?}");
+            }
+            let f = x.numer().bits() as i64 - x.denom().bits() as i64;
+            if f.abs() < 1000 {
+                let want = if p.is_negative() {
+                    Ordering::Less
+                } else {
+                    Ordering::Greater
+                };
+                assert_eq!(i.sign(), Some(want), "{p}/{q}: {i:?}");
+            }
+        }
+        let huge = big_interval(&ten.pow(400));
+        assert!(huge.lo == f64::MAX && huge.hi == f64::INFINITY, "{huge:?}");
     }
 
     #[test]

@@ -36,7 +36,7 @@ pub use cones::{
     evaluate, extremes, lemma_5_1, min_preload_scale, preload_scale, Evaluation, Extremes,
     Inequality, Lemma51, PreloadScale, Violation,
 };
-pub use synthesis::{synthesize, Objective, Synthesis, SynthesisFailure};
+pub use synthesis::{synthesize, synthesize_for, Objective, Synthesis, SynthesisFailure};
 pub use vertices::{vertices, Unbalanced, Vertex};
 pub use witness::{stiffness_witness, StiffnessWitness};
 

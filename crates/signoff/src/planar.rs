@@ -20,6 +20,10 @@ pub struct FastSignoff<F> {
     pub index: Vec<usize>,
     pub vertex_count: usize,
     pub stats: StreamStats,
+    /// With [`FastOptions::requirements`]: per contact, what preload synthesis needs of
+    /// the vertices — [`crate::synthesis::requirements`] of the full list, from the
+    /// stream's least slacks.
+    pub requirements: Option<Vec<[F; 3]>>,
 }
 
 /// What [`fast_sign_off_with`] computes besides the extremes, verdict and scale.
@@ -30,6 +34,8 @@ pub struct FastOptions {
     /// The positions of the named vertices in the full list (a second enumeration);
     /// without it `index` is all zeros.
     pub positions: bool,
+    /// The preload synthesis' requirements ([`FastSignoff::requirements`]).
+    pub requirements: bool,
 }
 
 impl Default for FastOptions {
@@ -37,6 +43,7 @@ impl Default for FastOptions {
         FastOptions {
             witness: true,
             positions: true,
+            requirements: false,
         }
     }
 }
@@ -77,6 +84,7 @@ pub fn fast_sign_off_with<F: OrderedField>(
         &st,
         StreamOptions {
             positions: opts.positions,
+            least_slacks: opts.requirements,
         },
     ) {
         Ok(r) => r,
@@ -132,6 +140,22 @@ pub fn fast_sign_off_with<F: OrderedField>(
             .map(|h| h.in_field(None).expect("a linear end is in the field")),
     });
     let lemma = lemma_5_1(&extremes, &s.friction, s.preload.as_deref());
+    // max(0, −least slack) per inequality; the normal's least slack is m_i (every vertex,
+    // 0 included where it does not touch the contact).
+    let requirements = opts.requirements.then(|| {
+        let need = |x: Option<&F>| match x {
+            Some(x) if x.is_negative() => -x.clone(),
+            _ => F::zero(),
+        };
+        extremes
+            .iter()
+            .zip(&r.least_slacks)
+            .map(|(e, l)| {
+                let at = |q: usize| l.get(q).and_then(|x| x.as_ref());
+                [need(Some(&e.min_normal)), need(at(1)), need(at(2))]
+            })
+            .collect()
+    });
     let stiffness_witness = evaluation.worst.as_ref().filter(|_| opts.witness).map(|v| {
         let vx = &vertices[v.vertex];
         crate::witness::stiffness_witness(&s.grasp, &vx.y, &s.wrench_vertices[vx.wrench_vertex])
@@ -148,5 +172,6 @@ pub fn fast_sign_off_with<F: OrderedField>(
         index: r.named.iter().map(|v| v.index).collect(),
         vertex_count: r.vertex_count,
         stats: r.stats,
+        requirements,
     }))
 }

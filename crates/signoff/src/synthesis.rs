@@ -173,8 +173,18 @@ pub fn synthesize<F: OrderedField>(
     friction: &[F],
     objective: Objective,
 ) -> Result<Synthesis<F>, SynthesisFailure<F>> {
+    synthesize_for(g, requirements(vertices, friction), friction, objective)
+}
+
+/// [`synthesize`] from the requirements alone (as [`requirements`] computes them; the
+/// streaming sign-off gives them without a vertex list): all the LP needs of the vertices.
+pub fn synthesize_for<F: OrderedField>(
+    g: &GraspMatrix<F>,
+    req: Vec<[F; 3]>,
+    friction: &[F],
+    objective: Objective,
+) -> Result<Synthesis<F>, SynthesisFailure<F>> {
     let k = friction.len();
-    let req = requirements(vertices, friction);
     let all: Vec<usize> = (0..k).collect();
     match preload_lp(g, friction, &req, &all, Some(objective)).solve() {
         Outcome::Optimal(s) => Ok(Synthesis {

@@ -206,3 +206,42 @@ fn four_decimal_coordinates() {
 fn quadratic_field() {
     sweep::<Quadratic>(Data::Surd, 4, 40);
 }
+
+/// Preloads whose exact values lie past f64's range — numerators and denominators of
+/// 1 300 bits (a synthesised optimum can carry such fractions), or values of 10^±400 —
+/// have enclosures the filter may not use; the stream then decides exactly, never with
+/// an invalid enclosure (this panicked on a synthesised preload before) and agrees with
+/// the materialised route.
+#[test]
+fn preloads_past_the_range_of_f64() {
+    let ten = num_bigint::BigInt::from(10);
+    let scales: Vec<Rational> = vec![
+        Rational::new(ten.pow(400) + 7, ten.pow(399) * 3),
+        Rational::from_integer(ten.pow(400)),
+        Rational::new(1.into(), ten.pow(400)),
+    ];
+    let mut g = Rng(11);
+    let mut done = 0;
+    while done < 12 {
+        let k = g.int(2, 5) as usize;
+        let Some(s) = setup::<Rational>(&mut g, Data::Small, k) else {
+            continue;
+        };
+        let Some(p) = &s.preload else { continue };
+        for l in &scales {
+            let scaled = Setup {
+                preload: Some(
+                    p.iter()
+                        .map(|[t, n]| [t.clone() * l, n.clone() * l])
+                        .collect(),
+                ),
+                ..s.clone()
+            };
+            compare(
+                &scaled,
+                &format!("k={k} case {done} scale of {} bits", l.bit_size()),
+            );
+        }
+        done += 1;
+    }
+}

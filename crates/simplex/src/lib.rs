@@ -32,7 +32,9 @@
 //! tableau; zero entries are skipped). The number of pivots is finite but, as for every
 //! simplex rule, not polynomially bounded in the worst case. The field operations are not
 //! O(1): tableau entries are ratios of subdeterminants of A, so their bit length grows with
-//! the number of rows, and with many dense rows the big-integer gcds dominate.
+//! the number of rows, and with many dense rows the big-integer gcds dominate. The
+//! elimination step is one fused `x − f·p` ([`OrderedField::sub_mul`]), which the rationals
+//! compute with gcds of the operands instead of the products (`polybound_exact::ratio`).
 //!
 //! # Preconditions
 //!
@@ -191,7 +193,7 @@ impl<F: OrderedField> Tableau<F> {
         debug_assert!(!p.is_zero(), "pivot on a zero entry");
         if p != F::one() {
             for v in self.t[r].iter_mut().filter(|v| !v.is_zero()) {
-                *v = take(v) / &p;
+                *v = take(v).div_by(&p);
             }
         }
         // Only the nonzero entries of the pivot row change the other rows.
@@ -207,7 +209,7 @@ impl<F: OrderedField> Tableau<F> {
                 return;
             }
             for (j, pv) in &support {
-                row[*j] = take(&mut row[*j]) - f.clone() * pv;
+                row[*j] = take(&mut row[*j]).sub_mul(&f, pv);
             }
         };
         for (i, row) in self.t.iter_mut().enumerate() {

@@ -75,7 +75,13 @@ pub fn stream_sign_off3<F: OrderedField>(
             .map(|p| p.iter().flat_map(|a| a.iter().cloned()).collect()),
         wrenches: s.wrenches.clone(),
     };
-    let r = match sign_off(&st, StreamOptions { positions }) {
+    let r = match sign_off(
+        &st,
+        StreamOptions {
+            positions,
+            least_slacks: false,
+        },
+    ) {
         Ok(r) => r,
         Err(Declined::Unbalanced(w)) => {
             return Err(Unbalanced {

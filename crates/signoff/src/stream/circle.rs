@@ -62,6 +62,9 @@ fn empty(p: &Piece) -> Option<bool> {
 /// `Some(None)` when certainly empty, `None` when the filter cannot decide.
 pub fn span_filter<F>(c: &ContactCtx<F>, y: &[Interval]) -> Option<Option<Ends<F>>> {
     let k = c.circle.as_ref().expect("a circular contact");
+    if !(k.inv_an.is_finite() && k.inv_qa.is_finite()) {
+        return None; // a reciprocal not enclosed: the exact set
+    }
     let a = &c.ai;
     let (bn, an) = (y[2], a[2]);
     // The nappe f_n ≥ 0: λ a_n + b_n ≥ 0.

@@ -58,6 +58,9 @@ pub struct StreamSetup<F, const W: usize> {
 pub struct StreamOptions {
     /// The named vertices' positions in the full list (a second enumeration).
     pub positions: bool,
+    /// Per contact and linear inequality, the least slack(y) over all vertices
+    /// ([`StreamSignoff::least_slacks`]): what preload synthesis needs of the vertices.
+    pub least_slacks: bool,
 }
 
 /// A vertex a result names: wrench vertex, the first basis producing it, its exact
@@ -114,6 +117,11 @@ pub struct StreamSignoff<F> {
     pub violations: usize,
     /// The scales λ ≥ 0 with which λ·preload passes: [least, greatest]; `None` when none.
     pub preload_scale: Option<(Root<F>, Option<Root<F>>)>,
+    /// With [`StreamOptions::least_slacks`]: per contact and inequality q, the least
+    /// slack_q(y_i) over the vertices touching the contact (`None` where no touching
+    /// vertex exists, or the inequality is not linear; every vertex not touching it has
+    /// y_i = 0, slack 0). Empty without the option.
+    pub least_slacks: Vec<Vec<Option<F>>>,
     pub stats: StreamStats,
 }
 
@@ -213,7 +221,9 @@ fn contact_ctx<F: OrderedField>(
     let inv_sa = base
         .iter()
         .map(|x| match x {
-            Some(x) if !x.is_zero() => field_interval(x).recip().expect("nonzero"),
+            // Unbounded where the enclosure of a nonzero value still holds 0 (|x| below
+            // f64's range): every λ end from it is then decided exactly.
+            Some(x) if !x.is_zero() => field_interval(x).recip().unwrap_or(Interval::ENTIRE),
             _ => Interval::ZERO,
         })
         .collect();
@@ -229,7 +239,7 @@ fn contact_ctx<F: OrderedField>(
                 if x.is_zero() {
                     Interval::ZERO
                 } else {
-                    field_interval(x).recip().expect("nonzero")
+                    field_interval(x).recip().unwrap_or(Interval::ENTIRE)
                 }
             };
             Some(CircleConst {
@@ -298,7 +308,11 @@ pub fn sign_off<F: OrderedField, const W: usize>(
         })
         .collect();
     assert_eq!(per, state::per_contact(W), "coordinates per contact");
-    let ctx = Ctx { s: &s, contacts };
+    let ctx = Ctx {
+        s: &s,
+        contacts,
+        track_least: opts.least_slacks,
+    };
     let mut state: State<F, W> = State::new(k, per);
     let mut degenerate: Vec<Vec<Sv<W>>> = Vec::new();
     for ri in 0..setup.wrenches.len() {
@@ -511,6 +525,17 @@ fn finish<F: OrderedField, const W: usize>(
             })
         })
         .collect();
+    let least_slacks = if opts.least_slacks {
+        (0..k)
+            .map(|i| {
+                (0..ctx.contacts[i].nq)
+                    .map(|q| state.least_slack(ctx, i, q))
+                    .collect()
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
     let base: i64 = ctx.contacts.iter().map(|c| c.base_fails as i64).sum();
     let violations = (state.count as i64 * base + state.fail_delta) as usize;
     let preload_scale = scale(ctx, &mut state);
@@ -521,6 +546,7 @@ fn finish<F: OrderedField, const W: usize>(
         per_contact,
         violations,
         preload_scale,
+        least_slacks,
         stats: StreamStats {
             bases: Stats::get(&s.stats.bases),
             exact_solves: Stats::get(&s.stats.exact_solves),

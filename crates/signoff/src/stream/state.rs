@@ -18,6 +18,9 @@ use polybound_exact::OrderedField;
 use polybound_kernel::{Interval, Stream, Sv};
 use std::cmp::Ordering;
 
+mod least;
+pub use least::Least;
+
 /// A contact's constants.
 #[derive(Clone, Debug)]
 pub struct ContactCtx<F> {
@@ -59,6 +62,9 @@ pub struct ContactCtx<F> {
 pub struct Ctx<'a, F, const W: usize> {
     pub s: &'a Stream<W>,
     pub contacts: Vec<ContactCtx<F>>,
+    /// Track the least slack of every linear inequality (the preload synthesis'
+    /// requirements, [`super::StreamOptions::least_slacks`]).
+    pub track_least: bool,
 }
 
 /// Coordinates per contact for wrench dimension W: 2 (t, n) in the plane (W = 3), 3
@@ -140,6 +146,9 @@ pub struct PerContact<F, const W: usize> {
     /// The greatest nonzero tangential measure.
     pub max_t: Option<Derived<F, W>>,
     pub worst: Option<Worst<F, W>>,
+    /// Per inequality (index q; empty unless tracked): the least slack among the touching
+    /// vertices.
+    pub least: Vec<Option<Least<F, W>>>,
 }
 
 #[derive(Clone, Debug)]
@@ -169,6 +178,7 @@ impl<F: OrderedField, const W: usize> State<F, W> {
                     min_n: None,
                     max_t: None,
                     worst: None,
+                    least: Vec::new(),
                 };
                 k
             ],
@@ -271,6 +281,9 @@ impl<F: OrderedField, const W: usize> State<F, W> {
                     c.filter.slack(&c.cone, q, &fi[..per])
                 }
             };
+            if ctx.track_least && c.lin[q].is_some() {
+                self.offer_least(ctx, i, q, v, si, cache);
+            }
             let sign = match si.sign() {
                 Some(o) => o,
                 None => {
@@ -653,6 +666,14 @@ impl<F: OrderedField, const W: usize> State<F, W> {
                     mine.worst = Some(w);
                 }
             }
+            if mine.least.len() < theirs.least.len() {
+                mine.least.resize(theirs.least.len(), None);
+            }
+            for (q, l) in theirs.least.into_iter().enumerate() {
+                if let Some(l) = l {
+                    Self::keep_least(ctx, i, q, &mut mine.least[q], l, None);
+                }
+            }
         }
         if let Some(l) = o.lo {
             Self::offer_end(ctx, &mut self.lo, l, true);
@@ -688,6 +709,9 @@ fn linear_end<F: OrderedField>(
     qv: &[Interval; 3],
 ) -> Option<Option<EndPair<F>>> {
     let (_, co) = c.lin[q].as_ref().expect("a linear inequality");
+    if !c.inv_sa[q].is_finite() {
+        return None; // 1/slack(a) not enclosed (docs/kernel.md): the exact set
+    }
     let mut sb = Interval::ZERO;
     for k in 0..pos.len() {
         if pos[k].is_some() {

@@ -1,9 +1,11 @@
 //! Shared helpers for the sign-off tests: a seeded generator, numbers from text, and the
-//! comparison of the streaming planar sign-off with the materialised route.
+//! comparison of the streaming planar sign-off with the materialised route (every result,
+//! and the preload synthesis' requirements).
 #![allow(dead_code)]
 
 use polybound_exact::{parse_number, OrderedField};
 use polybound_signoff::planar::{fast_sign_off_with, FastOptions};
+use polybound_signoff::synthesis::requirements;
 use polybound_signoff::{sign_off, Setup};
 
 pub struct Rng(pub u64);
@@ -28,9 +30,20 @@ pub fn num<F: OrderedField>(s: &str) -> F {
 /// stream's filter could not decide).
 pub fn compare<F: OrderedField>(s: &Setup<F>, what: &str) -> (bool, bool, bool, u64) {
     let full = sign_off(s).expect("balanced");
-    let fast = fast_sign_off_with(s, FastOptions::default())
+    let opts = FastOptions {
+        requirements: true,
+        ..FastOptions::default()
+    };
+    let fast = fast_sign_off_with(s, opts)
         .expect("balanced")
         .expect("the stream applies");
+    // What preload synthesis needs of the vertices, from the stream's least slacks
+    // (measured from the force change alone, whatever the preload).
+    assert_eq!(
+        fast.requirements.as_deref(),
+        Some(&requirements(&full.vertices, &s.friction)[..]),
+        "{what}: synthesis requirements"
+    );
     let f = &fast.signoff;
     assert_eq!(
         fast.vertex_count,

@@ -1,10 +1,11 @@
-//! `check`'s two exact routes give the same answer: the stream (the filtered number kernel,
-//! the default) and `--route generic` (every vertex listed in exact field arithmetic, the
-//! reference), on every fixture (planar and 3-D) and on generated files of each kind —
-//! small integers, 4-decimal CAD coordinates, Q(√3), integer and 4-decimal spheres — in
-//! text, JSON and `--summary --json`. The only difference allowed is the stream's
-//! `statistics` block, which the generic route does not have. And input errors come before
-//! the routes' resource guards.
+//! The two exact routes of `check` and `preload` give the same answer: the stream (the
+//! filtered number kernel, the default) and `--route generic` (every vertex listed in exact
+//! field arithmetic, the reference), on every fixture (planar and 3-D) and on generated
+//! files of each kind — small integers, 4-decimal CAD coordinates, Q(√3), integer and
+//! 4-decimal spheres — in text, JSON and `--summary --json` (`check`), and text, JSON and
+//! both objectives (`preload`, planar files, with and without a preload of their own). The
+//! only difference allowed is the stream's `statistics` block, which the generic route
+//! does not have. And input errors come before the routes' resource guards.
 
 use polybound_crosscheck::families::family;
 use std::path::{Path, PathBuf};
@@ -21,7 +22,9 @@ fn run(args: &[&str]) -> (Option<i32>, String, String) {
     )
 }
 
-fn files() -> Vec<PathBuf> {
+/// Every fixture and the generated files (written under a directory named by `tag`, one
+/// per test: the tests run in parallel).
+fn files_all(tag: &str) -> Vec<PathBuf> {
     let mut v = Vec::new();
     let mut stack = vec![PathBuf::from("fixtures"), PathBuf::from("fixtures3d")];
     while let Some(d) = stack.pop() {
@@ -37,7 +40,7 @@ fn files() -> Vec<PathBuf> {
             }
         }
     }
-    let dir = std::env::temp_dir().join(format!("polybound-routes-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("polybound-routes-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     for (name, k) in [
         ("bench", 6),
@@ -68,8 +71,12 @@ fn without_statistics(text: &str) -> (serde_json::Value, bool) {
 }
 
 fn compare(file: &Path, mode: &[&str]) {
+    compare_command("check", file, mode);
+}
+
+fn compare_command(command: &str, file: &Path, mode: &[&str]) {
     let f = file.to_str().expect("utf-8 path");
-    let mut a = vec!["check", f];
+    let mut a = vec![command, f];
     a.extend_from_slice(mode);
     let mut b = a.clone();
     b.extend_from_slice(&["--route", "generic"]);
@@ -102,11 +109,53 @@ fn compare(file: &Path, mode: &[&str]) {
 
 #[test]
 fn stream_and_generic_route_agree_on_every_fixture_and_generated_file() {
-    let files = files();
+    let files = files_all("check");
     assert!(files.len() >= 30, "fixtures found: {}", files.len());
     for f in &files {
         for mode in [&["--json"][..], &["--summary", "--json"], &[]] {
             compare(f, mode);
+        }
+    }
+}
+
+/// Planar files, and for every one whose optimal preload exists a copy carrying that
+/// preload as its own (so that the least scale of a given preload is compared too).
+#[test]
+fn preload_routes_agree_on_every_planar_fixture_and_generated_file() {
+    let dir = std::env::temp_dir().join(format!("polybound-preload-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut files: Vec<PathBuf> = Vec::new();
+    for f in files_all("preload") {
+        let s = f.to_string_lossy().to_string();
+        // 3-D preload and files with stiffness knowledge have one (listed) route.
+        if s.contains("fixtures3d") || s.contains("sphere") || s.contains("stiffness") {
+            continue;
+        }
+        files.push(f.clone());
+        let (code, out, _) = run(&["preload", &s, "--json"]);
+        if code != Some(0) {
+            continue;
+        }
+        let r: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+        let Some(p) = r["optimal"]["preload"].as_array() else {
+            continue;
+        };
+        let mut g: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&f).expect("read")).expect("JSON");
+        let forces: Vec<serde_json::Value> = p
+            .iter()
+            .map(|e| serde_json::json!({"force": e["force"].clone()}))
+            .collect();
+        g["preload"] = serde_json::Value::Array(forces);
+        let name = f.file_stem().expect("a name").to_string_lossy().to_string();
+        let q = dir.join(format!("{name}-preloaded.json"));
+        std::fs::write(&q, g.to_string()).expect("write");
+        files.push(q);
+    }
+    assert!(files.len() >= 20, "files: {}", files.len());
+    for f in &files {
+        for mode in [&["--json"][..], &["--objective", "sum", "--json"], &[]] {
+            compare_command("preload", f, mode);
         }
     }
 }
@@ -126,6 +175,16 @@ fn generic_route_is_refused_with_the_float_engine() {
     assert_eq!(
         err.trim_end(),
         "polybound: fixtures/paper/example3.json: --route generic is a route of the exact engine: drop --engine float"
+    );
+    let f = "fixtures/signoff/milling-fixture-clamp-1kN-fails.json";
+    let (code, out, err) = run(&["preload", f, "--engine", "float", "--route", "generic"]);
+    assert_eq!(code, Some(2));
+    assert!(out.is_empty());
+    assert_eq!(
+        err.trim_end(),
+        format!(
+            "polybound: {f}: --route generic is a route of the exact engine: drop --engine float"
+        )
     );
 }
 
