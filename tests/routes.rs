@@ -226,3 +226,34 @@ fn input_errors_come_before_the_size_guard() {
         );
     }
 }
+
+/// A normal written exactly (`sqrt(3)`) beside a 15-decimal cut of the same direction, at a
+/// coincident position: some bases' determinants a + b√3 nearly cancel (a ≈ −b√3), whose
+/// f64 sum held 0 and made the exact solver panic ("D > 0"). Both routes must answer, and
+/// agree (docs/kernel.md, "Values of Q(√d) that nearly cancel").
+#[test]
+fn a_cut_of_sqrt3_beside_the_exact_ray_is_decided() {
+    let dir = std::env::temp_dir().join(format!("polybound-cut-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let p = dir.join("cut.json");
+    std::fs::write(
+        &p,
+        r#"{"contacts": [
+            {"position": ["0", "0"], "normal": ["sqrt(3)", "1"]},
+            {"position": ["0", "-1"], "normal": ["0", "1"]},
+            {"position": ["0", "0"], "normal": ["-1", "1.732050807568877"]}],
+           "friction": "1/2", "wrench": ["0", "-1", "1"]}"#,
+    )
+    .expect("write");
+    for mode in [&["--summary", "--json"][..], &["--json"], &[]] {
+        let (code, _, err) = run(&[&["check", p.to_str().expect("utf-8")][..], mode].concat());
+        assert!(
+            matches!(code, Some(0 | 1)),
+            "check {mode:?}: {code:?} {err}"
+        );
+        compare(&p, mode);
+    }
+    let (code, _, err) = run(&["preload", p.to_str().expect("utf-8"), "--json"]);
+    assert!(matches!(code, Some(0)), "preload: {code:?} {err}");
+    compare_command("preload", &p, &["--json"]);
+}

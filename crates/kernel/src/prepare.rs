@@ -161,11 +161,25 @@ pub fn sqrt_interval(d: u64) -> Interval {
     Interval::point(d as f64).sqrt()
 }
 
-/// An enclosure of a + b√d.
+/// An enclosure of a + b√d. When a and b√d nearly cancel (a ≈ −b√d: a rational cut of √d
+/// beside √d itself), the sum's enclosure holds 0 for a nonzero value; then it is taken as
+/// (a² − b²d)/(a − b√d) instead — an exact integer over a sum without cancellation — so a
+/// nonzero value keeps its sign (docs/kernel.md, "Values past f64's range").
 pub fn surd_interval(x: &Surd<BigInt>, d: Option<u64>) -> Interval {
     let a = big_interval(&x.a);
     match d {
-        Some(d) if !x.b.is_zero() => a + big_interval(&x.b) * sqrt_interval(d),
+        Some(d) if !x.b.is_zero() => {
+            let sum = a + big_interval(&x.b) * sqrt_interval(d);
+            if sum.sign().is_some() || x.a.is_zero() {
+                return sum;
+            }
+            let norm = &x.a * &x.a - &x.b * &x.b * BigInt::from(d);
+            let conj = a - big_interval(&x.b) * sqrt_interval(d);
+            match conj.recip() {
+                Some(inv) if !norm.is_zero() => big_interval(&norm) * inv,
+                _ => sum,
+            }
+        }
         _ => a,
     }
 }
@@ -209,12 +223,27 @@ pub fn ratio_interval(p: &BigInt, q: &BigInt) -> Interval {
 }
 
 /// An enclosure of an exact field value.
+/// A nonzero a + b√d keeps its sign, as in [`surd_interval`] (the conjugate where the sum
+/// cancels).
 pub fn field_interval<F: OrderedField>(x: &F) -> Interval {
     let q = x.to_quadratic();
     let (a, b) = (q.rational_part(), q.sqrt_coefficient());
     let ia = ratio_interval(a.numer(), a.denom());
     match q.radicand() {
-        Some(d) => ia + ratio_interval(b.numer(), b.denom()) * sqrt_interval(d),
+        Some(d) => {
+            let ib = ratio_interval(b.numer(), b.denom()) * sqrt_interval(d);
+            let sum = ia + ib;
+            if sum.sign().is_some() || Zero::is_zero(a) {
+                return sum;
+            }
+            let norm = a * a - b * b * num_rational::BigRational::from_integer(BigInt::from(d));
+            match (ia - ib).recip() {
+                Some(inv) if !Zero::is_zero(&norm) => {
+                    ratio_interval(norm.numer(), norm.denom()) * inv
+                }
+                _ => sum,
+            }
+        }
         None => ia,
     }
 }
@@ -495,6 +524,45 @@ mod tests {
         }
         let huge = big_interval(&ten.pow(400));
         assert!(huge.lo == f64::MAX && huge.hi == f64::INFINITY, "{huge:?}");
+    }
+
+    /// a + b√3 with a a cut of −b√3: 10^k·√3 − ⌊10^k·√3⌋ is the fractional part of
+    /// 10^k·√3, from √3 = 1.732050807568877 2935274463415058 7236694280525381 0380628…:
+    /// 0.29352744634150587 (k = 15), 0.74463415058723669 (k = 20), 0.87236694280525381
+    /// (k = 30) — far below the f64 error of either term. The enclosure must agree with
+    /// the value (to 1e−16), be narrow, and keep the sign.
+    #[test]
+    fn cancelling_surds_keep_their_sign() {
+        for (k, cut, frac) in [
+            (15u32, "1732050807568877", 0.29352744634150587),
+            (20, "173205080756887729352", 0.74463415058723669),
+            (30, "1732050807568877293527446341505", 0.87236694280525381),
+        ] {
+            let b = BigInt::from(10).pow(k);
+            let a: BigInt = cut.parse::<BigInt>().unwrap();
+            for sign in [1i32, -1] {
+                let x = Surd {
+                    a: -&a * sign,
+                    b: &b * sign,
+                };
+                let v = frac * sign as f64;
+                let want = if sign > 0 {
+                    Ordering::Greater
+                } else {
+                    Ordering::Less
+                };
+                let q = Quadratic::new(
+                    Rational::from_integer(-&a * sign),
+                    Rational::from_integer(&b * sign),
+                    3,
+                );
+                for i in [surd_interval(&x, Some(3)), field_interval(&q)] {
+                    assert!(i.lo <= v + 1e-16 && v - 1e-16 <= i.hi, "k = {k}: {i:?}");
+                    assert!(i.hi - i.lo < 1e-12, "k = {k}: {i:?}");
+                    assert_eq!(i.sign(), Some(want), "k = {k}: {i:?}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -5,7 +5,8 @@
 //! correctly or leave to the exact solver. Every verdict, extreme, named vertex, violation
 //! and preload scale must equal the materialised route's (exact BigRational elimination,
 //! no filter). The deterministic tests show that the edge is reached: the exact solver runs
-//! on the cases built for it.
+//! on the cases built for it. The same in Q(√3): exact 30° ties, and normals cut from √3
+//! to 8 … 40 decimals beside the exact ray.
 
 mod support;
 
@@ -156,4 +157,119 @@ fn mirror_symmetric_ties_agree_at_both_ends_of_the_magnitudes() {
             assert_eq!(x.max_tangential, y.max_tangential, "e = {e}: M_{a} = M_{b}");
         }
     }
+}
+
+/// √3 to 60 decimals (truncated): its prefixes are rational normals that nearly coincide
+/// with the exact (1, √3) direction.
+const SQRT3: &str = "1.732050807568877293527446341505872366942805253810380628055806";
+
+/// How a contact's normal is written in the Q(√3) layouts.
+#[derive(Clone, Copy, Debug)]
+enum Normal {
+    /// The layout's integers.
+    Integer,
+    /// ±(1, √3) or ±(√3, 1): rays at multiples of 30°, exact ties between contacts.
+    Surd { sixty: bool },
+    /// (1, √3) with √3 cut to `digits` decimals: a near-tie with the exact ray, of relative
+    /// size 10^−digits, which the f64 filter cannot decide past ~16 digits.
+    Cut { digits: usize },
+}
+
+fn surd_normal(kind: Normal, nx: i64, ny: i64) -> [String; 2] {
+    let sign = |v: i64| if v < 0 { "-" } else { "" };
+    let (a, b) = match kind {
+        Normal::Integer => return [nx.to_string(), ny.to_string()],
+        Normal::Surd { sixty: false } => ("1".to_string(), "sqrt(3)".to_string()),
+        Normal::Surd { sixty: true } => ("sqrt(3)".to_string(), "1".to_string()),
+        Normal::Cut { digits } => ("1".to_string(), SQRT3[..2 + digits].to_string()),
+    };
+    [format!("{}{a}", sign(nx)), format!("{}{b}", sign(ny))]
+}
+
+fn surd_setup(
+    l: &Layout,
+    kinds: &[Normal],
+    e_pos: i32,
+    mu: &str,
+    w: [i64; 3],
+) -> Option<Setup<polybound_exact::Quadratic>> {
+    let pcs: Vec<PointContact<polybound_exact::Quadratic>> = l
+        .contacts
+        .iter()
+        .zip(kinds.iter().cycle())
+        .map(|(&(x, y, nx, ny), &kind)| {
+            let [a, b] = surd_normal(kind, nx, ny);
+            PointContact {
+                position: [num(&scaled(x, e_pos, None)), num(&scaled(y, e_pos, None))],
+                normal: [num(&a), num(&b)],
+            }
+        })
+        .collect();
+    let grasp = GraspMatrix::new(&pcs);
+    let w = [
+        num(&w[0].to_string()),
+        num(&w[1].to_string()),
+        num(&scaled(w[2], e_pos, None)),
+    ];
+    if !grasp.balances(&w) {
+        return None;
+    }
+    let k = pcs.len();
+    Some(Setup {
+        grasp,
+        friction: vec![num(mu); k],
+        preload: None,
+        wrench_vertices: vec![w],
+    })
+}
+
+fn normal_kind() -> impl Strategy<Value = Normal> {
+    prop_oneof![
+        Just(Normal::Integer),
+        any::<bool>().prop_map(|sixty| Normal::Surd { sixty }),
+        prop::sample::select(vec![8usize, 15, 16, 17, 24, 40])
+            .prop_map(|digits| Normal::Cut { digits }),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, .. ProptestConfig::default() })]
+
+    /// Q(√3): exact 30° ties and rational cuts of √3 beside the exact ray, at magnitudes
+    /// 1e−9 … 1e9: the signs of a + b√3 the filter cannot decide go to Z[√3].
+    #[test]
+    fn the_stream_agrees_with_the_exact_route_in_q_sqrt3(
+        l in layout(),
+        kinds in prop::collection::vec(normal_kind(), 1..=4),
+        e_pos in -9i32..=9,
+        mu in prop::sample::select(vec!["0", "3/10", "1/2", "sqrt(3)/3"]),
+        w in (-3i64..=3, -3i64..=3, -3i64..=3),
+    ) {
+        if let Some(s) = surd_setup(&l, &kinds, e_pos, mu, [w.0, w.1, w.2]) {
+            compare(&s, &format!("{l:?} normals {kinds:?} e = {e_pos} mu {mu} w {w:?}"));
+        }
+    }
+}
+
+/// Two contacts on the exact 60° ray and one on its cut to 24 decimals: the bases with
+/// the cut and the exact ray have determinants of relative size ~1e−24, which f64 cannot
+/// resolve; the exact solver must run, and the results must match.
+#[test]
+fn cuts_of_sqrt3_beside_the_exact_ray_reach_the_exact_solver() {
+    let l = Layout {
+        contacts: vec![(-2, 0, 1, 1), (2, 0, -1, 1), (0, 3, 1, -1), (0, -3, 1, 1)],
+    };
+    let kinds = [
+        Normal::Surd { sixty: false },
+        Normal::Cut { digits: 24 },
+        Normal::Surd { sixty: false },
+        Normal::Integer,
+    ];
+    let mut undecided = 0;
+    for e in [-6, 0, 6] {
+        let s = surd_setup(&l, &kinds, e, "1/2", [0, -1, 0]).expect("balanced");
+        let (_, _, _, exact) = compare(&s, &format!("cut beside the ray, e = {e}"));
+        undecided += exact;
+    }
+    assert!(undecided > 0, "the exact solver never ran");
 }
