@@ -267,11 +267,10 @@ impl OrderedField for Quadratic {
     /// By components: (x_a + x_b√d) − (a_a + a_b√d)(b_a + b_b√d) with the gcd-saving
     /// rational products and sums of [`crate::ratio`].
     fn sub_mul(self, x: &Self, y: &Self) -> Self {
-        use crate::ratio::{add, mul, sub_mul};
+        use crate::ratio::{mul, sub_mul};
         let d = self.common_d(x).max(y.d);
         if Zero::is_zero(&x.b) && Zero::is_zero(&y.b) {
-            let p = mul(&x.a, &y.a);
-            return Quadratic::new(add(&self.a, &-p), self.b, d);
+            return Quadratic::new(sub_mul(&self.a, &x.a, &y.a), self.b, d);
         }
         let dd = BigRational::from_integer(BigInt::from(d));
         let a = sub_mul(&sub_mul(&self.a, &x.a, &y.a), &mul(&x.b, &y.b), &dd);

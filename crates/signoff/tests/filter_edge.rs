@@ -10,7 +10,7 @@
 
 mod support;
 
-use polybound_exact::Rational;
+use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::{GraspMatrix, PointContact};
 use polybound_signoff::Setup;
 use proptest::prelude::*;
@@ -76,20 +76,25 @@ fn setup(
             }
         })
         .collect();
-    let grasp = GraspMatrix::new(&pcs);
     // The wrench in the grasp's units: forces scale with the normals, the moment with both.
     let w = [
         num(&scaled(w[0], e_norm, None)),
         num(&scaled(w[1], e_norm, None)),
         num(&scaled(w[2], e_pos + e_norm, None)),
     ];
+    balanced(&pcs, w, mu)
+}
+
+/// The setup of the contacts under wrench w with one μ and no preload, or `None` when the
+/// contacts cannot balance w.
+fn balanced<F: OrderedField>(pcs: &[PointContact<F>], w: [F; 3], mu: &str) -> Option<Setup<F>> {
+    let grasp = GraspMatrix::new(pcs);
     if !grasp.balances(&w) {
         return None;
     }
-    let k = pcs.len();
     Some(Setup {
         grasp,
-        friction: vec![num(mu); k],
+        friction: vec![num(mu); pcs.len()],
         preload: None,
         wrench_vertices: vec![w],
     })
@@ -205,22 +210,12 @@ fn surd_setup(
             }
         })
         .collect();
-    let grasp = GraspMatrix::new(&pcs);
     let w = [
         num(&w[0].to_string()),
         num(&w[1].to_string()),
         num(&scaled(w[2], e_pos, None)),
     ];
-    if !grasp.balances(&w) {
-        return None;
-    }
-    let k = pcs.len();
-    Some(Setup {
-        grasp,
-        friction: vec![num(mu); k],
-        preload: None,
-        wrench_vertices: vec![w],
-    })
+    balanced(&pcs, w, mu)
 }
 
 fn normal_kind() -> impl Strategy<Value = Normal> {
