@@ -3,13 +3,14 @@
 //! (`Algorithm::Simplex`) against the default (`Algorithm::Basis`).
 //!
 //! `cargo bench --bench scale` — criterion for k = 10 and 50 (check summary, with positions)
-//! and k = 10, 50, 100, 200 (the full failing report with its stiffness witness: issue 7's
-//! targets are k = 50 under 50 ms and k = 200 under 1 s; and the float mirror's streaming
-//! sign-off of the same report, `check/float/K`, for the exact/float ratio); single timed iterations for
-//! k = 10…200 (check) and the tope sweep over k = 10…400 (the count alone, O(k² log k), and
-//! every tope written out), printed as markdown tables with t ∝ k^p fitted by least squares
-//! on log–log; the paper's algorithm against the default for k = 2…4 (5 with
-//! `POLYBOUND_BENCH_PAPER5=1`: minutes per run).
+//! and k = 10, 50, 100, 200 (the full failing report with its stiffness witness: the scale
+//! targets, whose status docs/scale.md records, are k = 50 under 50 ms and k = 200 under
+//! 1 s; and the float mirror's streaming sign-off of the same report, `check/float/K`, for
+//! the exact/float ratio); single timed iterations for k = 10…200 (check) and the tope
+//! sweep over k = 10…400 (the count alone, O(k² log k), and every tope written out),
+//! printed as markdown tables with t ∝ k^p fitted by least squares on log–log; the paper's
+//! algorithm against the default for k = 2…4 (5 with `POLYBOUND_BENCH_PAPER5=1`: minutes per
+//! run).
 //!
 //! A filter argument (`cargo bench --bench scale -- check`) selects criterion's benchmarks
 //! as usual and also skips the tables whose name (`check`, `topes`, `paper`) it is not
@@ -132,8 +133,8 @@ fn main() {
             })
         });
         // The float mirror's streaming sign-off on the same grasp (rounded to f64), the
-        // same full report (witness and vertex positions): issue 7 asks for exact within 5×
-        // of it at k = 50.
+        // same full report (witness and vertex positions): the target (docs/scale.md) is
+        // exact within 5× of it at k = 50.
         let fs = float_setup(k);
         let tol = Tolerances::default();
         c.bench_function(&format!("check/float/{k}"), |b| {

@@ -1,5 +1,6 @@
-//! The `bound` command end to end: SPEC reports of the paper's fixtures (insta snapshots,
-//! reviewed line by line), and every kind of bad input with its exit code and message.
+//! The `bound` command end to end: the reports of docs/format.md ("bound report") for the
+//! paper's fixtures (insta snapshots, reviewed line by line), and every kind of bad input
+//! with its exit code and message.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};

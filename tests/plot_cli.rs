@@ -81,7 +81,8 @@ fn json_summary_of_the_triangle_in_the_squeeze_basis() {
     assert_eq!(v["engine"], "exact");
     assert_eq!(v["kernel_dimension"], 3);
     assert_eq!(v["basis"]["name"], "squeeze");
-    // The paper's E, eq. (15), in our contact order and SPEC's exact grammar.
+    // The paper's E, eq. (15), in our contact order and the exact grammar of docs/format.md
+    // ("Numbers").
     assert_eq!(
         v["basis"]["columns"],
         serde_json::json!([

@@ -1,4 +1,5 @@
-//! `polybound bound`: the polyhedral bound P̄ for one wrench, as the SPEC report.
+//! `polybound bound`: the polyhedral bound P̄ for one wrench, as the report of docs/format.md
+//! ("bound report").
 
 use crate::{grasp_matrix, CoreError, Engine};
 use polybound_exact::{approx_decimal, OrderedField, Quadratic, Rational};
@@ -35,7 +36,7 @@ pub enum BoundOutput {
 /// the chosen vertex of its set; every vertex (`whole_set`: P̄(W) over the set, whose
 /// pieces may have dimension up to m + dim W); or, for a set with no choice made, the set's
 /// nominal wrench (a box's centre, the centroid of a hull's vertices), so that the report
-/// is the SPEC's single-wrench bound.
+/// is the single-wrench bound of docs/format.md ("bound report").
 pub fn chosen_wrenches(
     g: &Grasp<Quadratic>,
     vertex: Option<usize>,
@@ -120,7 +121,7 @@ fn exact_in<F: OrderedField>(
         (None, [w]) => bound(&gm, w, algorithm),
         // P̄(W) over the set (Prop. 3.2); its pieces come from one route only.
         (None, _) => bound_over_set(&gm, &wf),
-        // The sharpened bound (Corollary 3.2, MATH.md fact 6): one route (vertices of the
+        // The sharpened bound (Corollary 3.2, docs/math.md fact 6): one route (vertices of the
         // projections of the lifted pieces), whatever `algorithm` asks for.
         (Some(iv), [w]) => {
             return sharpened(g, &gm, w, &iv).map(|b| finish(g, &gf, ws, choice, b));
@@ -189,7 +190,7 @@ fn finish<F: OrderedField>(
     }
 }
 
-/// The SPEC report of an exact bound.
+/// The report of an exact bound (docs/format.md, "bound report").
 pub fn exact_report<F: OrderedField>(b: &Bound<F>, k: usize, field: &str) -> BoundReport<String> {
     let labels = coordinate_labels(k);
     let s = |v: &Vec<F>| v.iter().map(|x| x.exact_string()).collect::<Vec<String>>();

@@ -1,6 +1,7 @@
-//! `polybound check`: fixture sign-off over the file's wrench set, as the SPEC report and a
-//! certificate (docs/certificate.md). The math is in `polybound-signoff`; here the field is
-//! chosen and the results are written out as exact strings.
+//! `polybound check`: fixture sign-off over the file's wrench set, as the report of
+//! docs/format.md ("check report") and a certificate (docs/certificate.md). The math is in
+//! `polybound-signoff`; here the field is chosen and the results are written out as exact
+//! strings.
 
 use crate::{grasp_matrix, CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
@@ -121,7 +122,7 @@ fn verdict(pass: bool) -> String {
     if pass { "pass" } else { "fail" }.to_string()
 }
 
-/// The SPEC report of a sign-off.
+/// The report of a sign-off (docs/format.md, "check report").
 pub fn report<F: OrderedField>(
     g: &Grasp<Quadratic>,
     s: &Setup<F>,

@@ -11,10 +11,10 @@
 //!   scale, ε = 1e-9).
 //! - [`float_check`] / [`float_preload`] give `CheckReport<f64>` / `PreloadReport<f64>`:
 //!   the binary prints every value with `--json` as a string, the double's exact value as
-//!   an integer or `p/q` ([`crate::floats::float_values_as_text`]), as SPEC prints
-//!   values and as `bound --engine float` does; `"engine": "float"` marks them as the
-//!   mirror's. Every value is checked finite here ([`ensure_finite`]), so the JSON never
-//!   holds `null` for a NaN.
+//!   an integer or `p/q` ([`crate::floats::float_values_as_text`]), as exact reports print
+//!   values (docs/format.md, "Numbers") and as `bound --engine float` does;
+//!   `"engine": "float"` marks them as the mirror's. Every value is checked finite here
+//!   ([`ensure_finite`]), so the JSON never holds `null` for a NaN.
 //! - Through the engine-agnostic entry points (`check_report`, `preload_report`, whose
 //!   reports are `String`-valued) each double is its shortest round-trip decimal
 //!   ([`decimal`]): a value in the input grammar that reads back as the same double, bit
@@ -279,8 +279,8 @@ fn attained(r: &FloatSignoff, index: &[usize], idx: usize) -> AttainedAt<f64> {
     }
 }
 
-/// The SPEC report of a float sign-off whose `vertices` is the full list (the exact
-/// `check::report`, value for value).
+/// The check report (docs/format.md, "check report") of a float sign-off whose `vertices`
+/// is the full list (the exact `check::report`, value for value).
 pub fn report(s: &FloatSetup, r: &FloatSignoff) -> CheckReport<f64> {
     let n = r.vertices.len();
     report_indexed(s, r, &(0..n).collect::<Vec<_>>(), n)

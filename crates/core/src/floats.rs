@@ -17,12 +17,13 @@ pub fn is_zero(v: &Quadratic) -> bool {
 }
 
 /// A float-engine value as report text: the double's exact value as an integer or `p/q`
-/// with q a power of two (0.1 prints as `3602879701896397/36028797018963968`). SPEC prints
-/// every value as a string in the input grammar, and the contract tool accepts integers,
-/// fractions and square-root terms only; a double *is* that rational, so the text is exact
-/// about the double and reads back to it bit for bit. −0 prints as `0`. Callers pass finite
-/// values only (the float engine rejects NaN and infinities before any report exists); a
-/// non-finite value prints as `NaN`/`inf`, which no reader accepts.
+/// with q a power of two (0.1 prints as `3602879701896397/36028797018963968`). Reports
+/// print every value as a string in the input grammar (docs/format.md, "Numbers"), and the
+/// contract tool accepts integers, fractions and square-root terms only; a double *is* that
+/// rational, so the text is exact about the double and reads back to it bit for bit. −0
+/// prints as `0`. Callers pass finite values only (the float engine rejects NaN and
+/// infinities before any report exists); a non-finite value prints as `NaN`/`inf`, which no
+/// reader accepts.
 pub fn float_text(x: f64) -> String {
     if !x.is_finite() {
         return format!("{x}");

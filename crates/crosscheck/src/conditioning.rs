@@ -90,7 +90,7 @@ impl Conditioning {
     }
 }
 
-/// Column label in SPEC's coordinates: `t1`, `n1`, ….
+/// Column label in the coordinates of docs/format.md ("Conventions"): `t1`, `n1`, ….
 pub fn label(j: usize) -> String {
     format!("{}{}", if j & 1 == 0 { 't' } else { 'n' }, j / 2 + 1)
 }

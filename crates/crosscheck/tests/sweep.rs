@@ -184,7 +184,7 @@ fn perturbed_triangle_breakdown_is_flagged() {
     // For ε > 0 the six columns are in general position (the conditioning counts no exact
     // zero), so the exact answer is the generic one: a central arrangement of n = 6 planes
     // in general position in R³ has n(n − 1) + 2 = 32 cells, and each of the C(6,3) = 20
-    // bases gives its own basic solution, each a vertex (MATH.md fact 3).
+    // bases gives its own basic solution, each a vertex (docs/math.md fact 3).
     for r in &family {
         assert_eq!(r.conditioning.exact_zeros(), 0, "{}", describe(r));
         let e = r.exact.as_ref().unwrap();

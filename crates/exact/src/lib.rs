@@ -3,8 +3,9 @@
 //! Everything polybound certifies is computed in an exact ordered field: the rationals
 //! [`Rational`] (= `BigRational`) or a real quadratic field Q(√d) ([`Quadratic`]). The
 //! engine is generic over [`OrderedField`]; this crate also owns the number grammar of
-//! SPEC.md ([`parse_number`]) and the exact printing of values ([`OrderedField::exact_string`]),
-//! so that what a report prints reads back to the same value.
+//! docs/format.md, "Numbers" ([`parse_number`]) and the exact printing of values
+//! ([`OrderedField::exact_string`]), so that what a report prints reads back to the same
+//! value.
 //!
 //! There is no floating point in this crate: decimal approximations for human-readable
 //! output are computed with integer arithmetic ([`approx_decimal`]).
@@ -84,7 +85,8 @@ pub trait OrderedField:
     }
     /// ⌊self · scale⌋, exactly (used for decimal approximations without floating point).
     fn floor_scaled(&self, scale: &BigInt) -> BigInt;
-    /// The value in the input grammar of SPEC.md (`"-1/2"`, `"1/3*sqrt(3)"`, `"-1/2+sqrt(3)"`).
+    /// The value in the input grammar of docs/format.md, "Numbers" (`"-1/2"`,
+    /// `"1/3*sqrt(3)"`, `"-1/2+sqrt(3)"`).
     fn exact_string(&self) -> String {
         self.to_quadratic().to_string()
     }

@@ -1,4 +1,4 @@
-//! The number grammar of SPEC.md, read exactly from text.
+//! The number grammar of docs/format.md ("Numbers"), read exactly from text.
 //!
 //! ```text
 //! expr   := term (('+' | '-') term)*

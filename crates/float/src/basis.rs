@@ -1,4 +1,4 @@
-//! Rank, balance and the basic solutions of Ḡ y = −w (MATH.md fact 3), in engine units.
+//! Rank, balance and the basic solutions of Ḡ y = −w (docs/math.md fact 3), in engine units.
 //!
 //! A basic solution picks r = rank(Ḡ) independent columns B, solves Ĝ_B ŷ_B = −ŵ and puts
 //! zeros elsewhere. r is 3 except when all contacts coincide (then r = 2: the columns

@@ -7,7 +7,7 @@
 //! dimensions and facets, and the vertices of P̄. Plain data in, plain data out; nothing
 //! here is exact, so certificates come from the exact engine.
 //!
-//! # Conventions (SPEC.md)
+//! # Conventions (docs/format.md, "Conventions")
 //! Contact i (0-based) has position p_i, normal n_i pointing into the object (any
 //! nonzero length) and tangent t_i = (n_y, −n_x). Coordinates are interleaved: index 2i is
 //! t_{i+1}, index 2i+1 is n_{i+1}. The column of Ḡ for direction v at p is
@@ -18,7 +18,7 @@
 //! 1. Topes by the lexicographic-sign enumeration over pairs of planes (`topes`), O(k³),
 //!    no 2^(2k) search.
 //! 2. Basic solutions over all bases of r = rank(Ḡ) columns (`basis`), O(k³); their
-//!    distinct values are the vertices of P̄ (MATH.md fact 3).
+//!    distinct values are the vertices of P̄ (docs/math.md fact 3).
 //! 3. For each tope X, the vertices conforming to X are those of Q_X = U ∩ K̄_X; their
 //!    support gives the relative-interior signs, and the maximal ones are the pieces
 //!    (`pieces`). [`quadrant_feasible`] answers the same emptiness question by a 3-row LP
@@ -307,8 +307,8 @@ pub fn try_kernel_basis(g: &FloatGrasp) -> Result<Vec<Vec<f64>>, FloatError> {
 }
 
 /// Is U ∩ K̄_X nonempty, for X given over `+ - 0` (`0`: y_j = 0)? Decided by the 3-row LP
-/// {Ĝ diag(X) x = −ŵ, x ≥ 0} in engine units (Farkas, MATH.md fact 2). Invalid input
-/// (bad grasp, wrench, tolerance or sign string) and LP stalls answer `false`.
+/// {Ĝ diag(X) x = −ŵ, x ≥ 0} in engine units (Farkas, docs/math.md fact 2). Invalid
+/// input (bad grasp, wrench, tolerance or sign string) and LP stalls answer `false`.
 pub fn quadrant_feasible(g: &FloatGrasp, w: [f64; 3], signs: &str, tol: &Tolerances) -> bool {
     try_quadrant_feasible(g, w, signs, tol).unwrap_or(false)
 }

@@ -1,4 +1,4 @@
-//! The pieces U ∩ K̄_X of P̄ and their faces (MATH.md facts 3 and 5).
+//! The pieces U ∩ K̄_X of P̄ and their faces (docs/math.md facts 3 and 5).
 //!
 //! Input: the distinct vertices of P̄ in engine units, already snapped (entries judged
 //! zero are exactly 0), so every sign decision below is exact on those values.

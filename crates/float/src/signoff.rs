@@ -1,4 +1,4 @@
-//! Fixture sign-off in f64: the mirror of `polybound-signoff` (MATH.md fact 4).
+//! Fixture sign-off in f64: the mirror of `polybound-signoff` (docs/math.md fact 4).
 //!
 //! Same method, same rules, same outputs as the exact sign-off, computed in f64 with the
 //! tolerances below; nothing here is certified (a float certificate makes no sense, so

@@ -1,7 +1,7 @@
 //! A small dense two-phase simplex method in f64 with Bland's rule.
 //!
 //! Problem form: minimize c·x subject to A x = b, x ≥ 0 ([`StandardLp`]). The LPs of
-//! this crate have three rows (MATH.md fact 2), so a dense tableau is the right tool.
+//! this crate have three rows (docs/math.md fact 2), so a dense tableau is the right tool.
 //!
 //! Numerics, all from one [`Tolerances::rel`] = ε: rows are scaled to unit max-norm and
 //! flipped to b ≥ 0; a pivot entry must exceed ε; a reduced cost is negative when below

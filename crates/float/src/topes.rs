@@ -1,4 +1,4 @@
-//! Topes of the central plane arrangement {q ∈ R³ : ĝ_j · q = 0} (MATH.md fact 1),
+//! Topes of the central plane arrangement {q ∈ R³ : ĝ_j · q = 0} (docs/math.md fact 1),
 //! enumerated without a 2^(2k) search.
 //!
 //! Every full-dimensional cell has a ray U on the line of two non-parallel planes i, j;

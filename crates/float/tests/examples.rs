@@ -65,7 +65,8 @@ fn example_3_pieces_are_the_papers_six_quadrants() {
         assert_eq!(p.vertices.len(), 6);
         assert_eq!(p.facets.len(), 5, "{}: {:?}", p.signs, p.facets);
     }
-    // SPEC.md's sample piece: K1 = -+----, facets t1 n1 n2 t3 n3, and one of its vertices.
+    // The sample piece of docs/format.md ("bound report"): K1 = -+----, facets
+    // t1 n1 n2 t3 n3, and one of its vertices.
     let k1 = &b.pieces[2];
     assert_eq!(k1.facets, vec![0, 1, 3, 4, 5]);
     let r3 = 3f64.sqrt();

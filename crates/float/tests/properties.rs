@@ -164,7 +164,7 @@ proptest! {
     }
 
     /// Vertices by basic solutions equal vertices by ν-space enumeration through the
-    /// SVD outputs (kernel_basis, min_norm_solution): MATH.md fact 3 derived twice.
+    /// SVD outputs (kernel_basis, min_norm_solution): docs/math.md fact 3 derived twice.
     #[test]
     fn vertices_equal_the_nu_space_enumeration(g in real_grasp(2..=4), w in wrench()) {
         let b = bound(&g, w, &TOL).unwrap();

@@ -2,11 +2,11 @@
 //!
 //! Steps 2–5 (the cells of the great-circle arrangement and their sign vectors Z_i) are
 //! [`crate::topes::topes`] (the sweep). Step 6 calls ASK(2k, U, Z_i) per tope: U ∩ K̄_{Z_i}
-//! ≠ ∅ iff −w ∈ cone{Z_ij ḡ_j} (MATH.md fact 2, a 3-row LP). Step 7 calls, for each
+//! ≠ ∅ iff −w ∈ cone{Z_ij ḡ_j} (docs/math.md fact 2, a 3-row LP). Step 7 calls, for each
 //! occupied tope and each coordinate j, ASK(2k−1, U_j, Z_ij): does U meet the boundary
 //! (2k−1)-quadrant of K̄_{Z_i} on y_j = 0 — the same LP without column j. The output is the
 //! paper's: per occupied tope the list L_i of coordinate hyperplanes the piece touches
-//! (facets and merely touching hyperplanes alike, MATH.md fact 5). Quadrants are taken
+//! (facets and merely touching hyperplanes alike, docs/math.md fact 5). Quadrants are taken
 //! closed, as everywhere in polybound (P̄).
 //!
 //! Cost, as the paper counts it: O(k²) topes, 1 + 2k LPs of 3 rows and ≤ 2k columns each:
@@ -71,7 +71,7 @@ mod tests {
     }
 
     /// A second route: the piece U ∩ K̄_X is the hull of the basic solutions conforming to X
-    /// (MATH.md fact 3), so it touches y_j = 0 iff one of them has y_j = 0.
+    /// (docs/math.md fact 3), so it touches y_j = 0 iff one of them has y_j = 0.
     fn by_vertices(g: &GraspMatrix<Rational>, w: &[Rational; 3]) -> Vec<TouchingList> {
         let sols = basic_solutions(g, w);
         topes(g)

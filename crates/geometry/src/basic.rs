@@ -1,6 +1,6 @@
-//! Basic solutions of Ḡ y = −w (MATH.md fact 3): for each set B of r = rank(Ḡ) linearly
-//! independent columns, y_B = −Ḡ_B⁻¹ w on B (restricted to r independent rows of Ḡ, which
-//! solve all W rows when w is in the range) and 0 elsewhere. The distinct ones are exactly
+//! Basic solutions of Ḡ y = −w (docs/math.md fact 3): for each set B of r = rank(Ḡ)
+//! linearly independent columns, y_B = −Ḡ_B⁻¹ w on B (restricted to r independent rows of
+//! Ḡ, which solve all W rows when w is in the range) and 0 elsewhere. The distinct ones are exactly
 //! the vertices of P̄; the ones conforming to a tope X are the vertices of U ∩ K̄_X.
 //!
 //! Cost: C(n, r) candidate bases over the n hyperplane columns (active, nonzero), each an

@@ -1,6 +1,6 @@
 //! The polyhedral bound P̄ = U ∩ closure(V) = ∪_X U ∩ K̄_X over the topes X, as pieces with
-//! relative-interior sign vectors, dimensions, true facets and vertices (SPEC "bound"), for
-//! planar (W = 3) and spatial (W = 6) grasps alike.
+//! relative-interior sign vectors, dimensions, true facets and vertices (docs/format.md,
+//! "bound report"), for planar (W = 3) and spatial (W = 6) grasps alike.
 //!
 //! K̄_X is the closed orthant of tope X: X_j y_j ≥ 0 where X_j ≠ 0, y_j = 0 where X_j = 0
 //! (the inactive coordinates of a spatial grasp, whose force is identically 0).
@@ -12,11 +12,11 @@
 //! the hyperplanes; the other coordinates are 0 in K̄_X. Hence d = 0.
 //!
 //! Two independent routes compute the same [`Bound`]:
-//! - [`Algorithm::Basis`] (default, MATH.md facts 3 and 5): the vertices of U ∩ K̄_X are the
-//!   basic solutions conforming to X; signs, dimension and facets follow from vertex sets.
+//! - [`Algorithm::Basis`] (default, docs/math.md facts 3 and 5): the vertices of U ∩ K̄_X are
+//!   the basic solutions conforming to X; signs, dimension and facets follow from vertex sets.
 //! - [`Algorithm::Simplex`] (the paper's Appendix C): per tope an exact LP decides whether U
-//!   meets K̄_X (ASK, in the 3-row form of MATH.md fact 2); LPs find which coordinates vanish
-//!   on the piece, and a descent through faces {y_j = 0} finds facets and vertices.
+//!   meets K̄_X (ASK, in the 3-row form of docs/math.md fact 2); LPs find which coordinates
+//!   vanish on the piece, and a descent through faces {y_j = 0} finds facets and vertices.
 //! Tests assert that both give identical results.
 
 use crate::basic::{basic_solutions, distinct_points};

@@ -1,4 +1,4 @@
-//! Pieces from basic solutions (MATH.md facts 3 and 5), the default route.
+//! Pieces from basic solutions (docs/math.md facts 3 and 5), the default route.
 //!
 //! For tope X the vertices of U ∩ K̄_X are the distinct basic solutions whose signs conform
 //! to X; the relative interior has sign X_j where some vertex has y_j ≠ 0 and 0 elsewhere; the

@@ -1,7 +1,7 @@
 //! Pieces by linear programming, as in the paper's Appendix C: the cross-check route.
 //!
 //! Per tope X, with x_j = X_j y_j ≥ 0 on the coordinates where X_j ≠ 0: U ∩ K̄_X ≠ ∅ iff the
-//! W-row standard-form LP {Σ_j X_j ḡ_j x_j = −w, x ≥ 0} is feasible (MATH.md fact 2;
+//! W-row standard-form LP {Σ_j X_j ḡ_j x_j = −w, x ≥ 0} is feasible (docs/math.md fact 2;
 //! ASK(U, X) of the paper). A coordinate vanishes on a face iff max x_j = 0 there (bounded:
 //! U ∩ K̄_X is bounded, see [`crate::bound`]). Faces are visited by a descent: from a face
 //! with zero set Z, add y_j = 0 for each j ∉ Z; the nonempty results of dimension one less

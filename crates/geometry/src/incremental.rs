@@ -1,5 +1,5 @@
 //! Topes of the central arrangement {p ∈ R^W : ḡ_j · p = 0} over the active coordinates j
-//! with a nonzero column (MATH.md facts 1 and 7): the closed orthants closure(V) occupies,
+//! with a nonzero column (docs/math.md facts 1 and 7): the closed orthants closure(V) occupies,
 //! in any wrench dimension (the planar grasps use the faster great-circle sweep,
 //! [`crate::sweep`]; this is their cross-check and the spatial route).
 //!

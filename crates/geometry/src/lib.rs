@@ -6,7 +6,7 @@
 //! - [`grasp`]: the grasp matrix Ḡ, its rank and kernel, −Ḡ†w, eq. (25) responses.
 //! - [`topes`]: the topes of the arrangement ḡ_j·p = 0 (the orthants V occupies): the
 //!   planar sweep ([`sweep`]), the incremental LPs in any dimension ([`incremental`]).
-//! - [`basic`]: basic solutions, the vertices of P̄ (MATH.md fact 3).
+//! - [`basic`]: basic solutions, the vertices of P̄ (docs/math.md fact 3).
 //! - [`bound`]: pieces, facets and vertices of P̄ by two independent routes.
 //! - [`response`]: the unique force change for a known stiffness Σ (eq. 25).
 //! - [`stiffness`]: the bound sharpened by stiffness intervals (Corollary 3.2).

@@ -1,4 +1,5 @@
-//! Sign vectors over the 2k coordinates, written as SPEC does: a string over `+ - 0`.
+//! Sign vectors over the 2k coordinates, written as docs/format.md ("Conventions") does: a
+//! string over `+ - 0`.
 
 use polybound_exact::OrderedField;
 use std::cmp::Ordering;

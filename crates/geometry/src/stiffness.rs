@@ -1,10 +1,11 @@
-//! The bound sharpened by stiffness intervals (Corollary 3.2, MATH.md fact 6), exactly.
+//! The bound sharpened by stiffness intervals (Corollary 3.2, docs/math.md fact 6), exactly.
 //!
 //! # The set
 //!
 //! With σ_j ∈ I_j = [a_j, b_j] (α coordinates, 0 ≤ a_j ≤ b_j ≤ ∞, b_j > 0) the force changes
-//! a stiffness can produce are V_S = {Σ Ḡᵀp : σ_j ∈ I_j ∩ (0, ∞)} (p = −q̇), and, as SPEC does
-//! for the unrestricted bound, the sharpened bound is taken closed: P̄_S = U ∩ closure(V_S).
+//! a stiffness can produce are V_S = {Σ Ḡᵀp : σ_j ∈ I_j ∩ (0, ∞)} (p = −q̇), and, as
+//! docs/format.md ("bound report") does for the unrestricted bound, the sharpened bound is
+//! taken closed: P̄_S = U ∩ closure(V_S).
 //! Per tope X let
 //!
 //! L_X = {(y, p) : Ḡy = −w, X_j ḡ_j·p ≥ 0, a_j X_j ḡ_j·p ≤ X_j y_j ≤ b_j X_j ḡ_j·p}

@@ -1,4 +1,4 @@
-//! Topes of the central arrangement {p ∈ R³ : ḡ_j · p = 0} (MATH.md fact 1).
+//! Topes of the central arrangement {p ∈ R³ : ḡ_j · p = 0} (docs/math.md fact 1).
 //!
 //! Every full-dimensional cell C of a central arrangement in R³ whose normals span R³ has a
 //! vertex ray u (a line where two planes meet), an edge of C leaving u along some direction e

@@ -5,8 +5,9 @@
 //!
 //! P̄(W) = ∪_{w∈W} P̄_w = ∪_{w∈W} ∪_X U_w ∩ K̄_X = ∪_X C_X,  C_X = {y ∈ K̄_X : −Ḡy ∈ W},
 //!
-//! the union over the topes X (MATH.md fact 1), with U_w = {y : Ḡy = −w}. [`bound_over_set`]
-//! returns the pieces of this union in the same [`Bound`] form as [`crate::bound::bound`].
+//! the union over the topes X (docs/math.md fact 1), with U_w = {y : Ḡy = −w}.
+//! [`bound_over_set`] returns the pieces of this union in the same [`Bound`] form as
+//! [`crate::bound::bound`].
 //!
 //! # Method
 //!
@@ -32,8 +33,8 @@
 //! r + 1.
 //!
 //! **Every candidate lies in P̄(W).** The last row of A_B must be nonzero, so a basis holds at
-//! least one λ column and at most r columns of Ḡ, which are independent; as in MATH.md fact 3,
-//! independent columns can be given any signs by some p, so y conforms to some tope.
+//! least one λ column and at most r columns of Ḡ, which are independent; as in docs/math.md
+//! fact 3, independent columns can be given any signs by some p, so y conforms to some tope.
 //!
 //! **Vertices of C_X.** C_X = conv{candidates conforming to X}; its vertices are those not in
 //! the hull of the other conforming candidates. This does not depend on X: for a candidate y
@@ -49,8 +50,8 @@
 //! affine bijection and every candidate is a vertex.
 //!
 //! **Pieces.** Given the vertex set, signs, dimension and facets of each C_X follow exactly as
-//! in the basic-solution route (`by_basis.rs`, MATH.md facts 3 and 5), and the maximal C_X
-//! are kept as `bound.rs` does. `vertices` is the union of the pieces' vertex sets (which is
+//! in the basic-solution route (`by_basis.rs`, docs/math.md facts 3 and 5), and the maximal
+//! C_X are kept as `bound.rs` does. `vertices` is the union of the pieces' vertex sets (which is
 //! every vertex of every C_X: a non-maximal C_X is a face of a maximal one).
 //!
 //! **R = 1.** The single λ column is in every basis, λ_1 = 1 and y = −Ḡ_B⁻¹w_1: the candidates
@@ -60,9 +61,9 @@
 //! **Vertices that are not basic solutions at any w_r.** A basis with two or more λ columns
 //! gives a vertex of P̄(W) at a w in the relative interior of an edge (or face) of W, where −w
 //! leaves the cone {X_j ḡ_j} of some tope. Such points are still convex combinations of the
-//! basic solutions at the w_r (y_B(w) is linear in w), which is why MATH.md fact 4's
-//! sign-off on the w_r alone is exact for convex friction cones; but they are vertices of the
-//! set P̄(W) and appear here.
+//! basic solutions at the w_r (y_B(w) is linear in w), which is why the sign-off on the w_r
+//! alone (docs/math.md fact 4) is exact for convex friction cones; but they are vertices of
+//! the set P̄(W) and appear here.
 //!
 //! # Cost
 //!

@@ -86,8 +86,8 @@ fn example2_horizontal_single_point() {
 /// sign vectors K1..K6 hold exactly. The paper's "P has 18 vertices" does not: of the
 /// C(6,3) = 20 column triples, four are dependent — (t1,t2,n3), (t1,n2,t3), (n1,t2,t3),
 /// (n1,n2,n3), the four triple lines of the arrangement — and the other 16 give 16 distinct
-/// basic solutions, which are the vertices (MATH.md fact 3). The simplex route, which never
-/// looks at bases, finds the same 16; docs/examples.md records the difference.
+/// basic solutions, which are the vertices (docs/math.md fact 3). The simplex route, which
+/// never looks at bases, finds the same 16; docs/examples.md records the difference.
 #[test]
 fn example3_counts_and_sign_vectors() {
     let g = triangle();

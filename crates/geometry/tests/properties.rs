@@ -48,7 +48,7 @@ fn binomial(n: usize, k: usize) -> usize {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, .. ProptestConfig::default() })]
 
-    /// MATH.md fact 1: the lexicographic enumeration finds exactly the 2^(2k) brute force's
+    /// docs/math.md fact 1: the lexicographic enumeration finds exactly the 2^(2k) brute force's
     /// topes, and respects Lemma 3.5's bound 2 + 2k(2k−1).
     #[test]
     fn topes_match_brute_force(g in grasp(2, 4)) {
@@ -84,7 +84,8 @@ fn routes_agree(g: &GraspMatrix<Rational>, w: &[Rational; 3]) -> Result<(), Test
                     "vertex not in U"
                 );
             }
-            // Dimensions and facets against plain affine ranks of the vertex sets (MATH.md fact 5).
+            // Dimensions and facets against plain affine ranks of the vertex sets
+            // (docs/math.md fact 5).
             for p in &b.pieces {
                 let vs: Vec<&Vec<Rational>> = p.vertices.iter().collect();
                 prop_assert_eq!(affine_dimension(&vs), Some(p.dimension));

@@ -1,6 +1,6 @@
-//! The stiffness-sharpened bound (Corollary 3.2, MATH.md fact 6) on generated grasps, against
-//! independent routes: the unrestricted bound, exact LPs over the lifted pieces, and the
-//! eq.-(25) responses of stiffnesses drawn inside the intervals.
+//! The stiffness-sharpened bound (Corollary 3.2, docs/math.md fact 6) on generated grasps,
+//! against independent routes: the unrestricted bound, exact LPs over the lifted pieces, and
+//! the eq.-(25) responses of stiffnesses drawn inside the intervals.
 
 mod common;
 use common::*;

@@ -53,7 +53,7 @@ fn lerp<F: OrderedField>(a: &[F; 3], b: &[F; 3], t: &F) -> [F; 3] {
 /// - every basic solution (vertex of P̄_w) at every sample w lies in the hull of some piece;
 /// - every piece vertex conforms to a tope and has −Ḡy ∈ W (so it is in P̄_w for some w ∈ W),
 ///   its support columns are independent (it is a basic solution at that w, hence a convex
-///   combination of the basic solutions at the w_r: MATH.md fact 4), and it is not in the
+///   combination of the basic solutions at the w_r: docs/math.md fact 4), and it is not in the
 ///   hull of the piece's other vertices.
 fn check_set<F: OrderedField>(g: &GraspMatrix<F>, ws: &[[F; 3]], samples: &[[F; 3]]) -> Bound<F> {
     let b = bound_over_set(g, ws).expect("balanced wrenches");
@@ -326,7 +326,7 @@ fn example6_torque_interval_is_a_convex_polygon() {
 /// K̄_{−+++} for f > 0 and K̄_{+−−−} for f < 0. So P̄(W) is two triangles meeting at 0, each
 /// with vertices 0 and the two ends at f = ±1. The vertex 0 comes from a basis with both λ
 /// columns (λ = (1/2, 1/2), w = 0): it is a basic solution at neither w_r, yet it is a
-/// convex combination of theirs (MATH.md fact 4; checked directly below).
+/// convex combination of theirs (docs/math.md fact 4; checked directly below).
 #[test]
 fn reversing_force_has_a_vertex_between_the_ends() {
     let g = example1_grasp();

@@ -1,4 +1,4 @@
-//! The grasp file of SPEC.md, read exactly and validated at the edge.
+//! The grasp file of docs/format.md ("Input file"), read exactly and validated at the edge.
 //!
 //! [`parse_grasp`] turns file text into a [`Grasp`] over [`Quadratic`] (every number of the
 //! file lives in Q or in one Q(√d)); [`Grasp::convert`] moves it into the field the engine

@@ -1,5 +1,6 @@
 //! Exact values written for a figure: `−3√2/4`, `1/2+√3/6`, with a true minus sign.
-//! (Reports keep the SPEC grammar `-3/4*sqrt(2)`; this is only for labels.)
+//! (Reports keep the grammar of docs/format.md, "Numbers": `-3/4*sqrt(2)`; this is only for
+//! labels.)
 
 use num_traits_shim::{is_neg, is_one, is_zero};
 use polybound_exact::{approx_decimal, BigRational, OrderedField};

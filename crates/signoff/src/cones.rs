@@ -247,7 +247,8 @@ pub fn preload_scale<F: OrderedField>(
     }
 }
 
-/// The least λ ≥ 0 with which λ·f0 passes (SPEC's `min_preload_scale`), or `None`.
+/// The least λ ≥ 0 with which λ·f0 passes (`min_preload_scale` of docs/format.md,
+/// "check report"), or `None`.
 pub fn min_preload_scale<F: OrderedField>(
     vertices: &[Vertex<F>],
     friction: &[F],

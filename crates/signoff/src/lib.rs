@@ -1,4 +1,4 @@
-//! Fixture sign-off over a convex wrench set (MATH.md fact 4), exactly, over any
+//! Fixture sign-off over a convex wrench set (docs/math.md fact 4), exactly, over any
 //! [`OrderedField`].
 //!
 //! For a convex wrench set W with vertices w_r, every point of P̄(W) = ∪_{w∈W} P̄(w) is a

@@ -1,4 +1,4 @@
-//! Sign-off when something is known about the stiffness (Corollary 3.2, MATH.md fact 6):
+//! Sign-off when something is known about the stiffness (Corollary 3.2, docs/math.md fact 6):
 //! the same extremes, verdict, least preload scale and preload synthesis, over the
 //! sharpened bound P̄_S(W) instead of P̄(W).
 //!

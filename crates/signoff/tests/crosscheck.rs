@@ -1,4 +1,4 @@
-//! The cheap route (vertices y_B(w_r), MATH.md fact 4) against a brute force by linear
+//! The cheap route (vertices y_B(w_r), docs/math.md fact 4) against a brute force by linear
 //! programming: for every tope X, the convex piece {y ∈ K̄_X : −Ḡy ∈ W} (Proposition 3.2)
 //! is an LP over (y, λ) with −Ḡy = Σ λ_r w_r, Σ λ_r = 1, λ ≥ 0, X_j y_j ≥ 0; the extremes,
 //! the verdict and the least preload scale follow from its optima. Both are exact, so they

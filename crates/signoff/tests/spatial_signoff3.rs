@@ -1,5 +1,5 @@
 //! The 3-D sign-off against brute force (exact throughout, no floating point):
-//! - the α-coordinate cone test equals the world-vector form of MATH.md fact 7;
+//! - the α-coordinate cone test equals the world-vector form of docs/math.md fact 7;
 //! - verdict by set vertices vs. many points of conv P̄(W) (convex combinations of one
 //!   wrench vertex's set vertices with conformal signs) and eq.-(25) responses
 //!   y = −ΣḠᵀ(ḠΣḠᵀ)⁻¹w for random diagonal Σ > 0 (points of P, computed here);
@@ -79,7 +79,7 @@ fn default_frame(n: [i64; 3]) -> Frame<Rational> {
     Frame { u, v, n: nn }
 }
 
-/// MATH.md fact 7 on the world vector f = α_u u + α_v v + α_n n: n·f ≥ 0 and
+/// docs/math.md fact 7 on the world vector f = α_u u + α_v v + α_n n: n·f ≥ 0 and
 /// ((u·f)²/|u|² + (v·f)²/|v|²)·|n|² ≤ μ²(n·f)². Frictionless: f ∥ n.
 fn world_inside(cone: &Cone<Rational>, fr: &Frame<Rational>, a: &[Rational; 3]) -> bool {
     let f: [Rational; 3] = std::array::from_fn(|x| {

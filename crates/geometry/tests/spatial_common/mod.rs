@@ -77,9 +77,9 @@ pub fn tripod() -> (GraspMatrix<Rational, 6>, [Rational; 6]) {
 }
 
 /// A contact in z = 0 with an in-plane normal and the planar frame u = (n_y, −n_x, 0)
-/// (SPEC's t), v = n × u = −|n|² e_z — what the default frame gives too (ties of the
-/// smallest |n_i| go to e_z), written out so that the planar correspondence of the tests
-/// does not depend on the tie rule.
+/// (the t of docs/format.md, "Conventions"), v = n × u = −|n|² e_z — what the default
+/// frame gives too (ties of the smallest |n_i| go to e_z), written out so that the planar
+/// correspondence of the tests does not depend on the tie rule.
 pub fn planar_contact(p: [i64; 2], n: [i64; 2]) -> SpatialContact<Rational> {
     let n3 = v3([n[0], n[1], 0]);
     let u = v3([n[1], -n[0], 0]);

@@ -7,7 +7,7 @@
 //! n·f = α_n |n|², u·f = α_u |u|², v·f = α_v |v|², and the force's components along the
 //! unit vectors are X = (α_u |u|, α_v |v|, α_n |n|).
 //!
-//! # Circular cone (MATH.md fact 7 in α coordinates)
+//! # Circular cone (docs/math.md fact 7 in α coordinates)
 //! The closed cone is f_n ≥ 0 and |f_t| ≤ μ f_n, f_n = n·f/|n| and |f_t|² =
 //! (u·f)²/|u|² + (v·f)²/|v|² (u/|u|, v/|v|, n/|n| orthonormal). Substituting the dot
 //! products above: f_n = α_n |n| ≥ 0 ⇔ **α_n ≥ 0**, and |f_t|² ≤ μ² f_n² ⇔

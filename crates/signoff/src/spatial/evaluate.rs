@@ -1,6 +1,6 @@
-//! The three-dimensional sign-off on the set vertices (MATH.md facts 4 and 7): per-contact
-//! extremes, the closed-cone verdict with a preload, the least preload scale λ, and the
-//! 3-D analogue of the paper's rule (18).
+//! The three-dimensional sign-off on the set vertices (docs/math.md facts 4 and 7):
+//! per-contact extremes, the closed-cone verdict with a preload, the least preload scale λ,
+//! and the 3-D analogue of the paper's rule (18).
 //!
 //! Contact i carries f = f0_i + y_i, α coordinates (α_u, α_v, α_n) in its frame. Every
 //! cone is convex, so it holds on conv P̄(W) iff it holds at every set vertex.

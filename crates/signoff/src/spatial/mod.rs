@@ -2,8 +2,8 @@
 //! pyramid, or frictionless contacts) on the vertices of P̄, extremes, least preload scale,
 //! the squared rule (18), optimal preload synthesis (docs/spatial.md, "`check`").
 //!
-//! For a convex wrench set W with vertices w_r, conv P̄(W) = conv{y_B(w_r)} (MATH.md fact
-//! 4; y_B is linear in w), and friction cones are convex, so everything is decided on that
+//! For a convex wrench set W with vertices w_r, conv P̄(W) = conv{y_B(w_r)} (docs/math.md
+//! fact 4; y_B is linear in w), and friction cones are convex, so everything is decided on that
 //! finite set — streamed by the engine both dimensions share ([`stream`], on
 //! [`crate::stream`]), or listed (the reference route):
 //!

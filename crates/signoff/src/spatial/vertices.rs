@@ -1,5 +1,5 @@
 //! The finite point set whose convex hull is conv P̄(W) of a three-dimensional grasp
-//! (MATH.md facts 4 and 7): the distinct basic solutions at every wrench vertex, each with
+//! (docs/math.md facts 4 and 7): the distinct basic solutions at every wrench vertex, each with
 //! the wrench vertex and the basis that produced it.
 //!
 //! Cost: per wrench vertex, C(n, r) r × r eliminations (n ≤ 3k active columns, r = rank Ḡ
