@@ -57,6 +57,9 @@ enum Command {
     /// (Σ's overall scale cancels). Without --sigma the file's `stiffness` must give single
     /// values ([s, s] everywhere) or `"stiffness_ratio": 1`.
     Response(cmd::response::ResponseArgs),
+    /// The JSON Schema (draft 2020-12) of a report: `polybound schema check`; without a
+    /// name, the list of reports.
+    Schema(cmd::schema::SchemaArgs),
 }
 
 fn main() -> ExitCode {
@@ -111,6 +114,7 @@ impl Command {
             Command::Verify(a) => &a.common.file,
             Command::Plot(a) => &a.common.file,
             Command::Response(a) => &a.file,
+            Command::Schema(_) => return "schema".to_string(),
         };
         path.display().to_string()
     }
@@ -124,5 +128,6 @@ fn run(cli: Cli) -> Result<u8, String> {
         Command::Verify(a) => cmd::verify::run(a),
         Command::Plot(a) => cmd::plot::run(a),
         Command::Response(a) => cmd::response::run(a),
+        Command::Schema(a) => cmd::schema::run(a),
     }
 }

@@ -709,22 +709,18 @@ fn float_preload_at_the_edge_of_feasibility_agrees_or_refuses_clearly() {
     }
 }
 
-/// Float reports keep SPEC's contract as exact ones do: the project's contract tool
-/// (shared/tools/check-report, where present) accepts `check --engine float --json` on every
-/// sign-off fixture and `bound --engine float --json` on every paper fixture — values are
-/// strings in the input grammar, never JSON numbers.
+/// Float reports keep the contract of docs/format.md as exact ones do: the project's
+/// contract tool (shared/tools/check-report, where present) accepts `check --engine float
+/// --json` on every sign-off fixture and `bound --engine float --json` on every paper
+/// fixture — values are strings in the input grammar, never JSON numbers.
 #[test]
 fn float_reports_keep_the_contract() {
-    let tool = [
-        root().join("../shared/tools/check-report"),
-        PathBuf::from("/work/shared/tools/check-report"),
-    ]
-    .into_iter()
-    .find(|p| p.exists());
-    let Some(tool) = tool else {
+    // Beside the checkout only: no absolute path (CI clones next to `shared`).
+    let tool = root().join("../shared/tools/check-report");
+    if !tool.exists() {
         eprintln!("check-report not found beside the repository: skipped");
         return;
-    };
+    }
     let dir = tempdir("contract");
     let mut checked = 0;
     for (sub, cmd) in [("signoff", "check"), ("paper", "bound")] {

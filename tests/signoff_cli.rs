@@ -242,16 +242,12 @@ fn every_fixture_runs_with_bound() {
 /// The report contract tool of the project (shared/tools/check-report), where it is present.
 #[test]
 fn reports_keep_the_contract() {
-    let tool = [
-        root().join("../shared/tools/check-report"),
-        PathBuf::from("/work/shared/tools/check-report"),
-    ]
-    .into_iter()
-    .find(|p| p.exists());
-    let Some(tool) = tool else {
+    // Beside the checkout only: no absolute path (CI clones next to `shared`).
+    let tool = root().join("../shared/tools/check-report");
+    if !tool.exists() {
         eprintln!("check-report not found beside the repository: skipped");
         return;
-    };
+    }
     let dir = tempdir("contract");
     for f in fixtures() {
         let o = run(&["check", &f, "--json"]);

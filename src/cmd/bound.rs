@@ -1,4 +1,4 @@
-//! `polybound bound FILE`: the polyhedral bound P̄ for the file's wrench (SPEC "bound").
+//! `polybound bound FILE`: the polyhedral bound P̄ for the file's wrench (docs/format.md, "bound report").
 
 use super::{core_err, Common};
 use crate::render;
@@ -8,7 +8,7 @@ use polybound_geometry::Algorithm;
 
 #[derive(Clone, Copy, Debug, ValueEnum, Default)]
 pub enum AlgorithmArg {
-    /// Vertices as basic solutions (MATH.md fact 3): fast.
+    /// Vertices as basic solutions (docs/math.md fact 3): fast.
     #[default]
     Basis,
     /// The paper's Appendix C: an exact LP per orthant and per face (alias: `paper`).
@@ -235,22 +235,22 @@ mod summary {
         .map_err(|e| format!("{}: {e}", file.display()))?;
         let labels = coordinate_labels(s.contacts);
         let text = if a.common.json {
-            let v = serde_json::json!({
-                "summary": true,
-                "contacts": s.contacts,
-                "field": s.field,
-                "coordinates": labels,
-                "kernel_dimension": s.kernel_dimension,
-                "topes": s.topes,
-                "vertex_count": s.vertex_count,
-                "min": s.min,
-                "max": s.max,
-                "engine": "exact",
-                "rank": s.rank,
-                "min_norm_solution": s.min_norm_solution,
-                "wrenches": [s.wrench],
-                "wrench_choice": s.wrench_choice,
-            });
+            let v = polybound_model::summary::BoundSummary {
+                summary: true,
+                contacts: s.contacts,
+                field: s.field.clone(),
+                coordinates: labels,
+                kernel_dimension: s.kernel_dimension,
+                topes: s.topes,
+                vertex_count: s.vertex_count,
+                min: s.min.clone(),
+                max: s.max.clone(),
+                engine: "exact".into(),
+                rank: s.rank,
+                min_norm_solution: s.min_norm_solution.clone(),
+                wrenches: vec![s.wrench.clone()],
+                wrench_choice: s.wrench_choice.clone(),
+            };
             let mut t = serde_json::to_string_pretty(&v).expect("summaries serialize");
             t.push('\n');
             t

@@ -11,6 +11,7 @@ use polybound_core::{check_report, CheckOptions, Engine};
 use polybound_exact::Rational;
 use polybound_exact::{approx_decimal, parse_number};
 use polybound_model::report::{CheckReport, ContactCheck, Statistics};
+use polybound_model::summary::{CheckSummary, ContactExtremes};
 use polybound_model::Grasp;
 use polybound_signoff::planar::{fast_sign_off_with, FastOptions};
 use polybound_signoff::Setup;
@@ -33,8 +34,8 @@ pub struct CheckArgs {
     pub summary: bool,
     /// FILE is a directory of grasp files (`*.json`) or a JSON Lines file (one grasp per
     /// line): check each on all cores and write one JSON line per grasp (name, verdict,
-    /// least preload scale, seconds). Exit 0 if all pass, 1 if any fails, 2 if any cannot
-    /// be read or checked.
+    /// least preload scale, vertex count, seconds; `polybound schema check-batch`). Exit 0
+    /// if all pass, 1 if any fails, 2 if any cannot be read or checked.
     #[arg(long, conflicts_with_all = ["certificate", "summary"])]
     pub batch: bool,
     /// The exact engine's route: `auto` (the stream where it applies) or `generic`
@@ -209,7 +210,7 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
 /// the machine report (exact strings, or the float engine's numbers), `readable` the same
 /// report with every value as a string in the input grammar, for the text; `stats` the
 /// stream's filter statistics when the stream computed it (`--summary --json` prints them).
-fn finish<V: serde::Serialize>(
+fn finish<V: serde::Serialize + Clone>(
     a: &CheckArgs,
     g: &Grasp<polybound_exact::Quadratic>,
     r: &CheckReport<V>,
@@ -243,30 +244,31 @@ fn finish<V: serde::Serialize>(
 
 /// The `--summary --json` object: counts and extremes only, and the filter's statistics
 /// when the stream computed the report.
-pub fn summary_json<V: serde::Serialize>(
-    r: &CheckReport<V>,
-    stats: Option<Statistics>,
-) -> serde_json::Value {
-    let mut v = serde_json::json!({
-        "verdict": r.verdict,
-        "field": r.field,
-        "contacts": r.contacts.len(),
-        "wrench_vertices": r.wrench_vertices.len(),
-        "vertex_count": r.vertex_count,
-        "violations": r.violations,
-        "min_preload_scale": r.min_preload_scale,
-        "max_preload_scale": r.max_preload_scale,
-        "extremes": r.contacts.iter().map(|c| serde_json::json!({
-            "contact": c.contact,
-            "verdict": c.verdict,
-            "min_normal_change": c.min_normal_change,
-            "max_tangential_change": c.max_tangential_change,
-        })).collect::<Vec<_>>(),
-    });
-    if let Some(st) = stats {
-        v["statistics"] = serde_json::json!(st);
+pub fn summary_json<V: Clone>(r: &CheckReport<V>, stats: Option<Statistics>) -> CheckSummary<V> {
+    CheckSummary {
+        dimension: None,
+        verdict: r.verdict.clone(),
+        field: r.field.clone(),
+        cone: None,
+        contacts: r.contacts.len(),
+        wrench_vertices: r.wrench_vertices.len(),
+        vertex_count: r.vertex_count,
+        violations: r.violations,
+        min_preload_scale: r.min_preload_scale.clone(),
+        max_preload_scale: r.max_preload_scale.clone(),
+        extremes: r
+            .contacts
+            .iter()
+            .map(|c| ContactExtremes {
+                contact: c.contact,
+                verdict: c.verdict.clone(),
+                min_normal_change: c.min_normal_change.clone(),
+                max_tangential_change: Some(c.max_tangential_change.clone()),
+                max_tangential_change_squared: None,
+            })
+            .collect(),
+        statistics: stats,
     }
-    v
 }
 
 /// The `--summary` text: counts and extremes only.
@@ -534,6 +536,7 @@ pub fn stiffness_lines(
 pub mod batch {
     use polybound_core::float_signoff::float_check_with;
     use polybound_core::{check_report, CheckOptions, Engine};
+    use polybound_model::summary::{BatchChecked, BatchError, BatchLine};
     use rayon::prelude::*;
     use std::io::{IsTerminal, Write};
     use std::path::{Path, PathBuf};
@@ -573,7 +576,7 @@ pub mod batch {
 
     /// 0 pass, 1 fail, 2 error; and the JSON line. `generic`: the exact engine's listing
     /// route (`--route generic`) instead of the stream.
-    fn one(item: &Item, engine: Engine, generic: bool) -> (u8, serde_json::Value) {
+    fn one(item: &Item, engine: Engine, generic: bool) -> (u8, BatchLine) {
         let start = Instant::now();
         let (name, loaded) = match item {
             Item::File(p) => (p.display().to_string(), crate::cmd::load_any(p)),
@@ -632,21 +635,21 @@ pub mod batch {
         match result {
             Ok((verdict, scale, count)) => (
                 if verdict == "pass" { 0 } else { 1 },
-                serde_json::json!({
-                    "name": name,
-                    "verdict": verdict,
-                    "min_preload_scale": scale,
-                    "vertex_count": count,
-                    "seconds": seconds,
+                BatchLine::Checked(BatchChecked {
+                    name,
+                    verdict: verdict.to_string(),
+                    min_preload_scale: scale.as_str().map(str::to_string),
+                    vertex_count: count,
+                    seconds,
                 }),
             ),
             Err(e) => (
                 2,
-                serde_json::json!({
-                    "name": name,
-                    "verdict": "error",
-                    "error": e,
-                    "seconds": seconds,
+                BatchLine::Error(BatchError {
+                    name,
+                    verdict: "error".into(),
+                    error: e,
+                    seconds,
                 }),
             ),
         }
@@ -668,7 +671,7 @@ pub mod batch {
             indicatif::ProgressBar::hidden()
         };
         // Results are small; they are collected and written in input order.
-        let results: Vec<(u8, serde_json::Value)> = items
+        let results: Vec<(u8, BatchLine)> = items
             .par_iter()
             .map(|it| {
                 let r = one(it, engine, generic);

@@ -10,6 +10,7 @@ use polybound_core::Engine;
 use polybound_exact::{parse_number, OrderedField, Quadratic};
 use polybound_model::report::Statistics;
 use polybound_model::spatial::Grasp3;
+use polybound_model::summary::{CheckSummary, ContactExtremes};
 use std::fmt::Write;
 
 pub fn run(a: &CheckArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
@@ -45,29 +46,31 @@ pub fn run(a: &CheckArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
 
 /// The `--summary --json` object of a 3-D file: counts and extremes only, and the filter's
 /// statistics when the stream computed the report.
-pub fn summary_json(r: &CheckReport3, stats: Option<Statistics>) -> serde_json::Value {
-    let mut v = serde_json::json!({
-        "dimension": 3,
-        "verdict": r.verdict,
-        "field": r.field,
-        "cone": r.cone,
-        "contacts": r.contacts.len(),
-        "wrench_vertices": r.wrench_vertices.len(),
-        "vertex_count": r.vertex_count,
-        "violations": r.violations,
-        "min_preload_scale": r.min_preload_scale,
-        "max_preload_scale": r.max_preload_scale,
-        "extremes": r.contacts.iter().map(|c| serde_json::json!({
-            "contact": c.contact,
-            "verdict": c.verdict,
-            "min_normal_change": c.min_normal_change,
-            "max_tangential_change_squared": c.max_tangential_change_squared,
-        })).collect::<Vec<_>>(),
-    });
-    if let Some(st) = stats {
-        v["statistics"] = serde_json::json!(st);
+pub fn summary_json(r: &CheckReport3, stats: Option<Statistics>) -> CheckSummary<String> {
+    CheckSummary {
+        dimension: Some(3),
+        verdict: r.verdict.clone(),
+        field: r.field.clone(),
+        cone: Some(r.cone.clone()),
+        contacts: r.contacts.len(),
+        wrench_vertices: r.wrench_vertices.len(),
+        vertex_count: r.vertex_count,
+        violations: r.violations,
+        min_preload_scale: r.min_preload_scale.clone(),
+        max_preload_scale: r.max_preload_scale.clone(),
+        extremes: r
+            .contacts
+            .iter()
+            .map(|c| ContactExtremes {
+                contact: c.contact,
+                verdict: c.verdict.clone(),
+                min_normal_change: c.min_normal_change.clone(),
+                max_tangential_change: None,
+                max_tangential_change_squared: Some(c.max_tangential_change_squared.clone()),
+            })
+            .collect(),
+        statistics: stats,
     }
-    v
 }
 
 fn header(s: &mut String, g: &Grasp3<Quadratic>, r: &CheckReport3) {

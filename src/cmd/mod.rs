@@ -9,6 +9,7 @@ pub mod plot;
 pub mod preload;
 pub mod preload3;
 pub mod response;
+pub mod schema;
 pub mod verify;
 
 use clap::ValueEnum;
@@ -36,7 +37,7 @@ impl EngineArg {
 
 #[derive(clap::Args, Debug)]
 pub struct Common {
-    /// The grasp file (JSON, see SPEC.md; three-dimensional files: docs/spatial.md).
+    /// The grasp file (JSON, see docs/format.md; three-dimensional files: docs/spatial.md).
     pub file: PathBuf,
     /// Print the machine report (JSON) on stdout instead of the readable one.
     #[arg(long)]
@@ -136,7 +137,7 @@ pub fn core_err(path: &Path) -> impl Fn(CoreError) -> String + '_ {
 /// instead of panicking.
 /// A report as pretty JSON with a final newline. A float-engine report's values (its
 /// `f64`s) become strings, each double's exact value as an integer or `p/q`
-/// (`polybound_core::floats::float_text`): SPEC prints every value as a string in the input
+/// (`polybound_core::floats::float_text`): reports print every value as a string in the input
 /// grammar, and scripts read float and exact reports alike. Exact reports hold no `f64`, so
 /// this changes nothing for them.
 pub fn report_json<T: serde::Serialize>(report: &T) -> String {

@@ -4,9 +4,10 @@
 use super::{load_any, Common, EngineArg};
 use polybound_exact::{parse_number, Quadratic};
 use polybound_model::spatial::{AnyGrasp, Grasp3};
+use polybound_model::summary::{PlotBasis, PlotReport, PlotReport3, PlotWitness, SkippedView};
 use polybound_plot::spatial::{figure3, Figure3, PlotOptions3};
 use polybound_plot::{BasisChoice, Figure, PlotOptions, View, DEFAULT_DPI};
-use serde_json::{json, Value};
+use serde_json::Value;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
@@ -231,19 +232,19 @@ fn run3(
 }
 
 fn summary3(fig: &Figure3, out: &Path, format: Format, k: usize) -> String {
-    let v = json!({
-        "output": out.display().to_string(),
-        "format": format_name(format),
-        "dimension": 3,
-        "views": fig.views.iter().map(|v| v.name()).collect::<Vec<_>>(),
-        "engine": "exact",
-        "contacts": k,
-        "envelopes": fig.envelopes,
-        "frictionless": fig.frictionless,
-        "rank": fig.rank,
-        "wrench_vertices": fig.wrench_vertices,
-        "vertices": fig.vertices,
-    });
+    let v = PlotReport3 {
+        output: out.display().to_string(),
+        format: format_name(format).into(),
+        dimension: 3,
+        views: fig.views.iter().map(|v| v.name().to_string()).collect(),
+        engine: "exact".into(),
+        contacts: k,
+        envelopes: fig.envelopes.clone(),
+        frictionless: fig.frictionless.clone(),
+        rank: fig.rank,
+        wrench_vertices: fig.wrench_vertices,
+        vertices: fig.vertices,
+    };
     serde_json::to_string_pretty(&v).unwrap_or_default()
 }
 
@@ -281,32 +282,36 @@ fn format_name(f: Format) -> &'static str {
 }
 
 fn summary(fig: &Figure, out: &Path, format: Format) -> String {
-    let witness = fig.witness.as_ref().map(|w| {
-        json!({
-            "contact": w.contact,
-            "wrench_vertex": w.wrench_vertex,
-            "force_change": w.force_change,
-            "force": w.force,
-            "violated": w.violated,
-        })
-    });
-    let v = json!({
-        "output": out.display().to_string(),
-        "format": format_name(format),
-        "views": fig.views.iter().map(|v| v.name()).collect::<Vec<_>>(),
-        "skipped": fig.skipped.iter().map(|(v, why)| json!({"view": v.name(), "reason": why})).collect::<Vec<_>>(),
-        "engine": "exact",
-        "kernel_dimension": fig.kernel_dimension,
-        "basis": {
-            "name": fig.basis.name,
-            "description": fig.basis.description,
-            "columns": fig.basis.columns,
+    let v = PlotReport {
+        output: out.display().to_string(),
+        format: format_name(format).into(),
+        views: fig.views.iter().map(|v| v.name().to_string()).collect(),
+        skipped: fig
+            .skipped
+            .iter()
+            .map(|(v, why)| SkippedView {
+                view: v.name().to_string(),
+                reason: why.clone(),
+            })
+            .collect(),
+        engine: "exact".into(),
+        kernel_dimension: fig.kernel_dimension,
+        basis: PlotBasis {
+            name: fig.basis.name.clone(),
+            description: fig.basis.description.clone(),
+            columns: fig.basis.columns.clone(),
         },
-        "wrench_vertex": fig.wrench_vertex,
-        "wrench_vertices": fig.wrench_vertices,
-        "stays_in_cones": fig.stays_in_cones,
-        "witness": witness,
-    });
+        wrench_vertex: fig.wrench_vertex,
+        wrench_vertices: fig.wrench_vertices,
+        stays_in_cones: fig.stays_in_cones,
+        witness: fig.witness.as_ref().map(|w| PlotWitness {
+            contact: w.contact,
+            wrench_vertex: w.wrench_vertex,
+            force_change: w.force_change.clone(),
+            force: w.force.clone(),
+            violated: w.violated.clone(),
+        }),
+    };
     serde_json::to_string_pretty(&v).unwrap_or_default()
 }
 

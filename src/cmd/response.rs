@@ -8,8 +8,8 @@ use polybound_core::grasp_matrix;
 use polybound_exact::{approx_decimal, parse_number, OrderedField, Quadratic, Rational};
 use polybound_geometry::stiffness::{response_with_motion, Intervals, LiftedPieces};
 use polybound_geometry::SignVector;
+use polybound_model::summary::ResponseReport;
 use polybound_model::{coordinate_labels, Grasp};
-use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
 
@@ -19,7 +19,7 @@ use std::path::PathBuf;
     after_help = "Examples:\n  polybound response fixtures/paper/example1.json --sigma 1,1,1,1\n  polybound response fixtures/paper/example1.json --sigma 1,10,1,10 --json\n  polybound response fixtures/stiffness/example1-known-stiffness.json\n  polybound response fixtures/stiffness/milling-ratio-10-clamp-1kN-fails.json --sigma 1,2,1,2,1,2,1,2 --wrench-vertex 3"
 )]
 pub struct ResponseArgs {
-    /// The grasp file (JSON, see SPEC.md).
+    /// The grasp file (JSON, see docs/format.md).
     pub file: PathBuf,
     /// Physical stiffnesses, comma-separated, 2k values t1,n1,t2,n2,… (exact numbers:
     /// `2`, `1/3`, `1e4`); each > 0.
@@ -32,39 +32,6 @@ pub struct ResponseArgs {
     /// Print the machine report (JSON) on stdout instead of the readable one.
     #[arg(long)]
     pub json: bool,
-}
-
-/// The `response --json` report.
-#[derive(Serialize, Debug)]
-pub struct ResponseReport {
-    pub contacts: usize,
-    pub field: String,
-    pub coordinates: Vec<String>,
-    pub wrench: Vec<String>,
-    pub wrench_choice: String,
-    /// `--sigma` or `the file's stiffness`.
-    pub sigma_source: String,
-    /// Physical stiffness per coordinate.
-    pub sigma: Vec<String>,
-    /// The same in α coordinates: σ/|n_i|².
-    pub sigma_alpha: Vec<String>,
-    /// q̇ = (d_x, d_y, θ) solving Ḡ Σ Ḡᵀ q̇ = w (least-norm when rank Ḡ = 2).
-    pub motion: Vec<String>,
-    /// y = −Σ Ḡᵀ q̇, interleaved α components.
-    pub force_change: Vec<String>,
-    pub force_change_decimal: Vec<String>,
-    /// Sign vector of y.
-    pub signs: String,
-    /// y ∈ P̄, decided by an exact LP over the lifted pieces (not by eq. 25).
-    pub in_bound: bool,
-    /// The tope X whose piece holds y (that LP's witness).
-    pub tope: Option<String>,
-    /// When the file gives stiffness knowledge: whether Σ is inside it.
-    pub sigma_within_stiffness: Option<bool>,
-    /// When the file gives stiffness knowledge: y ∈ P̄_S (exact LP).
-    pub in_sharpened_bound: Option<bool>,
-    /// Preload + y per contact (α_t, α_n), when the file has a preload.
-    pub contact_forces: Option<Vec<Vec<String>>>,
 }
 
 pub fn run(a: ResponseArgs) -> Result<u8, String> {

@@ -35,15 +35,21 @@ pub fn run(a: VerifyArgs) -> Result<u8, String> {
         Verdict::Invalid(r) => (false, Some(r.clone())),
     };
     if a.common.json {
-        let mut v = serde_json::json!({ "valid": valid, "reason": reason });
-        if let Verdict::Valid(s) = &verdict {
-            v["verdict"] = s.verdict.clone().into();
-            v["min_preload_scale"] = s.min_preload_scale.clone().into();
-            v["contacts"] = s.contacts.into();
-            v["wrench_vertices"] = s.wrench_vertices.into();
-            v["vertices"] = s.vertices.into();
-            v["bases_solved"] = s.bases.into();
-        }
+        let v = polybound_model::summary::VerifyReport {
+            valid,
+            reason,
+            derived: match &verdict {
+                Verdict::Valid(s) => Some(polybound_model::summary::VerifyDerived {
+                    verdict: s.verdict.clone(),
+                    min_preload_scale: s.min_preload_scale.clone(),
+                    contacts: s.contacts,
+                    wrench_vertices: s.wrench_vertices,
+                    vertices: s.vertices,
+                    bases_solved: s.bases,
+                }),
+                Verdict::Invalid(_) => None,
+            },
+        };
         let mut out = serde_json::to_string_pretty(&v).expect("serializes");
         out.push('\n');
         crate::cmd::emit(&out);

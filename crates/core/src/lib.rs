@@ -11,6 +11,7 @@ pub mod error;
 pub mod float_signoff;
 pub mod floats;
 pub mod preload;
+pub mod schema;
 pub mod spatial;
 pub mod spatial_certificate;
 pub mod spatial_check;

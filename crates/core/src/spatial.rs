@@ -1,5 +1,5 @@
 //! `polybound bound` for three-dimensional files: the exact bound P̄ of a
-//! [`Grasp3`] as the report of docs/spatial.md "bound" — SPEC's planar bound report with
+//! [`Grasp3`] as the report of docs/spatial.md "bound" — the planar bound report with
 //! labels u/v/n, `"dimension": 3` and the tangent frame of every contact.
 //!
 //! The field is chosen as for planar files (Q without a square root, else Q(√d)) and the
@@ -14,9 +14,10 @@ use polybound_model::report::PieceReport;
 use polybound_model::spatial::{Grasp3, Wrench6, WrenchSet6};
 use serde::Serialize;
 
-/// `polybound bound --json` for a 3-D file. Keys: `dimension` (3), then SPEC's planar
+/// `polybound bound --json` for a 3-D file. Keys: `dimension` (3), then the planar
 /// bound report in its order (coordinates `u1 v1 n1 …`), then `tangent_frames`.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct BoundReport3<V = String> {
     pub dimension: usize,
     pub contacts: usize,
@@ -197,7 +198,8 @@ pub fn exact_report3<F: OrderedField>(
 }
 
 /// `bound --summary` of a 3-D file: counts only (no pieces, no vertex list).
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct BoundSummary3 {
     pub summary: bool,
     pub dimension: usize,

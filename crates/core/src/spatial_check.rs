@@ -1,6 +1,6 @@
 //! `polybound check` for a three-dimensional file: the exact sign-off of
 //! `polybound_signoff::spatial` (set vertices, extremes, closed-cone verdict, least preload
-//! scale, squared rule (18), witness) as a report with SPEC's planar keys where they mean
+//! scale, squared rule (18), witness) as a report with the planar keys where they mean
 //! the same (docs/spatial.md, "`check`"). Here the field is chosen — Q, or Q(√d) when the
 //! file has a square root — and values are written out as exact strings.
 //!
@@ -21,10 +21,11 @@ use polybound_signoff::spatial::stream::stream_sign_off3;
 use polybound_signoff::witness::{stiffness_witness, StiffnessWitness};
 use serde::Serialize;
 
-/// `polybound check --json` for a three-dimensional file. SPEC's planar keys first (same
+/// `polybound check --json` for a three-dimensional file. The planar keys first (same
 /// meaning), then additions; the 3-D names (`max_tangential_change_squared`,
 /// `lemma_5_1_preload_squared`) say what differs.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct CheckReport3 {
     /// 3.
     pub dimension: u32,
@@ -55,7 +56,8 @@ pub struct CheckReport3 {
 }
 
 /// One contact of a 3-D check report.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct ContactCheck3 {
     /// 1-based.
     pub contact: usize,
@@ -86,7 +88,8 @@ pub struct ContactCheck3 {
     pub lemma_5_1_preload_as_proved_squared: Option<String>,
 }
 
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct FrameReport {
     pub u: Vec<String>,
     pub v: Vec<String>,
@@ -94,7 +97,8 @@ pub struct FrameReport {
 }
 
 /// The worst violation of a failing 3-D sign-off.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct CheckWitness3 {
     /// 1-based index into `wrench_vertices`.
     pub wrench_vertex: usize,

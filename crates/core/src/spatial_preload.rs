@@ -31,7 +31,8 @@ use polybound_signoff::spatial::vertices::set_vertices;
 use serde::Serialize;
 
 /// `polybound preload --json` for a three-dimensional file.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct Preload3Report {
     /// 3.
     pub dimension: u32,
@@ -63,7 +64,8 @@ pub struct Preload3Report {
 
 /// What an equilibrium preload must meet at one contact: f0_n ≥ `normal`, and
 /// face_j(f0) ≥ `faces[j]` for the synthesis pyramid's faces (docs/spatial.md).
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct Requirement3 {
     pub contact: usize,
     /// μ, `null` for a frictionless contact.
@@ -74,7 +76,8 @@ pub struct Requirement3 {
 }
 
 /// The optimal equilibrium preload, or why none exists.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct OptimalPreload3 {
     pub feasible: bool,
     pub value: Option<String>,
@@ -85,7 +88,8 @@ pub struct OptimalPreload3 {
 }
 
 /// One contact's preload in α components and as a world force α_u u + α_v v + α_n n.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct PreloadEntry3 {
     pub contact: usize,
     pub tangential: Vec<String>,

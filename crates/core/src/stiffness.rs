@@ -1,5 +1,6 @@
-//! The file's stiffness knowledge (SPEC `stiffness`, or the shorthand `stiffness_ratio`) in
-//! the engine's α coordinates, and how reports say which knowledge they used.
+//! The file's stiffness knowledge (`stiffness` of docs/format.md, "Input file", or the
+//! shorthand `stiffness_ratio`) in the engine's α coordinates, and how reports say which
+//! knowledge they used.
 //!
 //! Physical stiffness s is force per unit displacement along the *unit* tangent or normal;
 //! with the normal n_i as given, the α coordinates see s/|n_i|² (|t_i| = |n_i|), exact.
@@ -13,8 +14,9 @@
 use crate::CoreError;
 use polybound_exact::{OrderedField, Quadratic};
 use polybound_geometry::stiffness::Intervals;
+use polybound_model::summary::StiffnessKnowledge;
 use polybound_model::Grasp;
-use serde_json::{json, Value};
+use serde_json::Value;
 
 /// True when the file says something about the stiffness.
 pub fn is_known<F>(g: &Grasp<F>) -> bool {
@@ -49,16 +51,16 @@ pub fn intervals<F: OrderedField>(g: &Grasp<F>) -> Option<Intervals<F>> {
 
 /// What a report says about the stiffness it used (`None`: the file says nothing and the
 /// report is the unrestricted one, without this field).
-pub fn knowledge_json(g: &Grasp<Quadratic>) -> Option<Value> {
+pub fn knowledge(g: &Grasp<Quadratic>) -> Option<StiffnessKnowledge> {
     let iv = intervals(g)?;
-    let alpha: Vec<Value> = (0..iv.len())
+    let alpha_intervals = (0..iv.len())
         .map(|j| {
-            json!([
+            [
                 iv.lo[j].exact_string(),
                 iv.hi[j]
                     .as_ref()
-                    .map_or("inf".to_string(), |h| h.exact_string())
-            ])
+                    .map_or("inf".to_string(), |h| h.exact_string()),
+            ]
         })
         .collect();
     let (kind, meaning) = match &g.stiffness_ratio {
@@ -76,23 +78,21 @@ pub fn knowledge_json(g: &Grasp<Quadratic>) -> Option<Value> {
         ),
         None => ("intervals", "per-contact stiffness intervals".to_string()),
     };
-    let mut v = json!({
-        "kind": kind,
-        "meaning": meaning,
-        "alpha_intervals": alpha,
-    });
-    if let Some(r) = &g.stiffness_ratio {
-        v["ratio"] = json!(r.exact_string());
-    }
-    Some(v)
+    Some(StiffnessKnowledge {
+        kind: kind.to_string(),
+        meaning,
+        alpha_intervals,
+        ratio: g.stiffness_ratio.as_ref().map(|r| r.exact_string()),
+    })
 }
 
 /// Adds `"stiffness_knowledge"` to a pretty-printed JSON report object (text in, text out;
 /// unchanged when the file says nothing about the stiffness).
 pub fn annotate_json(report: String, g: &Grasp<Quadratic>) -> String {
-    let Some(k) = knowledge_json(g) else {
+    let Some(k) = knowledge(g) else {
         return report;
     };
+    let k = serde_json::to_value(k).expect("reports serialize");
     match serde_json::from_str::<Value>(&report) {
         Ok(Value::Object(mut m)) => {
             m.insert("stiffness_knowledge".into(), k);

@@ -1,12 +1,35 @@
-//! The JSON reports of SPEC.md as serde types. Values are generic: exact values print as
+//! The JSON reports of docs/format.md as serde types. Values are generic: exact values print as
 //! strings in the input grammar; the float engine fills the same types with `f64`, which the
 //! binary prints as strings too (`polybound_core::floats::float_values_as_text`), so both
-//! keep SPEC's contract.
+//! keep the contract.
 
 use serde::Serialize;
 
-/// `polybound bound --json`. Field order is SPEC's; fields after `vertices` are additions.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+/// An exact value as it prints in a report: text in the input grammar (`"-3/2"`,
+/// `"1/2*sqrt(3)"`; float-engine reports print each double's exact value the same way).
+/// Only the report schemas use this type: they describe `BoundReport<ExactValue>` and so on.
+pub struct ExactValue;
+
+impl schemars::JsonSchema for ExactValue {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "ExactValue".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "type": "string",
+            "description": concat!(
+                "An exact value in the input grammar of docs/format.md (\"Numbers\"): ",
+                "an integer, a fraction p/q, or a + b*sqrt(d)."
+            )
+        })
+    }
+}
+
+/// `polybound bound --json`. Field order is the contract's (docs/format.md); fields after
+/// `vertices` are additions.
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct BoundReport<V> {
     pub contacts: usize,
     pub field: String,
@@ -28,7 +51,8 @@ pub struct BoundReport<V> {
     pub wrench_choice: String,
 }
 
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct PieceReport<V> {
     pub signs: String,
     pub dimension: usize,
@@ -38,10 +62,11 @@ pub struct PieceReport<V> {
 
 // ---------------------------------------------------------------------------------------
 // Sign-off (`check`, `preload`) and certificates (`check --certificate`, `verify`).
-// Indices in these reports are 1-based, like SPEC's `contact`.
+// Indices in these reports are 1-based, like the contract's `contact`.
 
-/// `polybound check --json`. Field order is SPEC's; fields after `witness` are additions.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+/// `polybound check --json`. Field order is the contract's; fields after `witness` are additions.
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct CheckReport<V> {
     /// `pass` or `fail`: every contact stays in its closed friction cone at every vertex of
     /// P̄ over the whole wrench set, with the file's preload (0 when none is given).
@@ -73,14 +98,16 @@ pub struct CheckReport<V> {
 /// bases the stream visited and how many of them the filter could not decide, so that their
 /// signs were computed in exact integer arithmetic. Both counts are independent of the
 /// thread schedule.
-#[derive(Serialize, Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[schemars(deny_unknown_fields)]
 pub struct Statistics {
     pub bases: u64,
     pub filter_failures: u64,
 }
 
 /// One contact of a check report.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct ContactCheck<V> {
     /// 1-based.
     pub contact: usize,
@@ -109,7 +136,8 @@ pub struct ContactCheck<V> {
 }
 
 /// A vertex of P̄ where an extreme is attained.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct AttainedAt<V> {
     /// 1-based index into the certificate's `vertices`.
     pub vertex: usize,
@@ -119,7 +147,8 @@ pub struct AttainedAt<V> {
 }
 
 /// Why a check fails: a vertex of P̄ where a contact leaves its cone.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct CheckWitness<V> {
     /// 1-based index into `wrench_vertices`.
     pub wrench_vertex: usize,
@@ -143,7 +172,8 @@ pub struct CheckWitness<V> {
 }
 
 /// A diagonal stiffness Σ (α coordinates, eq. 25) whose response is within 1 % of a vertex.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct StiffnessReport<V> {
     pub found: bool,
     /// The tope X whose closed orthant holds the vertex.
@@ -163,7 +193,8 @@ pub struct StiffnessReport<V> {
 }
 
 /// `polybound preload --json`.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct PreloadReport<V> {
     pub engine: String,
     pub field: String,
@@ -182,7 +213,8 @@ pub struct PreloadReport<V> {
 }
 
 /// slack(f0_i) ≥ these, for the three cone inequalities.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct PreloadRequirement<V> {
     pub contact: usize,
     pub friction: V,
@@ -195,7 +227,8 @@ pub struct PreloadRequirement<V> {
 }
 
 /// The optimal equilibrium preload, or why none exists.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct OptimalPreload<V> {
     pub feasible: bool,
     /// The optimal max_i f0_n or Σ_i f0_n.
@@ -210,7 +243,8 @@ pub struct OptimalPreload<V> {
 }
 
 /// One contact's preload, in α components and as a world force.
-#[derive(Serialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct PreloadEntry<V> {
     pub contact: usize,
     pub tangential: V,
@@ -220,7 +254,8 @@ pub struct PreloadEntry<V> {
 
 /// The certificate written by `check --certificate` and read by `verify`
 /// (docs/certificate.md). Exact values are strings in the input grammar.
-#[derive(Serialize, serde::Deserialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, serde::Deserialize, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct Certificate {
     /// `polybound-certificate`.
     pub format: String,
@@ -245,7 +280,8 @@ pub struct Certificate {
     pub min_preload_scale: Option<String>,
 }
 
-#[derive(Serialize, serde::Deserialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, serde::Deserialize, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct CertificateVertex {
     /// 1-based index into `wrench_vertices`.
     pub wrench_vertex: usize,
@@ -254,7 +290,8 @@ pub struct CertificateVertex {
     pub force_change: Vec<String>,
 }
 
-#[derive(Serialize, serde::Deserialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, serde::Deserialize, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct CertificateContact {
     pub contact: usize,
     pub min_normal_change: String,
@@ -264,7 +301,8 @@ pub struct CertificateContact {
     pub max_tangential_change_at: usize,
 }
 
-#[derive(Serialize, serde::Deserialize, Debug, Clone, PartialEq)]
+#[derive(Serialize, schemars::JsonSchema, serde::Deserialize, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct CertificateWitness {
     /// 1-based index into `vertices`.
     pub vertex: usize,

@@ -1,4 +1,4 @@
-//! The three-dimensional grasp file (docs/spatial.md): the planar file of SPEC.md
+//! The three-dimensional grasp file (docs/spatial.md): the planar file of docs/format.md
 //! with 3-vectors, `"dimension": 3` (or inferred from the vectors; mixing is an error), an
 //! optional tangent frame per contact and a wrench (f, τ) ∈ R⁶.
 //!
@@ -82,8 +82,8 @@ pub struct Contact3<F> {
 /// coordinate axis on which |n_i| is smallest (the last such: ties go toward e_z), t1 =
 /// n × a, t2 = n × t1. Then t1 ⊥ n, t2 ⊥ n, t1 ⊥ t2 and t1 × t2 = |t1|² n (right-handed).
 /// For a normal in the xy-plane, n_z = 0 is a smallest |n_i|, so a = e_z and t1 =
-/// (n_y, −n_x, 0): the planar tangent of SPEC.md — also for (0, 1, 0) or (1, 0, 0), which
-/// is why ties go to the last axis, not the first.
+/// (n_y, −n_x, 0): the planar tangent of docs/format.md ("Conventions") — also for
+/// (0, 1, 0) or (1, 0, 0), which is why ties go to the last axis, not the first.
 pub fn default_tangents<F: OrderedField>(n: &[F; 3]) -> [[F; 3]; 2] {
     let mut axis = 0;
     for i in 1..3 {
@@ -212,7 +212,7 @@ pub fn parse_grasp3(text: &str) -> Result<Grasp3<Quadratic>, InputError> {
     if declared_dimension(top)? == Some(2) {
         return Err(InputError::at(
             "dimension",
-            "a planar file (SPEC.md); this reads three-dimensional files only",
+            "a planar file (docs/format.md); this reads three-dimensional files only",
         ));
     }
     Reader::new().grasp3(top, dimension_source(top))

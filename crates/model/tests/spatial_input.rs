@@ -178,7 +178,7 @@ fn engine<F: OrderedField>(g: &Grasp3<F>) -> polybound_geometry::GraspMatrix<F, 
 }
 
 /// Does f0 + y lie in every friction cone for every vertex y of P̄ (the distinct basic
-/// solutions at the wrench set's vertices, MATH.md 3–4)? A cone here is
+/// solutions at the wrench set's vertices, docs/math.md facts 3–4)? A cone here is
 /// α_u²|u|² + α_v²|v|² ≤ shrink·μ²α_n²|n|², α_n ≥ 0 (shrink = 1: the circular cone).
 fn preload_holds(g: &Grasp3<Rational>, shrink: &Rational) -> bool {
     let m = engine(g);
@@ -413,7 +413,7 @@ fn dimension_errors() {
     v["dimension"] = json!(2);
     assert_eq!(
         parse_grasp3(&v.to_string()).unwrap_err().to_string(),
-        "dimension: a planar file (SPEC.md); this reads three-dimensional files only"
+        "dimension: a planar file (docs/format.md); this reads three-dimensional files only"
     );
 }
 
