@@ -48,6 +48,7 @@ fn contact_strategy() -> impl Strategy<Value = (u8, (i64, i64, i64), (i64, i64),
     )
 }
 
+#[allow(clippy::type_complexity)] // (kind, position, normal, multiplicity), as generated
 fn build(raw: &[(u8, (i64, i64, i64), (i64, i64), usize)], family: u8) -> GraspMatrix<Rational> {
     let cs: Vec<_> = raw
         .iter()

@@ -77,7 +77,7 @@ fn check_equilibrium(file: &str, report: &Value) {
         }
     }
     assert_eq!(report["dimension"], 3);
-    assert_eq!(report["vertices"].as_array().unwrap().len() > 0, true);
+    assert!(!report["vertices"].as_array().unwrap().is_empty());
 }
 
 #[test]

@@ -17,5 +17,5 @@ pub fn wanted(name: &str) -> bool {
     let filter = std::env::args()
         .skip(1)
         .find(|a| !a.starts_with('-') && a != "bench");
-    filter.map_or(true, |f| name.contains(&f) || f.contains(name))
+    filter.is_none_or(|f| name.contains(&f) || f.contains(name))
 }

@@ -171,10 +171,10 @@ mod summary {
         let mut max = vec![None::<F>; n];
         for v in &distinct {
             for j in 0..n {
-                if min[j].as_ref().map_or(true, |m| v[j] < *m) {
+                if min[j].as_ref().is_none_or(|m| v[j] < *m) {
                     min[j] = Some(v[j].clone());
                 }
-                if max[j].as_ref().map_or(true, |m| v[j] > *m) {
+                if max[j].as_ref().is_none_or(|m| v[j] > *m) {
                     max[j] = Some(v[j].clone());
                 }
             }

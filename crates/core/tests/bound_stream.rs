@@ -68,6 +68,7 @@ fn streamed_report_equals_the_in_memory_one_on_every_fixture() {
     assert!(compared >= 12, "only {compared} reports compared");
 }
 
+#[allow(clippy::type_complexity)] // (position, normal) pairs
 fn grasp_text(cs: &[((i64, i64), (i64, i64))], w: (i64, i64, i64), sqrt2: bool) -> String {
     let contacts: Vec<String> = cs
         .iter()

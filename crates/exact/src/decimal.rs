@@ -39,7 +39,6 @@ pub fn approx_decimal<F: OrderedField>(v: &F, sig: usize) -> String {
     let shift = sig as i64 - 1 - e;
     let twice = scaled_floor_times(&x, shift, 2, &pow);
     let mut n: BigInt = (twice + 1) / 2;
-    let mut e = e;
     if n >= pow(sig as i64) {
         n /= 10;
         e += 1;

@@ -371,7 +371,7 @@ pub(crate) fn square_free_split(mut n: u64) -> (u64, u64) {
     let mut p = 2u64;
     while p <= 10_000 && p * p <= n {
         let mut e = 0;
-        while n % p == 0 {
+        while n.is_multiple_of(p) {
             n /= p;
             e += 1;
         }
@@ -467,7 +467,7 @@ mod tests {
         let (mut s, mut d, mut p) = (1u64, 1u64, 2u64);
         while p * p <= n {
             let mut e = 0;
-            while n % p == 0 {
+            while n.is_multiple_of(p) {
                 n /= p;
                 e += 1;
             }

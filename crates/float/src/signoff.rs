@@ -1527,7 +1527,7 @@ mod tests {
             for a in 0..n {
                 for b in (a + 1..n).step_by(2) {
                     let mut y = vec![0.0; n];
-                    y[a] = if (a + seed as usize) % 2 == 0 {
+                    y[a] = if (a + seed as usize).is_multiple_of(2) {
                         1.5
                     } else {
                         -0.5

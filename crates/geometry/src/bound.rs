@@ -17,6 +17,7 @@
 //! - [`Algorithm::Simplex`] (the paper's Appendix C): per tope an exact LP decides whether U
 //!   meets K̄_X (ASK, in the 3-row form of docs/math.md fact 2); LPs find which coordinates
 //!   vanish on the piece, and a descent through faces {y_j = 0} finds facets and vertices.
+//!
 //! Tests assert that both give identical results.
 
 use crate::basic::{basic_solutions, distinct_points};

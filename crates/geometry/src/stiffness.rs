@@ -546,7 +546,7 @@ pub fn state_systems<F: OrderedField>(iv: &Intervals<F>, rank: usize) -> u128 {
                     if f < 2 {
                         next[a][f + 1][i] = next[a][f + 1][i].saturating_add(v);
                     }
-                    if a + i + 1 <= max_p {
+                    if a + i < max_p {
                         next[a][f][i + 1] = next[a][f][i + 1].saturating_add(v);
                     }
                 }

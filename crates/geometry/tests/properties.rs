@@ -168,7 +168,7 @@ proptest! {
             let mut eps = r(1);
             let mut close = false;
             for _ in 0..6 {
-                eps = eps / r(10);
+                eps /= r(10);
                 let sigma: Vec<Rational> = (0..g.dim()).map(|j| {
                     if v[j].is_zero() { eps.clone() } else { -(v[j].clone() / dot3(&g.columns[j], &p)) }
                 }).collect();

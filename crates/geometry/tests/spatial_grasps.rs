@@ -12,7 +12,7 @@ use polybound_geometry::{bound, Algorithm};
 
 /// The planar contacts' coordinates in the 3-D vector: (u_i, n_i) ↔ planar (t_i, n_i).
 fn planar_index(pj: usize) -> usize {
-    3 * (pj / 2) + if pj % 2 == 0 { 0 } else { 2 }
+    3 * (pj / 2) + if pj.is_multiple_of(2) { 0 } else { 2 }
 }
 
 #[test]

@@ -92,7 +92,7 @@ proptest! {
             let y = response(&g, &sigma, &w).unwrap();
             assert_in_bound(&g, &w, &b, &y);
             let v = dot(&c, &y);
-            if best_sample.as_ref().map_or(true, |m| v > *m) {
+            if best_sample.as_ref().is_none_or(|m| v > *m) {
                 best_sample = Some(v);
             }
         }

@@ -144,7 +144,7 @@ proptest! {
         let Ok(b) = bound(&g, &w, Algorithm::Basis) else { return Ok(()) };
         let so = sharpened_bound(&g, &w, &outer).unwrap();
         let si = sharpened_bound(&g, &w, &inner).unwrap();
-        let lifted = LiftedPieces::new(&g, &outer, &[w.clone()]).unwrap();
+        let lifted = LiftedPieces::new(&g, &outer, std::slice::from_ref(&w)).unwrap();
         let xs = topes(&g);
         for v in &si.bound.vertices {
             prop_assert!(lifted.contains(v).is_some(), "inner vertex {:?} outside the outer bound", v);
@@ -167,7 +167,7 @@ proptest! {
     ) {
         let (iv, _) = nested(g.dim(), &codes);
         let Ok(s) = sharpened_bound(&g, &w, &iv) else { return Ok(()) };
-        let lifted = LiftedPieces::new(&g, &iv, &[w.clone()]).unwrap();
+        let lifted = LiftedPieces::new(&g, &iv, std::slice::from_ref(&w)).unwrap();
         let sigma = inside(&iv, &ts);
         prop_assert!(iv.contains(&sigma));
         let y = response(&g, &sigma, &w).expect("balanced");
@@ -188,7 +188,7 @@ proptest! {
     ) {
         let (iv, _) = nested(g.dim(), &codes);
         let Ok(s) = sharpened_bound(&g, &w, &iv) else { return Ok(()) };
-        let lifted = LiftedPieces::new(&g, &iv, &[w.clone()]).unwrap();
+        let lifted = LiftedPieces::new(&g, &iv, std::slice::from_ref(&w)).unwrap();
         for v in &s.bound.vertices {
             prop_assert!(lifted.contains(v).is_some(), "vertex {:?} not in the lifted pieces", v);
         }
@@ -213,7 +213,7 @@ proptest! {
         let n = g.dim();
         let big_r = r(5);
         let iv = Intervals::ratio(&vec![r(1); n], &big_r);
-        let Ok(lifted) = LiftedPieces::new(&g, &iv, &[w.clone()]) else { return Ok(()) };
+        let Ok(lifted) = LiftedPieces::new(&g, &iv, std::slice::from_ref(&w)) else { return Ok(()) };
         // σ_j = c·(1 + 4 t_j/8): min ≥ c, max ≤ 5c, any c.
         let c = frac(scale, 7);
         let sigma: Vec<Rational> = (0..n).map(|j| c.clone() * (r(1) + frac(ts[j] as i64 % 9, 2))).collect();
@@ -240,7 +240,7 @@ fn sampling_approaches_the_extremes() {
     for (g, w) in cases {
         let n = g.dim();
         let iv = Intervals::ratio(&vec![r(1); n], &r(10));
-        let lifted = LiftedPieces::new(&g, &iv, &[w.clone()]).unwrap();
+        let lifted = LiftedPieces::new(&g, &iv, std::slice::from_ref(&w)).unwrap();
         let levels = [r(1), r(2), r(4), r(7), r(10)];
         // Every corner of the box, and a deterministic sample of a 5-level grid.
         let mut samples = Vec::new();

@@ -49,7 +49,7 @@ fn index_in(masks: &[u8], m: u8) -> usize {
 
 impl Tables {
     pub fn new(r: usize) -> Tables {
-        assert!(r >= 1 && r <= MAX_RANK);
+        assert!((1..=MAX_RANK).contains(&r));
         let masks: Vec<Vec<u8>> = (0..=r)
             .map(|l| {
                 (0u8..(1u8 << r))
@@ -212,7 +212,7 @@ mod tests {
                 a.swap(p, c);
                 d = -d;
             }
-            d = d * &a[c][c];
+            d *= &a[c][c];
             for r in c + 1..n {
                 let f = a[r][c].clone() / &a[c][c];
                 for k in c..n {

@@ -78,6 +78,7 @@ impl Interval {
 
     /// How every value of `self` compares with every value of `o`, when that is one answer.
     #[inline]
+    #[allow(clippy::should_implement_trait)] // not Ord: `None` when the enclosures overlap
     pub fn cmp(self, o: Interval) -> Option<Ordering> {
         if self.lo > o.hi {
             Some(Ordering::Greater)

@@ -146,6 +146,8 @@ pub fn big_interval(x: &BigInt) -> Interval {
     // Past f64's range the lower end is f64::MAX (top · 2^shift overflows to ∞, which is no
     // lower bound of a finite value).
     let i = Interval {
+        // Not `clamp`: a NaN `lo` must become 0 (f64::max drops NaN), which clamp keeps.
+        #[allow(clippy::manual_clamp)]
         lo: lo.max(0.0).min(f64::MAX),
         hi,
     };
@@ -535,8 +537,12 @@ mod tests {
     fn cancelling_surds_keep_their_sign() {
         for (k, cut, frac) in [
             (15u32, "1732050807568877", 0.29352744634150587),
-            (20, "173205080756887729352", 0.74463415058723669),
-            (30, "1732050807568877293527446341505", 0.87236694280525381),
+            (20, "173205080756887729352", 0.744_634_150_587_236_7),
+            (
+                30,
+                "1732050807568877293527446341505",
+                0.872_366_942_805_253_8,
+            ),
         ] {
             let b = BigInt::from(10).pow(k);
             let a: BigInt = cut.parse::<BigInt>().unwrap();
@@ -589,7 +595,7 @@ mod tests {
             z.clone(),
             z.clone(),
         ];
-        let p = Prepared::<6>::new(&cols, &[true; 3], &[down.clone()]).unwrap();
+        let p = Prepared::<6>::new(&cols, &[true; 3], std::slice::from_ref(&down)).unwrap();
         assert_eq!(p.rank, 3);
         assert_eq!(p.rows, vec![2, 3, 4]);
         assert_eq!(p.w_scale, BigInt::from(2));

@@ -474,6 +474,7 @@ impl<const W: usize> Stream<W> {
     /// where the factor 1.02 also covers the rounding of the bound's own few operations. For
     /// ρ = ed/|d| ≤ 1/2, G = (1/|d|)(1 + 2ρ) (inflated by 4u for its rounding); a larger ρ
     /// takes the slower enclosure by interval division.
+    #[allow(clippy::wrong_self_convention)] // `self` holds the per-thread scratch
     fn from_floats<const R: usize>(
         &self,
         sv: &mut Sv<W>,
@@ -523,6 +524,7 @@ impl<const W: usize> Stream<W> {
 
     /// [`Stream::from_floats`] by interval division, for |d| within a factor 2 of its bound.
     #[inline(never)]
+    #[allow(clippy::wrong_self_convention)] // as from_floats
     fn from_floats_wide(&self, sv: &mut Sv<W>, d: f64, ed: f64, num: &[f64; W], en: &[f64; W]) {
         let r = self.prep.rank;
         let flip = d < 0.0;

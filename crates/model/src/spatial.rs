@@ -711,6 +711,7 @@ fn pyramid_sides(v: &Value) -> Result<u32, InputError> {
 
 /// A grasp file of either dimension.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[allow(clippy::large_enum_variant)] // one per file read; boxing would buy nothing
 pub enum AnyGrasp {
     Planar(crate::input::Grasp<Quadratic>),
     Spatial(Grasp3<Quadratic>),

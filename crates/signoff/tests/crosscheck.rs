@@ -334,7 +334,7 @@ fn every_vertex_of_example_3_has_a_stiffness() {
     .collect();
     let g = GraspMatrix::new(&contacts);
     let w = [q("0"), q("0"), q("1")];
-    let vs = vertices(&g, &[w.clone()]).unwrap();
+    let vs = vertices(&g, std::slice::from_ref(&w)).unwrap();
     // The paper says 18; exactly there are 16 (crates/geometry/tests/paper.rs).
     assert_eq!(vs.len(), 16);
     let mut irrational = 0;

@@ -80,7 +80,7 @@ fn decade(e: i32) -> Rational {
     let ten = r(10);
     let mut x = r(1);
     for _ in 0..e.unsigned_abs() {
-        x = x * &ten;
+        x *= &ten;
     }
     if e < 0 {
         r(1) / &x
@@ -309,8 +309,8 @@ proptest! {
                     prop_assert!(t <= sh.extremes[c].max_tangential,
                         "contact {}: |Δα_t| = {} > M_i = {} at σ = {:?}", c, t, sh.extremes[c].max_tangential, sigma);
                     if idx < corners {
-                        if corner_min[c].as_ref().map_or(true, |m| nn < *m) { corner_min[c] = Some(nn); }
-                        if corner_max[c].as_ref().map_or(true, |m| t > *m) { corner_max[c] = Some(t); }
+                        if corner_min[c].as_ref().is_none_or(|m| nn < *m) { corner_min[c] = Some(nn); }
+                        if corner_max[c].as_ref().is_none_or(|m| t > *m) { corner_max[c] = Some(t); }
                     }
                 }
             }

@@ -23,8 +23,8 @@ fn solve_all_rows<const W: usize>(cols: &[[Q; W]], basis: &[usize], w: &[Q; W]) 
         })
         .collect();
     let mut piv = Vec::new();
-    let mut row = 0;
     for c in 0..r {
+        let row = c; // every column before c found its pivot (else `?` returned)
         let p = (row..W).find(|&i| !m[i][c].is_zero())?;
         m.swap(p, row);
         for i in 0..W {
@@ -37,7 +37,6 @@ fn solve_all_rows<const W: usize>(cols: &[[Q; W]], basis: &[usize], w: &[Q; W]) 
             }
         }
         piv.push(row);
-        row += 1;
     }
     Some(
         (0..r)

@@ -104,6 +104,7 @@ pub fn slack_sign<F: OrderedField>(cone: &ConeModel<F>, q: usize, f: &[F]) -> Or
 /// which λa + b lies in the whole closed circular cone (both inequalities), whose result
 /// the caller uses at q = 1 only. `Err(())` for a pyramid face without √ρ in F (its values
 /// are outside the field).
+#[allow(clippy::result_unit_err)] // `Err(())`: no value in F; the caller says why
 pub fn span<F: OrderedField>(
     cone: &ConeModel<F>,
     q: usize,

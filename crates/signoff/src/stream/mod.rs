@@ -401,6 +401,8 @@ fn finish<F: OrderedField, const W: usize>(
     }
     // Worst violation per contact: touching vertices against the preload alone at the first
     // vertex not touching the contact.
+    // Per contact: (inequality, its slack, kind, the vertex) of the worst violation.
+    #[allow(clippy::type_complexity)]
     let mut per_raw: Vec<Option<(u8, Option<F>, u8, Sv<W>)>> = Vec::with_capacity(k);
     for i in 0..k {
         let c = &ctx.contacts[i];

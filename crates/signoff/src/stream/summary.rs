@@ -42,14 +42,11 @@ impl<const W: usize> Extent<W> {
 
     fn fold(&mut self, s: &Stream<W>, v: &Sv<W>, t: usize) {
         let j = v.idx[t] as usize;
-        if self.min[j].map_or(true, |(m, mt)| {
-            s.cmp_value(v, t, &m, mt as usize) == Ordering::Less
-        }) {
+        if self.min[j].is_none_or(|(m, mt)| s.cmp_value(v, t, &m, mt as usize) == Ordering::Less) {
             self.min[j] = Some((*v, t as u8));
         }
-        if self.max[j].map_or(true, |(m, mt)| {
-            s.cmp_value(v, t, &m, mt as usize) == Ordering::Greater
-        }) {
+        if self.max[j].is_none_or(|(m, mt)| s.cmp_value(v, t, &m, mt as usize) == Ordering::Greater)
+        {
             self.max[j] = Some((*v, t as u8));
         }
     }
