@@ -1,13 +1,14 @@
 //! Subcommands. Each command's arguments and driver live in its own module; shared
 //! argument groups and file loading live here.
 
+mod batch;
 pub mod bound;
 mod bound3;
 pub mod check;
 mod check3;
+mod guard;
 pub mod plot;
 pub mod preload;
-pub mod preload3;
 pub mod response;
 pub mod schema;
 pub mod verify;

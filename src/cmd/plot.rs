@@ -2,11 +2,11 @@
 //! and P̄ in kernel coordinates ν (crate `polybound-plot`). Errors read `FILE: field: message`.
 
 use super::{load_any, Common, EngineArg};
+use crate::render::plot as render;
 use polybound_exact::{parse_number, Quadratic};
 use polybound_model::spatial::{AnyGrasp, Grasp3};
-use polybound_model::summary::{PlotBasis, PlotReport, PlotReport3, PlotWitness, SkippedView};
-use polybound_plot::spatial::{figure3, Figure3, PlotOptions3};
-use polybound_plot::{BasisChoice, Figure, PlotOptions, View, DEFAULT_DPI};
+use polybound_plot::spatial::{figure3, PlotOptions3};
+use polybound_plot::{BasisChoice, PlotOptions, View, DEFAULT_DPI};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
@@ -133,9 +133,9 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
     };
     std::fs::write(&out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
     if a.common.json {
-        crate::cmd::emitln(&summary(&fig, &out, format));
+        crate::cmd::emitln(&render::summary(&fig, &out, format_name(format)));
     } else {
-        crate::cmd::emit(&human(&fig, &out, format));
+        crate::cmd::emit(&render::human(&fig, &out, format_name(format)));
     }
     Ok(0)
 }
@@ -224,54 +224,16 @@ fn run3(
     };
     std::fs::write(out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
     if a.common.json {
-        crate::cmd::emitln(&summary3(&fig, out, format, g.contacts.len()));
+        crate::cmd::emitln(&render::summary3(
+            &fig,
+            out,
+            format_name(format),
+            g.contacts.len(),
+        ));
     } else {
-        crate::cmd::emit(&human3(&fig, out, format));
+        crate::cmd::emit(&render::human3(&fig, out, format_name(format)));
     }
     Ok(0)
-}
-
-fn summary3(fig: &Figure3, out: &Path, format: Format, k: usize) -> String {
-    let v = PlotReport3 {
-        output: out.display().to_string(),
-        format: format_name(format).into(),
-        dimension: 3,
-        views: fig.views.iter().map(|v| v.name().to_string()).collect(),
-        engine: "exact".into(),
-        contacts: k,
-        envelopes: fig.envelopes.clone(),
-        frictionless: fig.frictionless.clone(),
-        rank: fig.rank,
-        wrench_vertices: fig.wrench_vertices,
-        vertices: fig.vertices,
-    };
-    serde_json::to_string_pretty(&v).unwrap_or_default()
-}
-
-fn human3(fig: &Figure3, out: &Path, format: Format) -> String {
-    let views: Vec<&str> = fig.views.iter().map(|v| v.name()).collect();
-    let list = |xs: &[usize]| {
-        xs.iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let mut s = format!(
-        "wrote {} ({}; 3-D; views: {})\n  P̄ has {} vertices over {} wrench vertices; envelopes of contacts {}\n",
-        out.display(),
-        format_name(format),
-        views.join(", "),
-        fig.vertices,
-        fig.wrench_vertices,
-        list(&fig.envelopes)
-    );
-    if !fig.frictionless.is_empty() {
-        s.push_str(&format!(
-            "  frictionless (normal force only, no envelope): contacts {}\n",
-            list(&fig.frictionless)
-        ));
-    }
-    s
 }
 
 fn format_name(f: Format) -> &'static str {
@@ -279,60 +241,4 @@ fn format_name(f: Format) -> &'static str {
         Format::Svg => "svg",
         Format::Png => "png",
     }
-}
-
-fn summary(fig: &Figure, out: &Path, format: Format) -> String {
-    let v = PlotReport {
-        output: out.display().to_string(),
-        format: format_name(format).into(),
-        views: fig.views.iter().map(|v| v.name().to_string()).collect(),
-        skipped: fig
-            .skipped
-            .iter()
-            .map(|(v, why)| SkippedView {
-                view: v.name().to_string(),
-                reason: why.clone(),
-            })
-            .collect(),
-        engine: "exact".into(),
-        kernel_dimension: fig.kernel_dimension,
-        basis: PlotBasis {
-            name: fig.basis.name.clone(),
-            description: fig.basis.description.clone(),
-            columns: fig.basis.columns.clone(),
-        },
-        wrench_vertex: fig.wrench_vertex,
-        wrench_vertices: fig.wrench_vertices,
-        stays_in_cones: fig.stays_in_cones,
-        witness: fig.witness.as_ref().map(|w| PlotWitness {
-            contact: w.contact,
-            wrench_vertex: w.wrench_vertex,
-            force_change: w.force_change.clone(),
-            force: w.force.clone(),
-            violated: w.violated.clone(),
-        }),
-    };
-    serde_json::to_string_pretty(&v).unwrap_or_default()
-}
-
-fn human(fig: &Figure, out: &Path, format: Format) -> String {
-    let views: Vec<&str> = fig.views.iter().map(|v| v.name()).collect();
-    let mut s = format!(
-        "wrote {} ({}; views: {}; ν basis: {})\n",
-        out.display(),
-        format_name(format),
-        views.join(", "),
-        fig.basis.name
-    );
-    for (v, why) in &fig.skipped {
-        s.push_str(&format!("  view {} not drawn: {why}\n", v.name()));
-    }
-    match &fig.witness {
-        None => s.push_str("  every force f0 + Δf over P̄ stays in its closed cone\n"),
-        Some(w) => s.push_str(&format!(
-            "  leaves the cone at contact {} (wrench vertex {}): {} fails\n",
-            w.contact, w.wrench_vertex, w.violated
-        )),
-    }
-    s
 }

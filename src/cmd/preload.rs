@@ -1,7 +1,7 @@
 //! `polybound preload FILE`: preload synthesis — the least scale of the file's preload and an
 //! optimal equilibrium preload.
 
-use super::check::{approx, tuple, RouteArg};
+use super::check::RouteArg;
 use super::{core_err, load_any, Common};
 use clap::ValueEnum;
 use polybound_core::float_signoff::{float_preload, preload_report_strings};
@@ -9,7 +9,6 @@ use polybound_core::{preload_report, Engine, Objective, PreloadOptions};
 use polybound_model::report::PreloadReport;
 use polybound_model::spatial::AnyGrasp;
 use polybound_model::Grasp;
-use std::fmt::Write;
 
 #[derive(Clone, Copy, Debug, ValueEnum, Default)]
 pub enum ObjectiveArg {
@@ -41,15 +40,15 @@ pub struct PreloadArgs {
 
 pub fn run(a: PreloadArgs) -> Result<u8, String> {
     let file = &a.common.file;
-    if a.common.engine.engine() == Engine::Float && a.route == RouteArg::Generic {
-        return Err(format!(
-            "{}: --route generic is a route of the exact engine: drop --engine float",
-            file.display()
-        ));
-    }
+    let request = polybound_core::route::Request {
+        engine: a.common.engine.engine(),
+        generic: a.route == RouteArg::Generic,
+        certificate: false,
+    };
+    request.validate().map_err(core_err(file))?;
     let g = match load_any(file)? {
         AnyGrasp::Planar(g) => g,
-        AnyGrasp::Spatial(g3) => return super::preload3::run(&a, &g3),
+        AnyGrasp::Spatial(g3) => return run3(&a, &g3),
     };
     let opts = PreloadOptions {
         engine: a.common.engine.engine(),
@@ -89,7 +88,7 @@ fn finish<V: serde::Serialize>(
         let s = polybound_core::stiffness::annotate_json(s, g);
         crate::cmd::emit(&s);
     } else {
-        crate::cmd::emit(&text(g, readable));
+        crate::cmd::emit(&crate::render::preload::text(g, readable));
         if let Some(l) = polybound_core::stiffness::knowledge_line(g) {
             crate::cmd::emitln(&l);
         }
@@ -97,90 +96,30 @@ fn finish<V: serde::Serialize>(
     Ok(0)
 }
 
-fn text(g: &Grasp<polybound_exact::Quadratic>, r: &PreloadReport<String>) -> String {
-    let float = r.engine == "float";
-    let mut s = String::new();
-    if let Some(n) = &g.name {
-        let _ = writeln!(s, "{n}");
-    }
-    let _ = writeln!(
-        s,
-        "preload synthesis ({}, in {}), closed friction cones, whole wrench set",
-        r.engine, r.field
-    );
-    if float {
-        let _ = writeln!(
-            s,
-            "  not certified: f64 arithmetic and the f64 simplex; tolerances in docs/signoff.md, \"Float engine\" (use --engine exact for exact values)"
-        );
-    }
-    match (&r.given_preload, &r.min_preload_scale) {
-        (None, _) => {
-            let _ = writeln!(s, "  the file gives no preload");
-        }
-        (Some(_), Some(l)) => {
-            let _ = writeln!(s, "  least scale of the file's preload: λ = {}", approx(l));
-            if let Some(p) = &r.scaled_preload {
-                for (i, c) in p.iter().enumerate() {
-                    let _ = writeln!(s, "    contact {}: (α_t, α_n) = {}", i + 1, tuple(c));
-                }
-            }
-        }
-        (Some(_), None) => {
-            let _ = writeln!(
-                s,
-                "  no multiple λ ≥ 0 of the file's preload keeps every contact in its cone"
-            );
-        }
-    }
-    let _ = writeln!(
-        s,
-        "\nrequirements on an equilibrium preload f0 (from every vertex of P̄, and f0 itself in the cones):"
-    );
-    for q in &r.requirements {
-        let _ = writeln!(
-            s,
-            "  contact {} (mu = {}): f0_n >= {}, mu*f0_n - f0_t >= {}, mu*f0_n + f0_t >= {}",
-            q.contact,
-            q.friction,
-            approx(&q.normal),
-            approx(&q.slip_positive),
-            approx(&q.slip_negative)
-        );
-    }
-    let o = &r.optimal;
-    let what = if r.objective == "max" {
-        "max_i f0_n"
-    } else {
-        "sum_i f0_n"
+/// A three-dimensional file: the optimal preload over the inscribed pyramids
+/// (`polybound_core::spatial_preload`).
+fn run3(
+    a: &PreloadArgs,
+    g: &polybound_model::spatial::Grasp3<polybound_exact::Quadratic>,
+) -> Result<u8, String> {
+    let file = &a.common.file;
+    let objective = match a.objective {
+        ObjectiveArg::Max => polybound_signoff::spatial::synthesis::Objective::Max,
+        ObjectiveArg::Sum => polybound_signoff::spatial::synthesis::Objective::Sum,
     };
-    if let (true, Some(p), Some(v)) = (o.feasible, &o.preload, &o.value) {
-        let _ = writeln!(
-            s,
-            "\noptimal equilibrium preload (minimising {what} = {}):",
-            approx(v)
-        );
-        for e in p {
-            let _ = writeln!(
-                s,
-                "  contact {}: (α_t, α_n) = ({}, {}), force {}",
-                e.contact,
-                approx(&e.tangential),
-                approx(&e.normal),
-                tuple(&e.force)
-            );
-        }
-        let _ = writeln!(
-            s,
-            "  it passes `check` {}, on the cones' boundary where it binds: add a margin in practice",
-            if float { "--engine float (within its tolerance)" } else { "exactly" }
-        );
-    } else {
-        let _ = writeln!(
-            s,
-            "\nno optimal preload: {}",
-            o.reason.as_deref().unwrap_or("infeasible")
-        );
+    let out =
+        polybound_core::spatial_preload::preload_report3(g, a.common.engine.engine(), objective)
+            .map_err(core_err(file))?;
+    if out.optimal_passes == Some(false) {
+        return Err(format!(
+            "{}: internal: the synthesised preload fails the sign-off; please report this file",
+            file.display()
+        ));
     }
-    s
+    if a.common.json {
+        crate::cmd::emit(&crate::cmd::report_json(&out.report));
+    } else {
+        crate::cmd::emit(&crate::render::preload::text3(g, &out.report));
+    }
+    Ok(0)
 }

@@ -1,13 +1,27 @@
 //! `polybound verify CERT`: re-checks a certificate written by `check --certificate`, with
 //! the independent code path of `polybound-verify`. Exit 0 valid, 1 invalid, 2 unreadable.
 
-use super::{Common, EngineArg};
+use super::EngineArg;
 use polybound_verify::{verify, Verdict};
+use std::path::PathBuf;
 
+/// The arguments of every command (`Common`), with the file being a certificate.
 #[derive(clap::Args, Debug)]
 pub struct VerifyArgs {
     #[command(flatten)]
-    pub common: Common,
+    pub common: CertificateArgs,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct CertificateArgs {
+    /// The certificate written by `check --certificate` (JSON, see docs/certificate.md).
+    pub file: PathBuf,
+    /// Print the machine report (JSON) on stdout instead of the readable one.
+    #[arg(long)]
+    pub json: bool,
+    /// Which engine computes the report.
+    #[arg(long, value_enum, default_value_t = EngineArg::Exact)]
+    pub engine: EngineArg,
 }
 
 pub fn run(a: VerifyArgs) -> Result<u8, String> {

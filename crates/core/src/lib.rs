@@ -6,11 +6,14 @@
 
 pub mod bound;
 pub mod bound_stream;
+pub mod bound_summary;
 pub mod check;
 pub mod error;
 pub mod float_signoff;
 pub mod floats;
 pub mod preload;
+pub mod response;
+pub mod route;
 pub mod schema;
 pub mod spatial;
 pub mod spatial_certificate;

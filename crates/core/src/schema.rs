@@ -41,7 +41,7 @@ pub const NAMES: &[(&str, &str)] = &[
     ("bound-summary", "bound --summary --json"),
     ("check", "check --json"),
     ("check-summary", "check --summary --json"),
-    ("check-batch", "one line of check --batch"),
+    ("check-batch", "check --batch (one line)"),
     ("preload", "preload --json"),
     ("response", "response --json"),
     ("verify", "verify --json"),

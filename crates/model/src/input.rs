@@ -14,7 +14,7 @@ use std::fmt;
 /// grasps with hundreds of contacts are a use case (topes to k = 400, `check` at
 /// k = 200), while the exact work of `check` and `bound` grows much faster than k. That work
 /// is bounded by the global `--timeout` (exit 2 with a message), and the size of `bound`'s
-/// report by its own guard (`size_guard` in `src/cmd/bound.rs`: `--summary` past half the
+/// report by its own guard (`guard::bound` in `src/cmd/guard.rs`: `--summary` past half the
 /// available memory), not by refusing files here.
 pub const MAX_CONTACTS: usize = 1000;
 /// Most vertices a wrench set may have (a `wrench_box` has 8).

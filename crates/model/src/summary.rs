@@ -111,6 +111,7 @@ pub struct BatchError {
 
 /// `polybound verify --json`.
 #[derive(Serialize, JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
 pub struct VerifyReport {
     /// Whether everything in the certificate re-derives exactly.
     pub valid: bool,

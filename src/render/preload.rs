@@ -1,38 +1,104 @@
-//! `polybound preload FILE` for a three-dimensional file: the least scale of the file's
-//! preload and an optimal equilibrium preload over the inscribed pyramids
-//! (`polybound_core::spatial_preload`), as JSON or text.
+//! The readable `preload` report, planar and three-dimensional.
 
 use super::check::{approx, tuple};
-use super::core_err;
-use super::preload::{ObjectiveArg, PreloadArgs};
-use polybound_core::spatial_preload::{preload_report3, Preload3Report};
+use polybound_core::spatial_preload::Preload3Report;
 use polybound_exact::Quadratic;
+use polybound_model::report::PreloadReport;
 use polybound_model::spatial::Grasp3;
-use polybound_signoff::spatial::synthesis::Objective;
+use polybound_model::Grasp;
 use std::fmt::Write;
 
-pub fn run(a: &PreloadArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
-    let file = &a.common.file;
-    let objective = match a.objective {
-        ObjectiveArg::Max => Objective::Max,
-        ObjectiveArg::Sum => Objective::Sum,
-    };
-    let out = preload_report3(g, a.common.engine.engine(), objective).map_err(core_err(file))?;
-    if out.optimal_passes == Some(false) {
-        return Err(format!(
-            "{}: internal: the synthesised preload fails the sign-off; please report this file",
-            file.display()
-        ));
+/// The readable report of a planar file.
+pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &PreloadReport<String>) -> String {
+    let float = r.engine == "float";
+    let mut s = String::new();
+    if let Some(n) = &g.name {
+        let _ = writeln!(s, "{n}");
     }
-    if a.common.json {
-        crate::cmd::emit(&crate::cmd::report_json(&out.report));
+    let _ = writeln!(
+        s,
+        "preload synthesis ({}, in {}), closed friction cones, whole wrench set",
+        r.engine, r.field
+    );
+    if float {
+        let _ = writeln!(
+            s,
+            "  not certified: f64 arithmetic and the f64 simplex; tolerances in docs/signoff.md, \"Float engine\" (use --engine exact for exact values)"
+        );
+    }
+    match (&r.given_preload, &r.min_preload_scale) {
+        (None, _) => {
+            let _ = writeln!(s, "  the file gives no preload");
+        }
+        (Some(_), Some(l)) => {
+            let _ = writeln!(s, "  least scale of the file's preload: λ = {}", approx(l));
+            if let Some(p) = &r.scaled_preload {
+                for (i, c) in p.iter().enumerate() {
+                    let _ = writeln!(s, "    contact {}: (α_t, α_n) = {}", i + 1, tuple(c));
+                }
+            }
+        }
+        (Some(_), None) => {
+            let _ = writeln!(
+                s,
+                "  no multiple λ ≥ 0 of the file's preload keeps every contact in its cone"
+            );
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\nrequirements on an equilibrium preload f0 (from every vertex of P̄, and f0 itself in the cones):"
+    );
+    for q in &r.requirements {
+        let _ = writeln!(
+            s,
+            "  contact {} (mu = {}): f0_n >= {}, mu*f0_n - f0_t >= {}, mu*f0_n + f0_t >= {}",
+            q.contact,
+            q.friction,
+            approx(&q.normal),
+            approx(&q.slip_positive),
+            approx(&q.slip_negative)
+        );
+    }
+    let o = &r.optimal;
+    let what = if r.objective == "max" {
+        "max_i f0_n"
     } else {
-        crate::cmd::emit(&text(g, &out.report));
+        "sum_i f0_n"
+    };
+    if let (true, Some(p), Some(v)) = (o.feasible, &o.preload, &o.value) {
+        let _ = writeln!(
+            s,
+            "\noptimal equilibrium preload (minimising {what} = {}):",
+            approx(v)
+        );
+        for e in p {
+            let _ = writeln!(
+                s,
+                "  contact {}: (α_t, α_n) = ({}, {}), force {}",
+                e.contact,
+                approx(&e.tangential),
+                approx(&e.normal),
+                tuple(&e.force)
+            );
+        }
+        let _ = writeln!(
+            s,
+            "  it passes `check` {}, on the cones' boundary where it binds: add a margin in practice",
+            if float { "--engine float (within its tolerance)" } else { "exactly" }
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "\nno optimal preload: {}",
+            o.reason.as_deref().unwrap_or("infeasible")
+        );
     }
-    Ok(0)
+    s
 }
 
-fn text(g: &Grasp3<Quadratic>, r: &Preload3Report) -> String {
+/// The readable report of a three-dimensional file.
+pub fn text3(g: &Grasp3<Quadratic>, r: &Preload3Report) -> String {
     let mut s = String::new();
     if let Some(n) = &g.name {
         let _ = writeln!(s, "{n}");

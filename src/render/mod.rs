@@ -1,5 +1,12 @@
 //! Rendering of reports: JSON for scripts, text for people.
 
+pub mod bound3;
+pub mod check;
+pub mod check3;
+pub mod plot;
+pub mod preload;
+pub mod response;
+
 use polybound_core::BoundOutput;
 use polybound_exact::Quadratic;
 use polybound_model::Grasp;
@@ -104,4 +111,35 @@ pub fn bound_text(g: &Grasp<Quadratic>, out: &BoundOutput) -> String {
         }
     }
     s
+}
+
+/// The readable `bound --summary`.
+pub fn bound_summary_text(
+    g: &Grasp<Quadratic>,
+    s: &polybound_model::summary::BoundSummary<String>,
+) -> String {
+    let mut t = String::new();
+    if let Some(n) = &g.name {
+        t += &format!("{n}\n");
+    }
+    t += &format!(
+        "polyhedral bound P̄ (exact, in {}), summary, wrench ({})\n",
+        s.field,
+        s.wrenches[0].join(", ")
+    );
+    if s.wrench_choice != "the file's wrench" {
+        t += &format!("  computed for {}\n", s.wrench_choice);
+    }
+    t += &format!(
+        "  contacts {}, rank of Ḡ {}, kernel dimension m = {}\n",
+        s.contacts, s.rank, s.kernel_dimension
+    );
+    t += &format!("  topes (orthants occupied by V): {}\n", s.topes);
+    t += &format!("  vertices of P̄: {}\n", s.vertex_count);
+    t += &format!("  -Ḡ†w = ({})\n", s.min_norm_solution.join(", "));
+    t += "\n  coordinate  least over P̄  greatest over P̄\n";
+    for ((l, lo), hi) in s.coordinates.iter().zip(&s.min).zip(&s.max) {
+        t += &format!("  {l}  {lo}  {hi}\n");
+    }
+    t
 }

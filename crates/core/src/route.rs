@@ -1,0 +1,191 @@
+//! The route table: which computation answers a sign-off request (`check`, `check --batch`,
+//! `preload`), decided here and nowhere else. The commands ask [`Request::choose`] and run
+//! what it returns; the tests below check every row.
+//!
+//! | engine | `--route` | certificate | file | route |
+//! |---|---|---|---|---|
+//! | float | generic | any | any | error: generic is a route of the exact engine |
+//! | float | auto | yes | any | error: a certificate needs the exact engine |
+//! | exact | any | yes | planar, stiffness knowledge | error: certificates cover the unrestricted bound |
+//! | float | auto | no | any | [`Route::Float`] |
+//! | exact | generic | any | any | [`Route::Listed`] |
+//! | exact | auto | yes | planar | [`Route::Listed`] (a certificate lists every vertex) |
+//! | exact | auto | any | planar, stiffness knowledge | [`Route::Listed`] |
+//! | exact | auto | any | otherwise | [`Route::Stream`] |
+//!
+//! A 3-D certificate is written by its own pass (`spatial_certificate`), so the 3-D report
+//! itself still streams. [`Route::Stream`] falls back to the listed route inside the engine
+//! where the stream has no basis at all (a grasp of rank < 2).
+
+use crate::{CoreError, Engine};
+use polybound_model::spatial::AnyGrasp;
+
+/// How a sign-off report is computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Route {
+    /// The f64 mirror: fast, not certified (docs/signoff.md, "Float engine").
+    Float,
+    /// Exact, by the stream: the kernel's filtered basis enumeration, no vertex list
+    /// (docs/kernel.md).
+    Stream,
+    /// Exact, every basic solution listed (the reference route).
+    Listed,
+}
+
+/// What a command asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Request {
+    pub engine: Engine,
+    /// `--route generic`.
+    pub generic: bool,
+    /// `check --certificate`.
+    pub certificate: bool,
+}
+
+impl Request {
+    /// The conflicts of the options alone, before any file is read.
+    pub fn validate(&self) -> Result<(), CoreError> {
+        if self.engine == Engine::Float && self.generic {
+            return Err(CoreError::at(
+                "",
+                "--route generic is a route of the exact engine: drop --engine float",
+            ));
+        }
+        Ok(())
+    }
+
+    /// The route for a file (errors name their field; [`Request::validate`] first).
+    pub fn choose(&self, g: &AnyGrasp) -> Result<Route, CoreError> {
+        self.validate()?;
+        let (planar, stiffness) = match g {
+            AnyGrasp::Planar(g) => (true, crate::stiffness::is_known(g)),
+            AnyGrasp::Spatial(_) => (false, false),
+        };
+        if self.certificate && stiffness {
+            let AnyGrasp::Planar(g) = g else {
+                unreachable!("3-D files have no stiffness knowledge")
+            };
+            let field = if g.stiffness_ratio.is_some() {
+                "stiffness_ratio"
+            } else {
+                "stiffness"
+            };
+            return Err(CoreError::at(
+                field,
+                "--certificate covers the unrestricted bound only (a certificate lists basic solutions, which the stiffness-sharpened bound does not have): drop --certificate, or drop the file's stiffness knowledge",
+            ));
+        }
+        if self.engine == Engine::Float && self.certificate {
+            return Err(CoreError::at(
+                "",
+                "--certificate needs --engine exact: a certificate is an exact proof, and f64 arithmetic certifies nothing (drop --engine float)",
+            ));
+        }
+        Ok(if self.engine == Engine::Float {
+            Route::Float
+        } else if self.generic || (planar && (self.certificate || stiffness)) {
+            Route::Listed
+        } else {
+            Route::Stream
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use polybound_model::spatial::parse_any;
+
+    const PLANAR: &str = r#"{"contacts": [
+        {"position": [1, 0], "normal": [-1, 0]}, {"position": [-1, 0], "normal": [1, 0]},
+        {"position": [0, 1], "normal": [0, -1]}], "wrench": [0, -1, 0], "friction": "1/2"}"#;
+    const STIFF: &str = r#"{"contacts": [
+        {"position": [1, 0], "normal": [-1, 0]}, {"position": [-1, 0], "normal": [1, 0]},
+        {"position": [0, 1], "normal": [0, -1]}], "wrench": [0, -1, 0], "friction": "1/2",
+        "stiffness_ratio": 10}"#;
+    const SPATIAL: &str = r#"{"dimension": 3, "contacts": [
+        {"position": [1, 0, 0], "normal": [-1, 0, 0]}, {"position": [-1, 0, 0], "normal": [1, 0, 0]},
+        {"position": [0, 1, 0], "normal": [0, -1, 0]}, {"position": [0, -1, 0], "normal": [0, 1, 0]},
+        {"position": [0, 0, 1], "normal": [0, 0, -1]}, {"position": [0, 0, -1], "normal": [0, 0, 1]}],
+        "wrench": [0, 0, -1, 0, 0, 0], "friction": "1/2"}"#;
+
+    fn req(engine: Engine, generic: bool, certificate: bool) -> Request {
+        Request {
+            engine,
+            generic,
+            certificate,
+        }
+    }
+
+    fn route(text: &str, r: Request) -> Result<Route, String> {
+        let g = parse_any(text).unwrap();
+        r.choose(&g).map_err(|e| e.to_string())
+    }
+
+    use Engine::{Exact, Float};
+
+    #[test]
+    fn float_with_generic_is_refused_before_any_file() {
+        let e = req(Float, true, false).validate().unwrap_err().to_string();
+        assert!(
+            e.starts_with("--route generic is a route of the exact engine"),
+            "{e}"
+        );
+        for text in [PLANAR, STIFF, SPATIAL] {
+            for cert in [false, true] {
+                let e = route(text, req(Float, true, cert)).unwrap_err();
+                assert!(e.starts_with("--route generic"), "{e}");
+            }
+        }
+    }
+
+    #[test]
+    fn float_with_a_certificate_is_refused() {
+        for text in [PLANAR, SPATIAL] {
+            let e = route(text, req(Float, false, true)).unwrap_err();
+            assert!(e.starts_with("--certificate needs --engine exact"), "{e}");
+        }
+    }
+
+    #[test]
+    fn a_certificate_with_stiffness_knowledge_is_refused_naming_the_field() {
+        for engine in [Exact, Float] {
+            let e = route(STIFF, req(engine, false, true)).unwrap_err();
+            assert!(
+                e.starts_with("stiffness_ratio: --certificate covers"),
+                "{e}"
+            );
+        }
+    }
+
+    #[test]
+    fn float_without_a_certificate_is_the_float_route() {
+        for text in [PLANAR, STIFF, SPATIAL] {
+            assert_eq!(route(text, req(Float, false, false)), Ok(Route::Float));
+        }
+    }
+
+    #[test]
+    fn generic_is_the_listed_route_everywhere() {
+        for text in [PLANAR, STIFF, SPATIAL] {
+            assert_eq!(route(text, req(Exact, true, false)), Ok(Route::Listed));
+        }
+        for text in [PLANAR, SPATIAL] {
+            assert_eq!(route(text, req(Exact, true, true)), Ok(Route::Listed));
+        }
+    }
+
+    #[test]
+    fn a_planar_certificate_or_stiffness_knowledge_lists_the_vertices() {
+        assert_eq!(route(PLANAR, req(Exact, false, true)), Ok(Route::Listed));
+        assert_eq!(route(STIFF, req(Exact, false, false)), Ok(Route::Listed));
+    }
+
+    #[test]
+    fn everything_else_streams() {
+        assert_eq!(route(PLANAR, req(Exact, false, false)), Ok(Route::Stream));
+        assert_eq!(route(SPATIAL, req(Exact, false, false)), Ok(Route::Stream));
+        // A 3-D certificate is written by its own pass; the report streams.
+        assert_eq!(route(SPATIAL, req(Exact, false, true)), Ok(Route::Stream));
+    }
+}

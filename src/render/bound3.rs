@@ -1,0 +1,154 @@
+//! The readable `bound` report of a three-dimensional file, and its `--summary`.
+
+use polybound_core::spatial::{BoundReport3, BoundSummary3, CONJECTURE};
+use polybound_exact::Quadratic;
+use polybound_model::spatial::Grasp3;
+use std::fmt::Write;
+
+/// The readable `bound --summary` of a three-dimensional file.
+pub fn summary_text3(g: &Grasp3<Quadratic>, s: &BoundSummary3) -> String {
+    let mut t = String::new();
+    if let Some(n) = &g.name {
+        let _ = writeln!(t, "{n}");
+    }
+    let _ = writeln!(
+        t,
+        "polyhedral bound P̄ (exact, in {}), three-dimensional grasp, summary, wrench ({})",
+        s.field,
+        s.wrenches[0].join(", ")
+    );
+    if s.wrench_choice != "the file's wrench" {
+        let _ = writeln!(t, "  computed for {}", s.wrench_choice);
+    }
+    let _ = writeln!(
+        t,
+        "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
+        s.contacts, s.rank, s.kernel_dimension
+    );
+    let _ = writeln!(t, "  topes (orthants occupied by V): {}", s.topes);
+    let _ = writeln!(t, "  vertices of P̄: {}", s.vertex_count);
+    t
+}
+
+/// The readable report: counts, tangent frames, pieces, vertices, the conjecture.
+pub fn text_report(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
+    let mut s = String::new();
+    if let Some(n) = &g.name {
+        let _ = writeln!(s, "{n}");
+    }
+    let _ = writeln!(
+        s,
+        "polyhedral bound P̄ ({}), three-dimensional grasp, wrench ({})",
+        if r.engine == "float" {
+            "float mirror, f64: not certified".to_string()
+        } else {
+            format!("exact, in {}", r.field)
+        },
+        r.wrenches[0].join(", ")
+    );
+    if r.wrench_choice != "the file's wrench" {
+        let _ = writeln!(s, "  computed for {}", r.wrench_choice);
+    }
+    let _ = writeln!(
+        s,
+        "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
+        r.contacts, r.rank, r.kernel_dimension
+    );
+    let _ = writeln!(
+        s,
+        "  topes (orthants occupied by V): {}; met in their interior by U: {}",
+        r.topes, r.interior_quadrants
+    );
+    let _ = writeln!(s, "  coordinates: {}", r.coordinates.join(" "));
+    let _ = writeln!(s, "  -Ḡ†w = ({})", r.min_norm_solution.join(", "));
+    let _ = writeln!(
+        s,
+        "\ntangent frames (u_i, v_i, n_i; Σ is taken diagonal in these):"
+    );
+    for (i, f) in r.tangent_frames.iter().enumerate() {
+        let frictionless = g.contacts.get(i).is_some_and(|c| c.frictionless);
+        let _ = writeln!(
+            s,
+            "  contact {}: u = ({}), v = ({}), n = ({}){}{}",
+            i + 1,
+            f[0].join(", "),
+            f[1].join(", "),
+            r.normals[i].join(", "),
+            if r.tangents_given[i] {
+                "  (given)"
+            } else {
+                "  (default frame)"
+            },
+            if frictionless {
+                ", frictionless: u and v forces are 0"
+            } else {
+                ""
+            }
+        );
+    }
+    let _ = writeln!(s, "\n{} pieces:", r.pieces.len());
+    for p in &r.pieces {
+        let facets = if p.facets.is_empty() {
+            "none".to_string()
+        } else {
+            p.facets.join(" ")
+        };
+        let _ = writeln!(
+            s,
+            "  {}  dimension {}, facets on y = 0 for: {}",
+            p.signs, p.dimension, facets
+        );
+        for v in &p.vertices {
+            let _ = writeln!(s, "      ({})", v.join(", "));
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\n{} vertices of P̄ (exact  ≈ decimal):",
+        r.vertices.len()
+    );
+    for (v, d) in r.vertices.iter().zip(&r.vertex_decimals) {
+        let _ = writeln!(s, "  ({})  ≈ ({})", v.join(", "), d.join(", "));
+    }
+    let _ = writeln!(s, "\n{CONJECTURE}");
+    s
+}
+
+/// A float report's values as shortest round-trip decimals, for the readable report.
+pub fn as_text(r: BoundReport3<f64>) -> BoundReport3 {
+    let t = |v: &f64| format!("{v}");
+    let list = |v: &Vec<f64>| v.iter().map(t).collect::<Vec<String>>();
+    BoundReport3 {
+        dimension: r.dimension,
+        contacts: r.contacts,
+        field: r.field,
+        coordinates: r.coordinates,
+        kernel_dimension: r.kernel_dimension,
+        topes: r.topes,
+        interior_quadrants: r.interior_quadrants,
+        pieces: r
+            .pieces
+            .into_iter()
+            .map(|p| polybound_model::report::PieceReport {
+                signs: p.signs,
+                dimension: p.dimension,
+                facets: p.facets,
+                vertices: p.vertices.iter().map(list).collect(),
+            })
+            .collect(),
+        vertex_decimals: r.vertices.iter().map(list).collect(),
+        vertices: r.vertices.iter().map(list).collect(),
+        engine: r.engine,
+        rank: r.rank,
+        min_norm_solution: list(&r.min_norm_solution),
+        wrenches: r.wrenches.iter().map(list).collect(),
+        wrench_choice: r.wrench_choice,
+        tangent_frames: r
+            .tangent_frames
+            .iter()
+            .map(|f| f.each_ref().map(|v| v.each_ref().map(t)))
+            .collect(),
+        tangents_given: r.tangents_given,
+        normals: r.normals,
+    }
+}
