@@ -14,7 +14,7 @@
 //! - [`report`]: markdown table and JSON, with the parameter at which float stops agreeing.
 //!
 //! - [`spatial`]: the same for three-dimensional grasps: fixtures3d, generated
-//!   and near-parallel 3-D grasps, exact `polybound-spatial` against `polybound_float::spatial`.
+//!   and near-parallel 3-D grasps, the exact 3-D engine against `polybound_float::spatial`.
 //!
 //! The binary `polybound-crosscheck` runs a sweep and prints the report; see
 //! `docs/crosscheck.md` for the results and where float goes wrong.

@@ -24,6 +24,11 @@
 //!
 //! Cost: the exact topes dominate (incremental, one exact LP per new cell: O(n · T_n) LPs,
 //! T_n ≤ 2 Σ_{i<6} C(n − 1, i) for n = 3k hyperplanes), so the reduced sweep keeps k ≤ 5.
+//!
+//! Why one file: not yet split; candidates: the seams of the planar cross-check's modules —
+//! the cases (`Family3` … `sweep_cases3`; cf. `cases`), the comparison (`ExactView3` …
+//! `run_all3`; cf. `compare`) and the report (`unexpected_disagreements`, `markdown3`; cf.
+//! `report`).
 
 use crate::matching::match_vertices;
 use crate::rng::{seed_of, SplitMix64};

@@ -1,4 +1,5 @@
-//! The f64 mirror of the three-dimensional engine (`polybound-spatial`): the
+//! The f64 mirror of the three-dimensional engine (`polybound_geometry` with W = 6,
+//! `polybound_signoff::spatial`): the
 //! grasp matrix Ḡ (6 × 3k), its rank, the basic solutions and distinct vertices of P̄, the
 //! topes of the arrangement {q ∈ R⁶ : ḡ_j · q = 0}, the pieces of P̄ with their dimensions and
 //! facets, −Ḡ†w, and the sign-off with circular
@@ -67,6 +68,13 @@
 //! Pieces: O(T · V · n) for the relative interiors, per maximal piece O(n) small SVDs.
 //! Measured (test profile, one run, shared machine): k = 4 topes 0.03 s, bases 0.004 s;
 //! k = 8 topes 9.7 s (87 392), bases 0.2 s (133 656).
+//!
+//! Why one file: not yet split; candidates: the engine stages — preparation and rank
+//! (`Prepared3`, `prepare`, `rank_and_balance`, `rank3`), the bases (`solve_basis` …
+//! `basic_solutions3`), the topes (`Cell`, `cell_witness`, `topes_prepared`, `topes3`), the
+//! pieces and the bound (`pieces_prepared`, `min_norm_prepared`, `bound3`) and the sign-off
+//! (`FloatSetup3` … `sign_off3`, `preload_scale3` and its interval helpers). The tolerances
+//! above, which every stage uses, would stay here.
 
 use crate::basis::{distinct_points, lexicographic, BasicSolution};
 use crate::simplex::{minimize, LpOutcome, StandardLp};
@@ -1244,156 +1252,4 @@ fn preload_scale3(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn tripod() -> FloatGrasp3 {
-        let pts = [[1.0, 0.0, 0.0], [-0.5, 0.8, 0.0], [-0.5, -0.8, 0.0]];
-        FloatGrasp3 {
-            contacts: pts
-                .iter()
-                .map(|&p| FloatContact3 {
-                    position: p,
-                    normal: [0.0, 0.0, 1.0],
-                    tangents: [[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0]],
-                    frictionless: false,
-                })
-                .collect(),
-        }
-    }
-
-    #[test]
-    fn householder_solve_matches_a_hand_system() {
-        // Columns e1, e2 + e3, scaled: A y = −w with w = −(2, 3, 3, 0, 0, 0) gives y = (2, 3).
-        let a = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        let b = [0.0, 1.0, 1.0, 0.0, 0.0, 0.0];
-        let w = [-2.0, -3.0, -3.0, 0.0, 0.0, 0.0];
-        let y = solve_basis(&[&a, &b], &w, 1e-9).unwrap();
-        assert!(
-            (y[0] - 2.0).abs() < 1e-14 && (y[1] - 3.0).abs() < 1e-14,
-            "{y:?}"
-        );
-        assert!(solve_basis(&[&a, &a], &w, 1e-9).is_none());
-    }
-
-    /// Three planar-normal contacts: Ḡ has rank 3 in R⁶ when tangential forces are allowed
-    /// (rank of {(u, p×u), (v, p×v), (n, p×n)} over three non-collinear points is 6).
-    #[test]
-    fn tripod_rank_and_general_position_tope_count() {
-        let g = tripod();
-        let tol = Tolerances::default();
-        assert_eq!(rank3(&g, &tol).unwrap(), 6);
-        // 9 hyperplanes in R⁶; the count 2 Σ_{i<6} C(8, i) = 2·(1+8+28+56+70+56) = 438
-        // holds in general position; the tripod's columns are not in general position,
-        // so only the upper bound is asserted here, the exact count in the cross-check.
-        let t = topes3(&g, &tol).unwrap();
-        assert!(t.len() <= 438 && t.len() >= 2, "{}", t.len());
-        assert!(t.iter().all(|s| s.len() == 9 && !s.contains('0')));
-    }
-
-    /// The reference: every one of the 2ⁿ sign vectors, one margin LP each. O(2ⁿ LPs).
-    fn topes_brute_force(prep: &Prepared3, eps: f64) -> Vec<String> {
-        let act = prep.active_indices();
-        let planes: Vec<&V6> = act.iter().map(|&j| &prep.cols[j]).collect();
-        let n = planes.len();
-        let mut out = Vec::new();
-        for mask in 0u32..(1u32 << n) {
-            let signs: Vec<f64> = (0..n)
-                .map(|i| if mask >> i & 1 == 1 { -1.0 } else { 1.0 })
-                .collect();
-            if cell_witness(&planes, &signs, eps).is_some() {
-                let mut s = vec!['0'; prep.cols.len()];
-                for (&j, &x) in act.iter().zip(&signs) {
-                    s[j] = if x > 0.0 { '+' } else { '-' };
-                }
-                out.push(s.into_iter().collect::<String>());
-            }
-        }
-        out.sort();
-        out
-    }
-
-    /// Random contacts (k = 3, 9 hyperplanes; one frictionless in the second run): the
-    /// incremental construction finds exactly the sign vectors whose margin LP succeeds.
-    /// (Point contacts are never in general position — the six columns of two contacts
-    /// have rank 5, the line through both points carries one internal force — so the
-    /// general-position count 2 Σ_{i<6} C(8, i) = 438 is not the answer; 432 here.)
-    #[test]
-    fn incremental_topes_equal_the_brute_force_ones() {
-        let mut state: u64 = 12345;
-        let mut next = move || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
-        for frictionless in [false, true] {
-            let contacts = (0..3)
-                .map(|i| {
-                    let n = [next(), next(), 1.0];
-                    let u = cross(n, [1.0, 0.0, 0.0]);
-                    let v = cross(n, u);
-                    FloatContact3 {
-                        position: [next(), next(), next()],
-                        normal: n,
-                        tangents: [u, v],
-                        frictionless: frictionless && i == 1,
-                    }
-                })
-                .collect();
-            let g = FloatGrasp3 { contacts };
-            let prep = prepare(&g, None).unwrap();
-            let fast = topes_prepared(&prep, 1e-9);
-            let brute = topes_brute_force(&prep, 1e-9);
-            assert_eq!(fast, brute);
-            assert!(fast.len() > 100, "{}", fast.len());
-            // Central: X is a tope iff −X is.
-            for t in &fast {
-                let neg: String = t
-                    .chars()
-                    .map(|c| match c {
-                        '+' => '-',
-                        '-' => '+',
-                        o => o,
-                    })
-                    .collect();
-                assert!(fast.binary_search(&neg).is_ok());
-            }
-        }
-    }
-
-    #[test]
-    fn tripod_gravity_is_held_by_equal_normal_forces_at_the_centroid() {
-        // Centroid (0, 0, 0); gravity (0, 0, −1) at it. The minimum-tangential vertex is not
-        // asserted; every basic solution must balance: Σ α_n = 1 (only normals have f_z).
-        let g = tripod();
-        let w = [0.0, 0.0, -1.0, 0.0, 0.0, 0.0];
-        let sols = basic_solutions3(&g, w, &Tolerances::default()).unwrap();
-        assert!(!sols.is_empty());
-        for (_, y) in &sols {
-            let sum: f64 = (0..3).map(|i| y[3 * i + 2]).sum();
-            assert!((sum - 1.0).abs() < 1e-12, "{y:?}");
-        }
-    }
-
-    #[test]
-    fn quadratic_roots_are_exact_on_simple_cases() {
-        // (λ − 1)(λ − 3) = λ² − 4λ + 3.
-        let (a, b) = roots(1.0, -4.0, 3.0).unwrap();
-        assert!((a - 1.0).abs() < 1e-15 && (b - 3.0).abs() < 1e-15);
-        assert!(roots(1.0, 0.0, 1.0).is_none());
-    }
-
-    #[test]
-    fn frictionless_contacts_have_zero_signs_and_no_tangential_bases() {
-        let mut g = tripod();
-        g.contacts[0].frictionless = true;
-        let t = topes3(&g, &Tolerances::default()).unwrap();
-        assert!(t.iter().all(|s| &s[0..2] == "00"));
-        let w = [0.0, 0.0, -1.0, 0.0, 0.0, 0.0];
-        for (b, y) in basic_solutions3(&g, w, &Tolerances::default()).unwrap() {
-            assert!(!b.contains(&0) && !b.contains(&1));
-            assert!(y[0] == 0.0 && y[1] == 0.0);
-        }
-    }
-}
+mod tests;

@@ -24,6 +24,11 @@
 //! Per prefix of length l: (l + 1) wedges of C(r, l)·l multiplications; per basis: r² for
 //! the determinants, r + 1 for the bounds, one reciprocal and 2r interval products. No
 //! allocation per basis; the exact solver allocates only for BigInt grasps.
+//!
+//! Why one file: the enumeration (`first`, `descend`, `leaves`, `finish`, `from_floats`) is
+//! one recursion over private prefix state (`Level`) under the error bound (`err`) proved
+//! above. The second `impl Stream` block (comparisons and exact values of a solution, for
+//! the consumers) is the seam if the file grows.
 
 use crate::exact::{solver, Solver};
 use crate::forms::{Tables, MAX_COMPONENTS, MAX_RANK};

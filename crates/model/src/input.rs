@@ -4,6 +4,11 @@
 //! file lives in Q or in one Q(√d)); [`Grasp::convert`] moves it into the field the engine
 //! runs in. Every error is an [`InputError`] naming the field (`contacts[2].normal`) or, for
 //! JSON syntax, the line and column.
+//!
+//! Why one file: not yet split; candidates: the grasp types (`WrenchSet` … `Grasp::convert`),
+//! the reading machinery the 3-D reader shares (`Reader`'s number methods, `check_keys`,
+//! `closest`, `object`, `array`, `kind`, `join`, `declared_dimension`) and the planar reader
+//! proper (`Reader::grasp` … `Reader::stiffness`, `check_equilibrium`).
 
 use crate::json::{number_text, parse_json, quoted, SyntaxError};
 use polybound_exact::{parse_number, OrderedField, Quadratic};

@@ -7,6 +7,11 @@
 //! number, key and error machinery (`input::Reader`), so shared checks give the planar
 //! words; errors name their field (`contacts[2].tangents[1]: message`). Reading is linear
 //! in the file's size; the preload's equilibrium check ([`preload_wrench`]) is O(k).
+//!
+//! Why one file: not yet split; it follows `input.rs` section for section (types, then
+//! `Reader` methods), so the same seams apply: the 3-D types (`WrenchSet6` …
+//! `Grasp3::convert`), the 3-D reader (`Reader::grasp3` … `Reader::preload3`,
+//! `pyramid_sides`) and the choice of reader (`AnyGrasp`, `parse_any`).
 
 use crate::input::{
     array, check_keys, declared_dimension, join, kind, object, parse_grasp_value, parse_value,

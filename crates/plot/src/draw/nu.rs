@@ -2,6 +2,11 @@
 //! pieces I₁, I₂, … for m = 1 (Example 4, Fig. 11), polygons for m = 2, and for m = 3 three
 //! orthographic views and an oblique one of the pieces (Figs. 8 and 9). Each piece has its
 //! colour and is named by its sign vector.
+//!
+//! Why one file: not yet split; candidates: one drawing per kernel dimension — the interval
+//! for m = 1 (`interval`), the polygons for m = 2 (`polygons`) and the solids for m = 3
+//! (`solids` with `Solid`, `order_face`, `number_labels` and the 3-vector helpers) — with
+//! what m = 2 and 3 share (`piece_legend`, `centroid`, `zero_marker`) staying here.
 
 use super::grasp::sub;
 use super::*;

@@ -18,6 +18,11 @@
 //! ([`StreamStats`] counts those). Work: one pass over the C(n, r) bases per wrench vertex
 //! (two with positions), O(1) per touched contact and inequality; memory O(k) besides the
 //! degenerate solutions.
+//!
+//! Why one file: it is the entry point — the public types and `sign_off` with the steps that
+//! turn the merged `State` into the report (`contact_ctx`, `finish`, `scale`); the parts with
+//! a job of their own are already submodules (`cone`, `circle`, `excluding`, `state`,
+//! `positions`, `summary`).
 
 mod circle;
 mod cone;

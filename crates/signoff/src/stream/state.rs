@@ -10,6 +10,11 @@
 //! Per touched contact a solution costs O(1) interval operations per inequality (O(N) for
 //! an N-sided pyramid); contacts a solution does not touch carry the preload alone, which
 //! [`super::Excluding`] and per-contact constants account for once.
+//!
+//! Why one file: it is one type, `State`, with its fold (`add`) and its merge (`merge`); the
+//! merge goes through the fold's own comparisons (`worst_precedes`, `offer_end`, and
+//! `keep_least` of `state/least.rs`), which is what breaks ties alike whatever the order in
+//! which solutions arrive.
 
 use super::cone::{slack, slack_sign, span, tangential, ConeFilter, ConeModel};
 use super::excluding::Excluding;
