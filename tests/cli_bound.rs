@@ -2,24 +2,11 @@
 //! paper's fixtures (insta snapshots, reviewed line by line), and every kind of bad input
 //! with its exit code and message.
 
+mod support;
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn polybound(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polybound"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
+use std::process::Command;
+use support::{polybound, stderr, stdout, BIN};
 
 #[test]
 fn example3_json_report() {
@@ -81,11 +68,7 @@ fn bound_on(name: &str, text: &str) -> (Option<i32>, String) {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_polybound"))
-        .arg("bound")
-        .arg(&path)
-        .output()
-        .unwrap();
+    let o = Command::new(BIN).arg("bound").arg(&path).output().unwrap();
     assert!(stdout(&o).is_empty(), "a failed run prints no report");
     let err = stderr(&o);
     assert_eq!(err.lines().count(), 1, "one line: {err}");
@@ -274,7 +257,7 @@ fn timeout_ends_work_with_exit_2() {
     let start = std::time::Instant::now();
     // A memory cap far above the report's size keeps the size guard (which counts the
     // vertices, fast at k = 150) from answering first: the work itself must hit the budget.
-    let o = Command::new(env!("CARGO_BIN_EXE_polybound"))
+    let o = Command::new(BIN)
         .args(["bound", "--timeout", "0.2"])
         .arg(&path)
         .env("POLYBOUND_AVAILABLE_MEMORY", "1000000000000000000")
@@ -309,7 +292,7 @@ fn wrench_sets_choose_what_to_bound() {
     )
     .unwrap();
     let run = |extra: &[&str]| {
-        let o = Command::new(env!("CARGO_BIN_EXE_polybound"))
+        let o = Command::new(BIN)
             .arg("bound")
             .arg(&path)
             .arg("--json")

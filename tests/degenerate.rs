@@ -5,9 +5,12 @@
 //! above it — and snapshots the JSON report (`tests/snapshots/degenerate__*.snap`). Every
 //! `bound` here also runs by the simplex route, which must print the same report.
 
+mod support;
+
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Command;
+use support::BIN;
 
 struct Run {
     code: Option<i32>,
@@ -31,7 +34,7 @@ fn file(name: &str, text: &str) -> PathBuf {
 }
 
 fn polybound(args: &[&str], path: &PathBuf) -> Run {
-    let o = Command::new(env!("CARGO_BIN_EXE_polybound"))
+    let o = Command::new(BIN)
         .arg(args[0])
         .arg(path)
         .args(&args[1..])

@@ -8,10 +8,11 @@
 //! `polybound: grasp.json: …`. A bad file must exit 2 with one line on stderr naming the
 //! file and the field and print nothing on stdout; a command-line error is clap's message.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
+use support::{root, BIN};
 
 /// Two contacts on the x-axis pushing up; the smallest valid grasp.
 const TWO: &str = r#"[{"position": ["0", "0"], "normal": ["0", "1"]}, {"position": ["1", "0"], "normal": ["0", "1"]}]"#;
@@ -1023,7 +1024,7 @@ fn check_at_the_wrench_vertex_limit_runs() {
 
 /// The stderr of a snapshot, as the docs show it (first line, without `polybound: `).
 fn snapshot_message(id: &str) -> Option<(String, String)> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+    let path = root()
         .join("tests/snapshots")
         .join(format!("errors__{id}.snap"));
     let s = std::fs::read_to_string(path).ok()?;
@@ -1044,9 +1045,7 @@ fn snapshot_message(id: &str) -> Option<(String, String)> {
 /// Rows `| `id` | exit | `` message `` | cause |` of the section "Every error" of
 /// docs/errors.md.
 fn docs_rows() -> Vec<(String, String, String)> {
-    let docs =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/errors.md"))
-            .expect("docs/errors.md");
+    let docs = std::fs::read_to_string(root().join("docs/errors.md")).expect("docs/errors.md");
     let section = docs
         .split("\n## ")
         .find(|s| s.starts_with("Every error"))
@@ -1090,7 +1089,7 @@ fn docs_table_is_the_snapshots() {
             }
         }
     }
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots");
+    let dir = root().join("tests/snapshots");
     for entry in std::fs::read_dir(dir).unwrap() {
         let name = entry.unwrap().file_name().to_string_lossy().into_owned();
         if let Some(id) = name

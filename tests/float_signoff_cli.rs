@@ -6,41 +6,14 @@
 //! refusals: `--certificate`, `plot` and `verify` with `--engine float`, bad input (exit 2,
 //! one line naming file and field).
 
+mod support;
+
 use polybound_core::floats::to_f64;
 use polybound_exact::parse_value;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
-
-fn tempdir(name: &str) -> PathBuf {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
-        "polybound-float-signoff-{name}-{}",
-        std::process::id()
-    ));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use std::path::Path;
+use std::process::Command;
+use support::{polybound, root, scratch_dir, stderr, stdout};
 
 /// A value of a report as f64: an exact report's string, or a float report's number.
 fn num(v: &Value) -> f64 {
@@ -131,7 +104,7 @@ fn paper_fixtures_with_friction(dir: &Path) -> Vec<String> {
 }
 
 fn json(args: &[&str]) -> (Value, i32) {
-    let o = run(args);
+    let o = polybound(args);
     assert!(stderr(&o).is_empty(), "{args:?}: {}", stderr(&o));
     let text = stdout(&o);
     assert_no_nan(&text);
@@ -310,7 +283,7 @@ fn float_check_agrees_with_exact_on_every_fixture_with_friction() {
         list.len() >= 7,
         "the sign-off fixtures have friction: {list:?}"
     );
-    let dir = tempdir("paper");
+    let dir = scratch_dir("float-signoff-paper");
     let paper = paper_fixtures_with_friction(&dir);
     assert!(paper.len() >= 5, "{paper:?}");
     for f in list.iter().chain(&paper) {
@@ -320,7 +293,7 @@ fn float_check_agrees_with_exact_on_every_fixture_with_friction() {
 
 #[test]
 fn float_preload_agrees_with_exact_on_every_fixture_with_friction() {
-    let dir = tempdir("preload-paper");
+    let dir = scratch_dir("float-signoff-preload-paper");
     let mut list = fixtures_with_friction();
     list.extend(paper_fixtures_with_friction(&dir));
     for f in &list {
@@ -394,7 +367,7 @@ fn float_preload_agrees_with_exact_on_every_fixture_with_friction() {
 /// sits on the cones' boundary where it binds, up to rounding: within the tolerance).
 #[test]
 fn float_synthesised_preloads_pass_check() {
-    let dir = tempdir("synth");
+    let dir = scratch_dir("float-signoff-synth");
     for f in fixtures_with_friction() {
         let (r, _) = json(&["preload", &f, "--json", "--engine", "float"]);
         if r["optimal"]["feasible"] == false {
@@ -413,7 +386,7 @@ fn float_synthesised_preloads_pass_check() {
         let p = dir.join(Path::new(&f).file_name().unwrap());
         std::fs::write(&p, serde_json::to_string(&input).unwrap()).unwrap();
         let p = p.to_str().unwrap();
-        let o = run(&["check", p, "--json", "--engine", "float"]);
+        let o = polybound(&["check", p, "--json", "--engine", "float"]);
         // The exact rationals of doubles are in equilibrium only up to rounding: the exact
         // model may refuse the file (residual wrench); the float check must pass it.
         if o.status.code() == Some(2) {
@@ -432,7 +405,7 @@ fn float_synthesised_preloads_pass_check() {
 /// c = 3√2/4, which f64 cannot even represent (its rounding is within τ).
 #[test]
 fn exactly_on_a_cone_boundary_both_engines_pass() {
-    let dir = tempdir("boundary");
+    let dir = scratch_dir("float-signoff-boundary");
     let mut v: Value = serde_json::from_str(
         &std::fs::read_to_string(
             root().join("fixtures/signoff/milling-fixture-clamp-1kN-fails.json"),
@@ -476,9 +449,9 @@ fn exactly_on_a_cone_boundary_both_engines_pass() {
 
 #[test]
 fn float_certificates_are_refused() {
-    let dir = tempdir("cert");
+    let dir = scratch_dir("float-signoff-cert");
     let out = dir.join("cert.json");
-    let o = run(&[
+    let o = polybound(&[
         "check",
         "fixtures/signoff/milling-fixture-clamp-51kN-passes.json",
         "--engine",
@@ -496,7 +469,7 @@ fn float_certificates_are_refused() {
 
 #[test]
 fn float_text_reports_are_readable() {
-    let o = run(&[
+    let o = polybound(&[
         "check",
         "fixtures/signoff/example5-pull-away-mu3-rule18-preload-slips.json",
         "--engine",
@@ -509,7 +482,7 @@ fn float_text_reports_are_readable() {
     // 3/4·√2 as a short decimal, not as the double's 17-digit fraction
     assert!(t.contains("λ = 1.0606601717798"), "{t}");
     assert!(!t.contains("/4503599627370496"), "{t}");
-    let o = run(&[
+    let o = polybound(&[
         "preload",
         "fixtures/signoff/milling-fixture-clamp-1kN-fails.json",
         "--engine",
@@ -525,7 +498,7 @@ fn float_text_reports_are_readable() {
 /// naming the field.
 #[test]
 fn float_refusals_name_the_field() {
-    let dir = tempdir("refuse");
+    let dir = scratch_dir("float-signoff-refuse");
     let huge = dir.join("huge.json");
     std::fs::write(
         &huge,
@@ -543,7 +516,7 @@ fn float_refusals_name_the_field() {
     .unwrap();
     for (file, field) in [(&huge, "contacts[0].position"), (&stiff, "stiffness")] {
         for cmd in ["check", "preload"] {
-            let o = run(&[cmd, file.to_str().unwrap(), "--engine", "float"]);
+            let o = polybound(&[cmd, file.to_str().unwrap(), "--engine", "float"]);
             assert_eq!(o.status.code(), Some(2), "{cmd} {}", file.display());
             let e = stderr(&o);
             assert!(e.contains(&format!(": {field}: ")), "{e}");
@@ -560,8 +533,8 @@ fn float_refusals_name_the_field() {
     .unwrap();
     let p = nomu.to_str().unwrap();
     assert_eq!(
-        stderr(&run(&["check", p, "--engine", "float"])),
-        stderr(&run(&["check", p]))
+        stderr(&polybound(&["check", p, "--engine", "float"])),
+        stderr(&polybound(&["check", p]))
     );
 }
 
@@ -570,10 +543,10 @@ fn float_refusals_name_the_field() {
 /// nothing.
 #[test]
 fn plot_and_verify_refuse_the_float_engine() {
-    let dir = tempdir("plot-verify");
+    let dir = scratch_dir("float-signoff-plot-verify");
     let f = "fixtures/signoff/milling-fixture-clamp-51kN-passes.json";
     let svg = dir.join("out.svg");
-    let o = run(&["plot", f, "-o", svg.to_str().unwrap(), "--engine", "float"]);
+    let o = polybound(&["plot", f, "-o", svg.to_str().unwrap(), "--engine", "float"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(o.stdout.is_empty());
     let e = stderr(&o);
@@ -584,19 +557,19 @@ fn plot_and_verify_refuse_the_float_engine() {
     );
     assert!(!svg.exists(), "no picture is written");
     // the same command with the exact engine draws (the refusal is the engine's, not the file's)
-    let o = run(&["plot", f, "-o", svg.to_str().unwrap()]);
+    let o = polybound(&["plot", f, "-o", svg.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
 
     let cert = dir.join("cert.json");
-    let o = run(&["check", f, "--certificate", cert.to_str().unwrap()]);
+    let o = polybound(&["check", f, "--certificate", cert.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let c = cert.to_str().unwrap();
     assert_eq!(
-        run(&["verify", c]).status.code(),
+        polybound(&["verify", c]).status.code(),
         Some(0),
         "the certificate is valid"
     );
-    let o = run(&["verify", c, "--engine", "float"]);
+    let o = polybound(&["verify", c, "--engine", "float"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(o.stdout.is_empty());
     let e = stderr(&o);
@@ -611,7 +584,7 @@ fn plot_and_verify_refuse_the_float_engine() {
 /// the same verdicts and exit codes as exact, scales as value strings close to the exact ones.
 #[test]
 fn float_summary_and_batch_take_the_float_path() {
-    let dir = tempdir("batch");
+    let dir = scratch_dir("float-signoff-batch");
     let list = fixtures_with_friction();
     for f in &list {
         let (e, ec) = json(&["check", f, "--json", "--summary"]);
@@ -631,12 +604,12 @@ fn float_summary_and_batch_take_the_float_path() {
             assert!(b["min_normal_change"].is_string(), "{f}");
             assert_eq!(a["verdict"], b["verdict"], "{f}");
         }
-        let o = run(&["check", f, "--summary", "--engine", "float"]);
+        let o = polybound(&["check", f, "--summary", "--engine", "float"]);
         assert!(stdout(&o).contains("sign-off (float, in f64)"), "{f}");
         std::fs::copy(root().join(f), dir.join(Path::new(f).file_name().unwrap())).unwrap();
     }
     let lines = |engine: &str| {
-        let o = run(&[
+        let o = polybound(&[
             "check",
             "--batch",
             dir.to_str().unwrap(),
@@ -674,7 +647,7 @@ fn float_summary_and_batch_take_the_float_path() {
 /// an internal error; or agree with exact that none exists.
 #[test]
 fn float_preload_at_the_edge_of_feasibility_agrees_or_refuses_clearly() {
-    let dir = tempdir("edge");
+    let dir = scratch_dir("float-signoff-edge");
     let p = dir.join("edge.json");
     let s = "1e20";
     std::fs::write(
@@ -690,7 +663,7 @@ fn float_preload_at_the_edge_of_feasibility_agrees_or_refuses_clearly() {
     assert_eq!(code, 0);
     assert_eq!(e["optimal"]["feasible"], false, "exact: no preload");
     assert_eq!(e["optimal"]["interior_margin"], "0");
-    let o = run(&["preload", p, "--json", "--engine", "float"]);
+    let o = polybound(&["preload", p, "--json", "--engine", "float"]);
     match o.status.code() {
         Some(0) => {
             let r: Value = serde_json::from_str(&stdout(&o)).unwrap();
@@ -721,7 +694,7 @@ fn float_reports_keep_the_contract() {
         eprintln!("check-report not found beside the repository: skipped");
         return;
     }
-    let dir = tempdir("contract");
+    let dir = scratch_dir("float-signoff-contract");
     let mut checked = 0;
     for (sub, cmd) in [("signoff", "check"), ("paper", "bound")] {
         let mut files: Vec<_> = std::fs::read_dir(root().join("fixtures").join(sub))
@@ -731,7 +704,7 @@ fn float_reports_keep_the_contract() {
             .collect();
         files.sort();
         for f in files {
-            let o = run(&[cmd, f.to_str().unwrap(), "--json", "--engine", "float"]);
+            let o = polybound(&[cmd, f.to_str().unwrap(), "--json", "--engine", "float"]);
             assert!(stderr(&o).is_empty(), "{}: {}", f.display(), stderr(&o));
             let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
             assert_eq!(v["engine"], "float");

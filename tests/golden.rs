@@ -18,6 +18,8 @@
 //! `GOLDEN_TIMES=FILE` writes every case's wall time there, slowest first. Every mismatch is
 //! reported, then the test fails.
 
+mod support;
+
 use std::collections::HashSet;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -25,12 +27,7 @@ use std::process::{Command, ExitStatus, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
+use support::{root, BIN};
 
 fn golden_dir() -> PathBuf {
     root().join("tests/golden")

@@ -1,27 +1,15 @@
 //! `polybound plot` on the command line: the `--json` summary, the witness it reports, and
 //! bad input — each exits 2 with one message `polybound: FILE: field: message`.
 
+mod support;
+
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use support::{polybound, scratch_dir, stderr};
 
-fn polybound(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polybound"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
-
+/// `name` in this test process's scratch directory.
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("polybound-plot-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    scratch_dir("plot-cli").join(name)
 }
 
 fn write(name: &str, text: &str) -> PathBuf {

@@ -2,22 +2,14 @@
 //! gives (the sheet is 595 pt wide: 1190 px at the default 144 dpi), is not blank, and
 //! shows text (fonts are embedded, so this holds on a machine without fonts too).
 
+mod support;
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use support::{polybound, scratch_dir};
 
-fn polybound(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polybound"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
+/// `name` in this test process's scratch directory.
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("polybound-plot-png-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    scratch_dir("plot-png").join(name)
 }
 
 /// The sheet height in points, from the SVG's `viewBox`.

@@ -2,22 +2,14 @@
 //! properties every sheet must have: valid SVG (usvg parses it), A4 width, a legend, axis
 //! labels with units, numbers rounded to 2 decimals, and byte-identical output on reruns.
 
+mod support;
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use support::{polybound, scratch_dir};
 
-fn polybound(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polybound"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
+/// `name` in this test process's scratch directory.
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("polybound-plot-svg-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    scratch_dir("plot-svg").join(name)
 }
 
 /// Runs `plot` and returns the SVG it wrote.

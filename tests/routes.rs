@@ -7,11 +7,12 @@
 //! only difference allowed is the stream's `statistics` block, which the generic route
 //! does not have. And input errors come before the routes' resource guards.
 
+mod support;
+
 use polybound_crosscheck::families::family;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
+use support::BIN;
 
 fn run(args: &[&str]) -> (Option<i32>, String, String) {
     let o = Command::new(BIN).args(args).output().expect("runs");

@@ -6,12 +6,13 @@
 //! above 2⁶³: the `i128` basis loop and the 256-bit fraction comparisons) — and the batch
 //! mode's lines and exit codes.
 
+mod support;
+
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::{GraspMatrix, PointContact};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
+use support::BIN;
 
 struct Rng(u64);
 impl Rng {

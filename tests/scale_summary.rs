@@ -4,10 +4,11 @@
 //! greatest value equal to the extremes over that list — on random grasps in general
 //! position, degenerate grids and a Q(√2) file; and the size guard's exit code and message.
 
+mod support;
+
 use polybound_exact::{parse_number, Quadratic};
 use std::process::Command;
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
+use support::{scratch_dir, BIN};
 
 fn run(args: &[&str]) -> (String, String, i32) {
     let o = Command::new(BIN).args(args).output().unwrap();
@@ -86,9 +87,7 @@ fn file(rng: &mut Rng, k: usize, family: u8) -> String {
 
 #[test]
 fn summary_equals_the_full_report() {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("polybound-scale-summary-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
+    let d = scratch_dir("scale-summary");
     let mut rng = Rng(5);
     let mut compared = 0;
     for k in 2..=5 {
@@ -139,9 +138,7 @@ fn summary_equals_the_full_report() {
 /// `--summary`, which answers.
 #[test]
 fn size_guard_refuses_a_report_that_cannot_fit() {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("polybound-scale-guard-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
+    let d = scratch_dir("scale-guard");
     let mut rng = Rng(9);
     let contacts: Vec<String> = (0..200)
         .map(|_| {
@@ -198,7 +195,7 @@ fn size_guard_refuses_a_report_that_cannot_fit() {
 #[test]
 fn readable_report_is_refused_from_its_entry_count_and_json_streams() {
     let p = "fixtures/paper/example3.json";
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_polybound"))
+    let out = Command::new(BIN)
         .args(["bound", p])
         .env("POLYBOUND_AVAILABLE_MEMORY", "40000")
         .output()
@@ -218,7 +215,7 @@ fn readable_report_is_refused_from_its_entry_count_and_json_streams() {
         err.contains("pass --json (written piece by piece)"),
         "{err}"
     );
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_polybound"))
+    let out = Command::new(BIN)
         .args(["bound", p, "--json"])
         .env("POLYBOUND_AVAILABLE_MEMORY", "2000000")
         .output()

@@ -2,31 +2,12 @@
 //! snapshotted (reviewed line by line), the paper's numbers are asserted exactly, exit codes
 //! and error messages are pinned.
 
+mod support;
+
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// Runs the binary from the repository root (so paths in messages are relative and stable).
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
+use support::{polybound, root, scratch_dir, stderr, stdout, BIN};
 
 /// The sign-off fixtures, relative to the root, sorted.
 fn fixtures() -> Vec<String> {
@@ -53,7 +34,7 @@ fn stem(path: &str) -> String {
 }
 
 fn check_json(path: &str) -> (Value, i32) {
-    let o = run(&["check", path, "--json"]);
+    let o = polybound(&["check", path, "--json"]);
     assert!(stderr(&o).is_empty(), "{path}: {}", stderr(&o));
     (
         serde_json::from_str(&stdout(&o)).unwrap(),
@@ -69,7 +50,7 @@ fn expected_pass(path: &str) -> bool {
 #[test]
 fn check_reports_of_every_fixture() {
     for f in fixtures() {
-        let o = run(&["check", &f, "--json"]);
+        let o = polybound(&["check", &f, "--json"]);
         let code = o.status.code().unwrap();
         assert_eq!(
             code,
@@ -80,7 +61,7 @@ fn check_reports_of_every_fixture() {
         let r: Value = serde_json::from_str(&stdout(&o)).unwrap();
         assert_eq!(r["verdict"], if code == 0 { "pass" } else { "fail" });
         insta::assert_snapshot!(format!("check_json__{}", stem(&f)), stdout(&o));
-        let t = run(&["check", &f]);
+        let t = polybound(&["check", &f]);
         assert_eq!(t.status.code().unwrap(), code);
         insta::assert_snapshot!(format!("check_text__{}", stem(&f)), stdout(&t));
     }
@@ -89,7 +70,7 @@ fn check_reports_of_every_fixture() {
 #[test]
 fn preload_reports_of_every_fixture() {
     for f in fixtures() {
-        let o = run(&["preload", &f]);
+        let o = polybound(&["preload", &f]);
         assert_eq!(o.status.code(), Some(0), "{f}: {}", stderr(&o));
         insta::assert_snapshot!(format!("preload_text__{}", stem(&f)), stdout(&o));
     }
@@ -97,11 +78,11 @@ fn preload_reports_of_every_fixture() {
         "fixtures/signoff/example1-grasp-mu-half-no-preload-exists.json",
         "fixtures/signoff/milling-fixture-clamp-1kN-fails.json",
     ] {
-        let o = run(&["preload", f, "--json"]);
+        let o = polybound(&["preload", f, "--json"]);
         assert_eq!(o.status.code(), Some(0));
         insta::assert_snapshot!(format!("preload_json__{}", stem(f)), stdout(&o));
     }
-    let o = run(&[
+    let o = polybound(&[
         "preload",
         "fixtures/signoff/milling-fixture-clamp-1kN-fails.json",
         "--json",
@@ -117,10 +98,10 @@ fn preload_reports_of_every_fixture() {
 /// The synthesised preload, written back into the file, passes `check`.
 #[test]
 fn synthesised_preloads_pass_check() {
-    let dir = tempdir("synth");
+    let dir = scratch_dir("signoff-synth");
     for f in fixtures() {
         for objective in ["max", "sum"] {
-            let o = run(&["preload", &f, "--json", "--objective", objective]);
+            let o = polybound(&["preload", &f, "--json", "--objective", objective]);
             let r: Value = serde_json::from_str(&stdout(&o)).unwrap();
             if r["optimal"]["feasible"] == false {
                 assert!(f.contains("no-preload-exists"), "{f}");
@@ -147,13 +128,6 @@ fn synthesised_preloads_pass_check() {
             );
         }
     }
-}
-
-fn tempdir(name: &str) -> PathBuf {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("polybound-signoff-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 fn contact(r: &Value, i: usize, key: &str) -> String {
@@ -215,20 +189,20 @@ fn every_fixture_runs_with_bound() {
         let (r, _) = check_json(&f);
         let n = r["wrench_vertices"].as_array().unwrap().len();
         if n == 1 {
-            let o = run(&["bound", &f, "--json"]);
+            let o = polybound(&["bound", &f, "--json"]);
             assert_eq!(o.status.code(), Some(0), "{f}: {}", stderr(&o));
         } else {
             sets += 1;
             // Today `bound` asks for one vertex of a set (exit 2 naming --wrench-vertex); a
             // `bound` over the whole set would exit 0.
-            let o = run(&["bound", &f, "--json"]);
+            let o = polybound(&["bound", &f, "--json"]);
             match o.status.code() {
                 Some(0) => {}
                 Some(2) => assert!(stderr(&o).contains("--wrench-vertex"), "{}", stderr(&o)),
                 other => panic!("{f}: bound exits {other:?}: {}", stderr(&o)),
             }
             for i in 1..=n {
-                let o = run(&["bound", &f, "--json", "--wrench-vertex", &i.to_string()]);
+                let o = polybound(&["bound", &f, "--json", "--wrench-vertex", &i.to_string()]);
                 assert_eq!(o.status.code(), Some(0), "{f} vertex {i}: {}", stderr(&o));
             }
         }
@@ -248,9 +222,9 @@ fn reports_keep_the_contract() {
         eprintln!("check-report not found beside the repository: skipped");
         return;
     }
-    let dir = tempdir("contract");
+    let dir = scratch_dir("signoff-contract");
     for f in fixtures() {
-        let o = run(&["check", &f, "--json"]);
+        let o = polybound(&["check", &f, "--json"]);
         let p = dir.join(format!("{}.json", stem(&f)));
         std::fs::write(&p, o.stdout).unwrap();
         let c = Command::new(&tool).arg("check").arg(&p).output().unwrap();
@@ -264,16 +238,16 @@ fn reports_keep_the_contract() {
 
 #[test]
 fn certificates_of_every_fixture_verify() {
-    let dir = tempdir("certs");
+    let dir = scratch_dir("signoff-certs");
     for f in fixtures() {
         let cert = dir.join(format!("{}.cert.json", stem(&f)));
-        let o = run(&["check", &f, "--certificate", cert.to_str().unwrap()]);
+        let o = polybound(&["check", &f, "--certificate", cert.to_str().unwrap()]);
         assert!(stderr(&o).is_empty());
         let c: Value = serde_json::from_str(&std::fs::read_to_string(&cert).unwrap()).unwrap();
         let input: Value =
             serde_json::from_str(&std::fs::read_to_string(root().join(&f)).unwrap()).unwrap();
         assert_eq!(c["input"], input, "the input is embedded verbatim");
-        let v = run(&["verify", cert.to_str().unwrap()]);
+        let v = polybound(&["verify", cert.to_str().unwrap()]);
         assert_eq!(
             v.status.code(),
             Some(0),
@@ -281,7 +255,7 @@ fn certificates_of_every_fixture_verify() {
             stdout(&v),
             stderr(&v)
         );
-        let j = run(&["verify", cert.to_str().unwrap(), "--json"]);
+        let j = polybound(&["verify", cert.to_str().unwrap(), "--json"]);
         let j: Value = serde_json::from_str(&stdout(&j)).unwrap();
         assert_eq!(j["valid"], true);
         assert_eq!(j["verdict"], c["verdict"]);
@@ -290,13 +264,13 @@ fn certificates_of_every_fixture_verify() {
 
 /// Writes a tampered copy of a certificate and verifies it: (exit code, output).
 fn verify_tampered(name: &str, fixture: &str, tamper: impl Fn(&mut Value)) -> (i32, String) {
-    let dir = tempdir("tamper");
+    let dir = scratch_dir("signoff-tamper");
     let cert = dir.join(format!("{name}.json"));
-    run(&["check", fixture, "--certificate", cert.to_str().unwrap()]);
+    polybound(&["check", fixture, "--certificate", cert.to_str().unwrap()]);
     let mut c: Value = serde_json::from_str(&std::fs::read_to_string(&cert).unwrap()).unwrap();
     tamper(&mut c);
     std::fs::write(&cert, serde_json::to_string_pretty(&c).unwrap()).unwrap();
-    let o = run(&["verify", cert.to_str().unwrap()]);
+    let o = polybound(&["verify", cert.to_str().unwrap()]);
     (o.status.code().unwrap(), stdout(&o) + &stderr(&o))
 }
 
@@ -387,14 +361,14 @@ fn verify_rejects_a_wrong_extreme() {
 
 #[test]
 fn verify_reports_unreadable_certificates() {
-    let dir = tempdir("unreadable");
+    let dir = scratch_dir("signoff-unreadable");
     let p = dir.join("junk.json");
     std::fs::write(&p, "{\"format\": ").unwrap();
-    let o = run(&["verify", p.to_str().unwrap()]);
+    let o = polybound(&["verify", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("line 1, column"), "{}", stderr(&o));
     std::fs::write(&p, "{\"format\": \"something else\"}").unwrap();
-    let o = run(&["verify", p.to_str().unwrap()]);
+    let o = polybound(&["verify", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("not a polybound certificate"),
@@ -412,7 +386,7 @@ fn verify_reports_unreadable_certificates() {
 }
 
 fn write_input(name: &str, text: &str) -> String {
-    let dir = tempdir("inputs");
+    let dir = scratch_dir("signoff-inputs");
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();
     p.to_str().unwrap().to_string()
@@ -420,7 +394,7 @@ fn write_input(name: &str, text: &str) -> String {
 
 /// One message on stderr, exit 2, naming the file and the field.
 fn bad(args: &[&str]) -> String {
-    let o = run(args);
+    let o = polybound(args);
     assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stdout(&o));
     assert!(stdout(&o).is_empty());
     let e = stderr(&o);
@@ -493,7 +467,7 @@ fn errors_name_the_file_and_field() {
     assert!(bad(&["check", &f]).starts_with(&format!("polybound: {f}: wrench_box: corner 1 of the box: the contacts cannot balance the wrench (0, -1, -1)")));
 
     // `--engine float` signs off (tests/float_signoff_cli.rs) but writes no certificate.
-    let cert = tempdir("inputs").join("float-cert.json");
+    let cert = scratch_dir("signoff-inputs").join("float-cert.json");
     let e = bad(&[
         "check",
         EX6,
@@ -526,7 +500,7 @@ fn run_capped(args: &[&str], bytes: u64) -> Output {
 /// the same cap does not stop it.
 #[test]
 fn vertex_lists_beyond_memory_exit_2() {
-    let out = tempdir("memory-guard").join("cert.json");
+    let out = scratch_dir("signoff-memory-guard").join("cert.json");
     let out = out.to_str().unwrap();
     // Rational: the milling fixture, counted exactly.
     let milling = "fixtures/signoff/milling-fixture-clamp-1kN-fails.json";

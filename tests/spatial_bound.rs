@@ -3,27 +3,13 @@
 //! vertex checked exactly, triangle-embedded against the planar report of the same grasp,
 //! `--summary`, the float mirror's counts, and the errors (unbalanced wrench).
 
+mod support;
+
 use polybound_core::spatial_common::grasp_matrix3;
 use polybound_exact::{parse_number, OrderedField, Quadratic};
 use polybound_model::spatial::parse_grasp3;
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn polybound(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polybound"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
+use support::{polybound, root, stderr, stdout};
 
 fn q(v: &Value) -> Quadratic {
     parse_number(v.as_str().expect("values are strings"))
@@ -44,8 +30,7 @@ fn json_report(file: &str) -> Value {
 /// Every vertex (of P̄ and of every piece) and −Ḡ†w satisfy Ḡ y = −w exactly, with Ḡ
 /// built from the file independently of the report; the report's frames are the file's.
 fn check_equilibrium(file: &str, report: &Value) {
-    let text = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file))
-        .unwrap();
+    let text = std::fs::read_to_string(root().join(file)).unwrap();
     let g = parse_grasp3(&text).unwrap();
     let gm = grasp_matrix3(&g);
     let w = vector(&report["wrenches"][0]);

@@ -10,37 +10,14 @@
 //! contact passes iff 1/2 ≤ μ·N = N/2, so the least scale of N·(preload) is 1/N: 1/10 for
 //! N = 10, 100 for N = 1/100; rule (18): f0_n > 2·max(0, 1/2)/μ = 2, squared 4.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
 
-fn polybound(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polybound"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
+use std::path::Path;
+use std::process::Output;
+use support::{polybound, scratch_dir, stderr, stdout};
 
 fn json(o: &Output) -> serde_json::Value {
     serde_json::from_slice(&o.stdout).expect("JSON report")
-}
-
-/// A scratch directory of this test process.
-fn scratch(name: &str) -> PathBuf {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
-        "polybound-spatial-check-{}-{name}",
-        std::process::id()
-    ));
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 fn write(dir: &Path, file: &str, text: &str) -> String {
@@ -140,7 +117,7 @@ fn box4_fails_without_preload() {
 
 #[test]
 fn batch_lines_for_3d_files() {
-    let d = scratch("batch");
+    let d = scratch_dir("spatial-check-batch");
     for f in [SQUEEZE_PASS, SQUEEZE_FAIL] {
         let name = Path::new(f)
             .file_name()
@@ -168,7 +145,7 @@ fn batch_lines_for_3d_files() {
 
 #[test]
 fn certificate_for_3d_is_written_and_verifies() {
-    let d = scratch("cert");
+    let d = scratch_dir("spatial-check-cert");
     let cert = d.join("c.json");
     let o = polybound(&[
         "check",
@@ -264,7 +241,7 @@ fn squeeze_variant(dir: &Path, file: &str, normal_x: &str, extra: &str, friction
 
 #[test]
 fn pyramid_needs_tangents_of_the_normals_length() {
-    let d = scratch("ratio");
+    let d = scratch_dir("spatial-check-ratio");
     // Contact 1 with tangents u = (0,−1,1), v = (0,1,1) (u × v = (−2,0,0), a positive
     // multiple of n = (−1,0,0)): |u|²/|n|² = 2 is no square in Q, so the pyramid's face
     // slacks (linear in α_u|u|) — and the least preload scale — leave the field.
@@ -309,7 +286,7 @@ fn pyramid_needs_tangents_of_the_normals_length() {
 
 #[test]
 fn nested_radical_scale_is_refused_in_q_sqrt_d() {
-    let d = scratch("nested");
+    let d = scratch_dir("spatial-check-nested");
     // μ = √2/2 under the wrench box: λ* solves √T = μ(10λ + b_n) with T = 26/100 (as for
     // μ = 1/2 above), λ* = (√26/(5√2) + 3/10)/10 = (√13/5 + 3/10)/10 ∉ Q(√2).
     let f = squeeze_variant(&d, "sqrt2.json", "-1", "", "sqrt(2)/2");
@@ -336,7 +313,7 @@ fn nested_radical_scale_is_refused_in_q_sqrt_d() {
 
 #[test]
 fn unbalanced_wrench_is_named() {
-    let d = scratch("unbalanced");
+    let d = scratch_dir("spatial-check-unbalanced");
     // Three frictionless legs cannot resist a horizontal force.
     let f = write(
         &d,

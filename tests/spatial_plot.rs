@@ -4,27 +4,15 @@
 //! contacts in line), PNG output, the `--json` summary, and bad input — each exits 2 with
 //! one message naming the file and field.
 
+mod support;
+
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use support::{polybound, scratch_dir, stderr};
 
-fn polybound(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polybound"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
-
+/// `name` in this test process's scratch directory.
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("polybound-spatial-plot-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    scratch_dir("spatial-plot").join(name)
 }
 
 /// Runs `plot FILE -o OUT --json` and returns the SVG and the summary.

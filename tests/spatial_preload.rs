@@ -3,37 +3,16 @@
 //! file, passes `check` (circular cones, although the LP used inscribed pyramids); the least
 //! scale λ passes and 99/100·λ fails.
 
+mod support;
+
 use serde_json::{json, Value};
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn scratch(test: &str) -> PathBuf {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
-        "polybound-spatial-preload-{}-{test}",
-        std::process::id()
-    ));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use std::path::Path;
+use support::{polybound, root, scratch_dir};
 
 fn preload_json(path: &str, extra: &[&str]) -> Value {
     let mut args = vec!["preload", path, "--json"];
     args.extend_from_slice(extra);
-    let o = run(&args);
+    let o = polybound(&args);
     assert_eq!(
         o.status.code(),
         Some(0),
@@ -51,7 +30,7 @@ fn check_with(dir: &Path, fixture: &str, preload: Value) -> i32 {
     g["preload"] = preload;
     let path = dir.join("with-preload.json");
     std::fs::write(&path, serde_json::to_string(&g).unwrap()).unwrap();
-    let o = run(&["check", path.to_str().unwrap()]);
+    let o = polybound(&["check", path.to_str().unwrap()]);
     o.status.code().unwrap()
 }
 
@@ -80,7 +59,7 @@ const SIGNOFF: [&str; 4] = [
 
 #[test]
 fn optimal_preload_passes_check_for_both_objectives() {
-    let dir = scratch("optimal");
+    let dir = scratch_dir("spatial-preload-optimal");
     for f in SIGNOFF.iter().chain(&["fixtures3d/box4.json"]) {
         for objective in ["max", "sum"] {
             let r = preload_json(f, &["--objective", objective]);
@@ -114,7 +93,7 @@ fn optimal_preload_passes_check_for_both_objectives() {
 
 #[test]
 fn least_scale_is_checks_and_is_the_least() {
-    let dir = scratch("scale");
+    let dir = scratch_dir("spatial-preload-scale");
     // squeeze4 with α_n = 10 everywhere: λ = 1/10 (check's value), i.e. α_n = 1 is the least
     // uniform squeeze; by `check`: 1 passes, 99/100 fails.
     for f in [SIGNOFF[0], SIGNOFF[2]] {
@@ -139,13 +118,13 @@ fn least_scale_is_checks_and_is_the_least() {
 
 #[test]
 fn text_report_float_engine_and_planar_files() {
-    let o = run(&["preload", SIGNOFF[0]]);
+    let o = polybound(&["preload", SIGNOFF[0]]);
     assert_eq!(o.status.code(), Some(0));
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(text.contains("inscribed 8-sided pyramids"), "{text}");
     assert!(text.contains("λ = 1/10"), "{text}");
     assert!(text.contains("optimal equilibrium preload"), "{text}");
-    let o = run(&["preload", SIGNOFF[0], "--engine", "float"]);
+    let o = polybound(&["preload", SIGNOFF[0], "--engine", "float"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("three-dimensional"));
     // A planar file still takes the planar report (no `dimension`, labels t/n).

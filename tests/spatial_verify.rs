@@ -5,37 +5,11 @@
 //! `polybound_core::spatial_certificate::write_certificate3` (and once from
 //! `check --certificate`, end to end).
 
+mod support;
+
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-/// A directory of this test's own (tests run in parallel: no sharing).
-fn scratch(test: &str) -> PathBuf {
-    let d = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
-        "polybound-spatial-verify-{}-{test}",
-        std::process::id()
-    ));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use std::path::Path;
+use support::{polybound, root, scratch_dir, stdout};
 
 /// The certificate of a fixture, as JSON.
 fn certificate(fixture: &str) -> Value {
@@ -49,7 +23,7 @@ fn certificate(fixture: &str) -> Value {
 fn verify(dir: &Path, name: &str, cert: &Value) -> (i32, Value) {
     let path = dir.join(format!("{name}.json"));
     std::fs::write(&path, serde_json::to_string_pretty(cert).unwrap()).unwrap();
-    let o = run(&["verify", path.to_str().unwrap(), "--json"]);
+    let o = polybound(&["verify", path.to_str().unwrap(), "--json"]);
     let code = o.status.code().unwrap();
     let report = serde_json::from_str(&stdout(&o)).unwrap_or(Value::Null);
     (code, report)
@@ -76,7 +50,7 @@ const FIXTURES: [&str; 5] = [
 
 #[test]
 fn every_fixture_certificate_verifies() {
-    let dir = scratch("valid");
+    let dir = scratch_dir("spatial-verify-valid");
     for (i, f) in FIXTURES.iter().enumerate() {
         let c = certificate(f);
         let (code, r) = verify(&dir, &format!("c{i}"), &c);
@@ -92,7 +66,7 @@ fn every_fixture_certificate_verifies() {
         // The readable line says what was re-derived, and no least preload scale (a 3-D
         // certificate carries none).
         let path = dir.join(format!("c{i}.json"));
-        let o = run(&["verify", path.to_str().unwrap()]);
+        let o = polybound(&["verify", path.to_str().unwrap()]);
         let text = String::from_utf8_lossy(&o.stdout);
         assert!(
             text.contains("extremes and verdict re-derived (three-dimensional)"),
@@ -104,7 +78,7 @@ fn every_fixture_certificate_verifies() {
 
 #[test]
 fn every_changed_vertex_value_and_every_dropped_vertex_exit_1() {
-    let dir = scratch("vertices");
+    let dir = scratch_dir("spatial-verify-vertices");
     let c = certificate("fixtures3d/signoff/squeeze4-preload-10-passes.json");
     let n = c["vertices"].as_array().unwrap().len();
     assert!(n >= 2);
@@ -129,7 +103,7 @@ fn every_changed_vertex_value_and_every_dropped_vertex_exit_1() {
 
 #[test]
 fn changed_verdict_and_mu_exit_1_and_unreadable_exits_2() {
-    let dir = scratch("verdict");
+    let dir = scratch_dir("spatial-verify-verdict");
     let pass = certificate("fixtures3d/signoff/squeeze4-preload-10-passes.json");
     let fail = certificate("fixtures3d/signoff/squeeze4-preload-1-100-fails.json");
     assert_eq!(fail["verdict"], "fail");
@@ -174,7 +148,7 @@ fn changed_verdict_and_mu_exit_1_and_unreadable_exits_2() {
     )
     .unwrap();
     assert_eq!(
-        run(&["verify", path.to_str().unwrap()]).status.code(),
+        polybound(&["verify", path.to_str().unwrap()]).status.code(),
         Some(2)
     );
     let mut t = pass.clone();
@@ -187,9 +161,9 @@ fn changed_verdict_and_mu_exit_1_and_unreadable_exits_2() {
 
 #[test]
 fn check_certificate_end_to_end() {
-    let dir = scratch("e2e");
+    let dir = scratch_dir("spatial-verify-e2e");
     let cert = dir.join("cert.json");
-    let o = run(&[
+    let o = polybound(&[
         "check",
         "fixtures3d/signoff/squeeze4-pyramid8-preload-10-passes.json",
         "--certificate",
@@ -201,7 +175,7 @@ fn check_certificate_end_to_end() {
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
-    let o = run(&["verify", cert.to_str().unwrap()]);
+    let o = polybound(&["verify", cert.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
     assert!(
         stdout(&o).contains("valid certificate: verdict pass"),

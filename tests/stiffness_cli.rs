@@ -4,43 +4,23 @@
 //! stiffness input and unsupported combinations exit 2 naming the field; `response` gives
 //! the hand-derived force change.
 
+mod support;
+
 use polybound_exact::{parse_value, OrderedField, Quadratic, Rational};
 use polybound_geometry::response::response;
 use polybound_signoff::{preload_scale, Vertex};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+use support::{polybound, root, scratch_dir, stderr, stdout};
 
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
 fn json(o: &Output) -> Value {
     serde_json::from_str(&stdout(o)).unwrap_or_else(|e| panic!("not JSON ({e}): {}", stdout(o)))
 }
 
 /// A scratch file with `text`, unique per test and name.
 fn scratch(name: &str, text: &str) -> PathBuf {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("polybound-stiffness-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
+    let p = scratch_dir("stiffness-cli").join(name);
     std::fs::write(&p, text).unwrap();
     p
 }
@@ -134,8 +114,8 @@ fn unrestricted_intervals_change_nothing_on_every_fixture() {
         let p = with_keys(&f, "unrestricted", &[("stiffness", unrestricted)]);
         let p = p.to_str().unwrap();
         for cmd in ["bound", "check", "preload"] {
-            let plain = run(&[cmd, &f, "--json"]);
-            let known = run(&[cmd, p, "--json"]);
+            let plain = polybound(&[cmd, &f, "--json"]);
+            let known = polybound(&[cmd, p, "--json"]);
             assert_eq!(
                 plain.status.code(),
                 known.status.code(),
@@ -163,7 +143,7 @@ fn milling(ratio: &str) -> PathBuf {
 }
 
 fn least_scale(path: &Path) -> Quadratic {
-    let o = run(&["preload", path.to_str().unwrap(), "--json"]);
+    let o = polybound(&["preload", path.to_str().unwrap(), "--json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     exact(&json(&o)["min_preload_scale"])
 }
@@ -269,13 +249,13 @@ fn ratio_bounds_nest_and_are_approached_by_sampling() {
 /// within a factor 10 (the unrestricted bound needs 51 kN); the report says what it used.
 #[test]
 fn the_milling_fixture_passes_with_a_smaller_clamp_when_ratios_are_known() {
-    let fail = run(&[
+    let fail = polybound(&[
         "check",
         "fixtures/stiffness/milling-ratio-10-clamp-1kN-fails.json",
         "--json",
     ]);
     assert_eq!(fail.status.code(), Some(1), "{}", stderr(&fail));
-    let pass = run(&[
+    let pass = polybound(&[
         "check",
         "fixtures/stiffness/milling-ratio-10-clamp-6kN-passes.json",
         "--json",
@@ -290,7 +270,7 @@ fn the_milling_fixture_passes_with_a_smaller_clamp_when_ratios_are_known() {
         serde_json::json!(["1/2", "5"])
     );
     // `--summary --json` says which knowledge it used too, and decides the same.
-    let summary = json(&run(&[
+    let summary = json(&polybound(&[
         "check",
         "fixtures/stiffness/milling-ratio-10-clamp-6kN-passes.json",
         "--json",
@@ -325,7 +305,7 @@ fn the_milling_fixture_passes_with_a_smaller_clamp_when_ratios_are_known() {
 
 fn bad(name: &str, text: &str, cmd: &str, field: &str, words: &str) {
     let p = scratch(name, text);
-    let o = run(&[cmd, p.to_str().unwrap()]);
+    let o = polybound(&[cmd, p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{name}: {}", stdout(&o));
     let e = stderr(&o);
     assert!(e.contains(p.to_str().unwrap()), "{name}: no file in {e}");
@@ -429,7 +409,7 @@ fn bad_stiffness_input_exits_2_naming_the_field() {
 fn unsupported_combinations_are_refused() {
     let f = "fixtures/stiffness/milling-ratio-10-clamp-1kN-fails.json";
     for cmd in ["bound", "check", "preload"] {
-        let o = run(&[cmd, f, "--engine", "float"]);
+        let o = polybound(&[cmd, f, "--engine", "float"]);
         assert_eq!(o.status.code(), Some(2), "{cmd}: {}", stdout(&o));
         assert!(
             stderr(&o).contains("stiffness_ratio"),
@@ -437,18 +417,18 @@ fn unsupported_combinations_are_refused() {
             stderr(&o)
         );
     }
-    let o = run(&["bound", f, "--whole-set"]);
+    let o = polybound(&["bound", f, "--whole-set"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("stiffness_ratio"), "{}", stderr(&o));
     let cert = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join("polybound-stiffness-cli-cert.json");
-    let o = run(&["check", f, "--certificate", cert.to_str().unwrap()]);
+    let o = polybound(&["check", f, "--certificate", cert.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--certificate"), "{}", stderr(&o));
     assert!(!cert.exists(), "no certificate may be written");
     let svg = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join("polybound-stiffness-cli-plot.svg");
-    let o = run(&["plot", f, "-o", svg.to_str().unwrap()]);
+    let o = polybound(&["plot", f, "-o", svg.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("stiffness_ratio"), "{}", stderr(&o));
     assert!(!svg.exists(), "no picture may be written");
@@ -460,7 +440,7 @@ fn unsupported_combinations_are_refused() {
 /// row reads −11d = −1: d = 1/11, y_n = 10·(√2/2)/11 = 5√2/11, y_t = ∓√2/22.
 #[test]
 fn response_of_example_1_by_hand() {
-    let o = run(&[
+    let o = polybound(&[
         "response",
         "fixtures/paper/example1.json",
         "--sigma",
@@ -482,7 +462,7 @@ fn response_of_example_1_by_hand() {
     assert_eq!(v["in_bound"], true);
     assert_eq!(v["in_sharpened_bound"], Value::Null);
 
-    let o = run(&[
+    let o = polybound(&[
         "response",
         "fixtures/stiffness/example1-known-stiffness.json",
         "--json",
@@ -503,7 +483,7 @@ fn response_of_example_1_by_hand() {
         (Value::Bool(true), Value::Bool(true))
     );
     // The same Σ given on the command line: the same answer.
-    let o2 = run(&[
+    let o2 = polybound(&[
         "response",
         "fixtures/paper/example1.json",
         "--sigma",
@@ -519,18 +499,18 @@ fn response_of_example_1_by_hand() {
 fn response_against_the_sharpened_bound() {
     let f = "fixtures/stiffness/example3-intervals.json";
     // tangential in [1/2, 2], normal in [1, 4]
-    let o = run(&["response", f, "--sigma", "1/2,4,2,1,1,3", "--json"]);
+    let o = polybound(&["response", f, "--sigma", "1/2,4,2,1,1,3", "--json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v = json(&o);
     assert_eq!(v["sigma_within_stiffness"], true);
     assert_eq!(v["in_sharpened_bound"], true);
     assert_eq!(v["in_bound"], true);
-    let o = run(&["response", f, "--sigma", "100,1,1,1,1,1", "--json"]);
+    let o = polybound(&["response", f, "--sigma", "100,1,1,1,1,1", "--json"]);
     let v = json(&o);
     assert_eq!(v["sigma_within_stiffness"], false);
     assert_eq!(v["in_bound"], true);
     // Without --sigma, intervals are not one value: exit 2 naming the field.
-    let o = run(&["response", f]);
+    let o = polybound(&["response", f]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("stiffness[0].tangential"),
@@ -549,7 +529,7 @@ fn response_refuses_bad_sigma() {
         ("1,x,1,1", "not an exact number"),
         ("1,sqrt(3),1,1", "outside the file's field"),
     ] {
-        let o = run(&["response", f, "--sigma", sigma]);
+        let o = polybound(&["response", f, "--sigma", sigma]);
         assert_eq!(o.status.code(), Some(2), "{sigma}");
         let e = stderr(&o);
         assert!(
@@ -557,7 +537,7 @@ fn response_refuses_bad_sigma() {
             "{sigma}: {e}"
         );
     }
-    let o = run(&["response", f]);
+    let o = polybound(&["response", f]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--sigma"), "{}", stderr(&o));
 }
