@@ -5,11 +5,12 @@
 //! them. tests/golden.rs proves that those stored reports are what the binary prints, so
 //! together the two say: the binary's reports follow their schemas.
 
+mod support;
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 use std::process::Command;
-
-const BIN: &str = env!("CARGO_BIN_EXE_polybound");
+use support::BIN;
 
 fn schema(name: &str) -> serde_json::Value {
     let out = Command::new(BIN).args(["schema", name]).output().unwrap();
@@ -126,18 +127,15 @@ fn every_stored_report_follows_its_schema() {
             }
             covered.insert((case.input.clone(), name));
         }
-        // The certificate `check --certificate {out}…` wrote (planar; the 3-D certificate
-        // is outside this schema).
+        // The certificate `check --certificate {out}…` wrote (either dimension).
         let file = format!("tests/golden/out/{}.file", case.name);
         if args[0] == "check" && args.contains(&"--certificate") && Path::new(&file).exists() {
             let doc: serde_json::Value =
                 serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
-            if doc.get("dimension").is_none() {
-                for e in errors(&validators["certificate"], &doc) {
-                    failures.push(format!("{} (certificate): {e}", case.name));
-                }
-                *checked.entry("certificate").or_default() += 1;
+            for e in errors(&validators["certificate"], &doc) {
+                failures.push(format!("{} (certificate): {e}", case.name));
             }
+            *checked.entry("certificate").or_default() += 1;
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));

@@ -72,7 +72,7 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
     }
     let out = polybound_core::bound_report(&g, &opts).map_err(core_err(&a.common.file))?;
     let text = if a.common.json {
-        polybound_core::stiffness::annotate_json(render::bound_json(&out), &g)
+        render::bound_json(&out, &g)
     } else {
         let mut t = render::bound_text(&g, &out);
         if let Some(l) = polybound_core::stiffness::knowledge_line(&g) {

@@ -9,6 +9,7 @@ use super::{core_err, Common};
 use crate::render::check as render;
 use polybound_core::float_signoff::{check_report_strings, float_check_with};
 use polybound_core::route::{Request, Route};
+use polybound_core::stiffness::with_knowledge;
 use polybound_core::{check_report, CheckOptions};
 use polybound_model::report::{Certificate, CheckReport, Statistics};
 use polybound_model::spatial::AnyGrasp;
@@ -136,8 +137,7 @@ fn finish<V: serde::Serialize + Clone>(
 ) -> u8 {
     match (a.summary, a.common.json) {
         (false, true) => {
-            let s = crate::cmd::report_json(r);
-            let s = polybound_core::stiffness::annotate_json(s, g);
+            let s = crate::cmd::report_json(&with_knowledge(r, g));
             crate::cmd::emit(&s);
         }
         (false, false) => {
@@ -147,8 +147,8 @@ fn finish<V: serde::Serialize + Clone>(
             }
         }
         (true, true) => {
-            let s = crate::cmd::report_json(&render::summary_json(r, stats));
-            crate::cmd::emit(&polybound_core::stiffness::annotate_json(s, g));
+            let s = crate::cmd::report_json(&with_knowledge(render::summary_json(r, stats), g));
+            crate::cmd::emit(&s);
         }
         (true, false) => crate::cmd::emit(&render::summary_text(g, readable)),
     }

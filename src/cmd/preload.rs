@@ -84,8 +84,7 @@ fn finish<V: serde::Serialize>(
         ));
     }
     if a.common.json {
-        let s = crate::cmd::report_json(r);
-        let s = polybound_core::stiffness::annotate_json(s, g);
+        let s = crate::cmd::report_json(&polybound_core::stiffness::with_knowledge(r, g));
         crate::cmd::emit(&s);
     } else {
         crate::cmd::emit(&crate::render::preload::text(g, readable));

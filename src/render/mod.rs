@@ -12,10 +12,12 @@ use polybound_exact::Quadratic;
 use polybound_model::Grasp;
 use std::fmt::Write;
 
-pub fn bound_json(out: &BoundOutput) -> String {
+/// The `bound --json` report, with the file's stiffness knowledge.
+pub fn bound_json(out: &BoundOutput, g: &Grasp<Quadratic>) -> String {
+    use polybound_core::stiffness::with_knowledge;
     let mut s = match out {
-        BoundOutput::Exact(e) => serde_json::to_string_pretty(&e.report),
-        BoundOutput::Float(r) => return crate::cmd::report_json(r),
+        BoundOutput::Exact(e) => serde_json::to_string_pretty(&with_knowledge(&e.report, g)),
+        BoundOutput::Float(r) => return crate::cmd::report_json(&with_knowledge(r, g)),
     }
     .expect("reports serialize");
     s.push('\n');

@@ -8,23 +8,14 @@
 use crate::spatial::{BoundReport3, BoundSummary3};
 use crate::spatial_check::CheckReport3;
 use crate::spatial_preload::Preload3Report;
-use polybound_model::report::{BoundReport, Certificate, CheckReport, ExactValue, PreloadReport};
+use polybound_model::report::{
+    BoundReport, Certificate, Certificate3, CheckReport, ExactValue, PreloadReport,
+};
 use polybound_model::summary::{
-    BatchLine, BoundSummary, CheckSummary, PlotReport, PlotReport3, ResponseReport,
-    StiffnessKnowledge, VerifyReport,
+    BatchLine, BoundSummary, CheckSummary, PlotReport, PlotReport3, ResponseReport, VerifyReport,
+    WithStiffness,
 };
 use schemars::JsonSchema;
-
-/// A planar report, with the `stiffness_knowledge` a file that restricts the stiffness adds.
-#[derive(JsonSchema)]
-#[schemars(deny_unknown_fields)]
-#[allow(dead_code)] // a schema shape only
-struct WithStiffness<R> {
-    #[serde(flatten)]
-    report: R,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    stiffness_knowledge: Option<StiffnessKnowledge>,
-}
 
 /// A report of either dimension.
 #[derive(JsonSchema)]
@@ -46,10 +37,7 @@ pub const NAMES: &[(&str, &str)] = &[
     ("response", "response --json"),
     ("verify", "verify --json"),
     ("plot", "plot --json"),
-    (
-        "certificate",
-        "the file check --certificate writes (planar)",
-    ),
+    ("certificate", "the file check --certificate writes"),
 ];
 
 /// The schema of a report, by its name in [`NAMES`]; `None` for an unknown name.
@@ -71,7 +59,7 @@ pub fn schema(name: &str) -> Option<serde_json::Value> {
         "response" => schemars::schema_for!(ResponseReport),
         "verify" => schemars::schema_for!(VerifyReport),
         "plot" => schemars::schema_for!(EitherDimension<PlotReport, PlotReport3>),
-        "certificate" => schemars::schema_for!(Certificate),
+        "certificate" => schemars::schema_for!(EitherDimension<Certificate, Certificate3>),
         _ => return None,
     };
     let mut v = s.to_value();

@@ -9,6 +9,9 @@
 use crate::spatial_common::{grasp_matrix3, labels3};
 use crate::CoreError;
 use polybound_exact::{OrderedField, Quadratic, Rational};
+use polybound_model::report::{
+    Certificate3, CertificateContact3, CertificateVertex, CertificateWitness3,
+};
 use polybound_model::spatial::{Grasp3, WrenchSet6};
 use polybound_signoff::spatial::cones::{pyramid_directions, violation, Cone, Frame, Violated};
 use polybound_signoff::spatial::vertices::{set_vertices, Unbalanced};
@@ -183,13 +186,14 @@ pub fn write_certificate3(g: &Grasp3<Quadratic>) -> Result<String, CoreError> {
 
 /// [`write_certificate3`] as a JSON value.
 pub fn certificate3_value(g: &Grasp3<Quadratic>) -> Result<Value, CoreError> {
-    match g.radicand {
-        None => certificate_in::<Rational>(g),
-        Some(_) => certificate_in::<Quadratic>(g),
-    }
+    let c = match g.radicand {
+        None => certificate_in::<Rational>(g)?,
+        Some(_) => certificate_in::<Quadratic>(g)?,
+    };
+    Ok(serde_json::to_value(c).expect("certificates serialize"))
 }
 
-fn certificate_in<F: OrderedField>(g3: &Grasp3<Quadratic>) -> Result<Value, CoreError> {
+fn certificate_in<F: OrderedField>(g3: &Grasp3<Quadratic>) -> Result<Certificate3, CoreError> {
     let g: Grasp3<F> = g3
         .convert()
         .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
@@ -207,7 +211,7 @@ fn certificate_in<F: OrderedField>(g3: &Grasp3<Quadratic>) -> Result<Value, Core
     // Extremes over the listed vertices: min Δα_n, max |Δf_t|² = |u|²Δα_u² + |v|²Δα_v².
     let d3 =
         |x: &[F; 3], y: &[F; 3]| x[0].clone() * &y[0] + x[1].clone() * &y[1] + x[2].clone() * &y[2];
-    let contacts: Vec<Value> = (0..k)
+    let contacts: Vec<CertificateContact3> = (0..k)
         .map(|i| {
             let (uu, vv) = (
                 d3(&frames[i].u, &frames[i].u),
@@ -227,61 +231,69 @@ fn certificate_in<F: OrderedField>(g3: &Grasp3<Quadratic>) -> Result<Value, Core
                     (big, big_at) = (t, j);
                 }
             }
-            json!({
-                "contact": i + 1,
-                "min_normal_change": s(&m),
-                "min_normal_change_at": m_at + 1,
-                "max_tangential_change_squared": s(&big),
-                "max_tangential_change_squared_at": big_at + 1,
-            })
+            CertificateContact3 {
+                contact: i + 1,
+                min_normal_change: m.exact_string(),
+                min_normal_change_at: m_at + 1,
+                max_tangential_change_squared: big.exact_string(),
+                max_tangential_change_squared_at: big_at + 1,
+            }
         })
         .collect();
 
     // Verdict: the sign-off's cone test; the witness: the first violation.
-    let mut witness = Value::Null;
+    let mut witness = None;
     'search: for (vi, v) in vs.iter().enumerate() {
         for i in 0..k {
             let a: [F; 3] = std::array::from_fn(|c| f0[i][c].clone() + &v.y[3 * i + c]);
             if let Some(bad) = violation(&cones[i], &frames[i], &a) {
                 let (name, value) = witness_inequality(bad, &cones[i], &frames[i], &a);
-                witness = json!({
-                    "vertex": vi + 1,
-                    "contact": i + 1,
-                    "inequality": name,
-                    "value": value.as_ref().map(s),
+                witness = Some(CertificateWitness3 {
+                    vertex: vi + 1,
+                    contact: i + 1,
+                    inequality: name,
+                    value: value.as_ref().map(|x| x.exact_string()),
                 });
                 break 'search;
             }
         }
     }
-    let verdict = if witness.is_null() { "pass" } else { "fail" };
-    Ok(json!({
-        "format": "polybound-certificate",
-        "version": 1,
-        "dimension": 3,
-        "grasp": canonical_grasp(g3),
-        "field": g.field_name(),
-        "coordinates": labels,
-        "rank": gm.rank(),
-        "wrench_vertices": ws.iter().map(|w| strings(w)).collect::<Vec<_>>(),
-        "friction": cones.iter().map(|c| match c {
-            Cone::Frictionless => Value::Null,
-            Cone::Circular { mu } | Cone::Pyramid { mu, .. } => s(mu),
-        }).collect::<Vec<_>>(),
-        "cones": cones.iter().map(cone_name).collect::<Vec<_>>(),
+    fn texts<G: OrderedField>(v: &[G]) -> Vec<String> {
+        v.iter().map(|x| x.exact_string()).collect()
+    }
+    Ok(Certificate3 {
+        format: "polybound-certificate".into(),
+        version: 1,
+        dimension: 3,
+        grasp: canonical_grasp(g3),
+        field: g.field_name(),
+        coordinates: labels.clone(),
+        rank: gm.rank(),
+        wrench_vertices: ws.iter().map(|w| texts(w)).collect(),
+        friction: cones
+            .iter()
+            .map(|c| match c {
+                Cone::Frictionless => None,
+                Cone::Circular { mu } | Cone::Pyramid { mu, .. } => Some(mu.exact_string()),
+            })
+            .collect(),
+        cones: cones.iter().map(cone_name).collect(),
         // The pyramid's directions (c_j, s_j) on the unit circle, so the verifier needs no
         // construction of its own: it checks they are an inscribed convex polygon.
-        "pyramid_directions": g.friction_pyramid.map(|n| {
-            pyramid_directions(n).iter().map(|d| strings(d)).collect::<Vec<_>>()
-        }),
-        "preload": f0.iter().map(|p| strings(p)).collect::<Vec<_>>(),
-        "vertices": vs.iter().map(|v| json!({
-            "wrench_vertex": v.wrench + 1,
-            "basis": v.basis.iter().map(|&j| labels[j].clone()).collect::<Vec<_>>(),
-            "force_change": strings(&v.y),
-        })).collect::<Vec<_>>(),
-        "contacts": contacts,
-        "verdict": verdict,
-        "witness": witness,
-    }))
+        pyramid_directions: g
+            .friction_pyramid
+            .map(|n| pyramid_directions(n).iter().map(|d| texts(d)).collect()),
+        preload: f0.iter().map(|p| texts(p)).collect(),
+        vertices: vs
+            .iter()
+            .map(|v| CertificateVertex {
+                wrench_vertex: v.wrench + 1,
+                basis: v.basis.iter().map(|&j| labels[j].clone()).collect(),
+                force_change: texts(&v.y),
+            })
+            .collect(),
+        contacts,
+        verdict: if witness.is_none() { "pass" } else { "fail" }.into(),
+        witness,
+    })
 }

@@ -14,9 +14,8 @@
 use crate::CoreError;
 use polybound_exact::{OrderedField, Quadratic};
 use polybound_geometry::stiffness::Intervals;
-use polybound_model::summary::StiffnessKnowledge;
+use polybound_model::summary::{StiffnessKnowledge, WithStiffness};
 use polybound_model::Grasp;
-use serde_json::Value;
 
 /// True when the file says something about the stiffness.
 pub fn is_known<F>(g: &Grasp<F>) -> bool {
@@ -86,21 +85,12 @@ pub fn knowledge(g: &Grasp<Quadratic>) -> Option<StiffnessKnowledge> {
     })
 }
 
-/// Adds `"stiffness_knowledge"` to a pretty-printed JSON report object (text in, text out;
-/// unchanged when the file says nothing about the stiffness).
-pub fn annotate_json(report: String, g: &Grasp<Quadratic>) -> String {
-    let Some(k) = knowledge(g) else {
-        return report;
-    };
-    let k = serde_json::to_value(k).expect("reports serialize");
-    match serde_json::from_str::<Value>(&report) {
-        Ok(Value::Object(mut m)) => {
-            m.insert("stiffness_knowledge".into(), k);
-            let mut s = serde_json::to_string_pretty(&Value::Object(m)).expect("reports serialize");
-            s.push('\n');
-            s
-        }
-        _ => report,
+/// A report with the file's `stiffness_knowledge` (none when the file says nothing about the
+/// stiffness: the report's JSON is then unchanged).
+pub fn with_knowledge<R>(report: R, g: &Grasp<Quadratic>) -> WithStiffness<R> {
+    WithStiffness {
+        report,
+        stiffness_knowledge: knowledge(g),
     }
 }
 

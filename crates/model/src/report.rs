@@ -310,3 +310,59 @@ pub struct CertificateWitness {
     pub inequality: String,
     pub value: String,
 }
+
+/// The certificate `check --certificate` writes for a three-dimensional file
+/// (docs/spatial.md, "Certificates"). Exact values are strings in the input grammar.
+#[derive(Serialize, serde::Deserialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct Certificate3 {
+    /// `polybound-certificate`.
+    pub format: String,
+    /// 1.
+    pub version: u32,
+    /// 3.
+    pub dimension: u32,
+    /// The grasp as a canonical 3-D grasp file: every frame, μ and the wrench key explicit,
+    /// the preload in α components.
+    pub grasp: serde_json::Value,
+    pub field: String,
+    pub coordinates: Vec<String>,
+    pub rank: usize,
+    pub wrench_vertices: Vec<Vec<String>>,
+    /// μ_i per contact, `null` for a frictionless contact.
+    pub friction: Vec<Option<String>>,
+    /// The cone `check` tests per contact (`circular`, `pyramid N`, `frictionless`).
+    pub cones: Vec<String>,
+    /// The pyramid's directions (c_j, s_j) on the unit circle, when the file asks for one.
+    pub pyramid_directions: Option<Vec<Vec<String>>>,
+    /// (α_u, α_v, α_n) per contact; zeros when the file gives none.
+    pub preload: Vec<Vec<String>>,
+    /// Every distinct basic solution at every wrench vertex.
+    pub vertices: Vec<CertificateVertex>,
+    pub contacts: Vec<CertificateContact3>,
+    pub verdict: String,
+    pub witness: Option<CertificateWitness3>,
+}
+
+#[derive(Serialize, serde::Deserialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct CertificateContact3 {
+    pub contact: usize,
+    pub min_normal_change: String,
+    /// 1-based index into `vertices`.
+    pub min_normal_change_at: usize,
+    /// max |Δα_u u + Δα_v v|² over the vertices.
+    pub max_tangential_change_squared: String,
+    pub max_tangential_change_squared_at: usize,
+}
+
+#[derive(Serialize, serde::Deserialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct CertificateWitness3 {
+    /// 1-based index into `vertices`.
+    pub vertex: usize,
+    pub contact: usize,
+    pub inequality: String,
+    /// The inequality's slack, `null` where it is not a value of the field (a pyramid face).
+    pub value: Option<String>,
+}

@@ -206,6 +206,17 @@ pub struct PlotReport3 {
     pub vertices: usize,
 }
 
+/// A planar `bound`, `check` or `preload` report, with `stiffness_knowledge` at its end when
+/// the file restricts the stiffness (absent otherwise).
+#[derive(Serialize, JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct WithStiffness<R> {
+    #[serde(flatten)]
+    pub report: R,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stiffness_knowledge: Option<StiffnessKnowledge>,
+}
+
 /// `stiffness_knowledge`: added to the `bound`, `check` and `preload` reports of a file
 /// that restricts the stiffness (docs/stiffness.md); absent otherwise.
 #[derive(Serialize, JsonSchema, Debug, Clone, PartialEq)]
