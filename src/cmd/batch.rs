@@ -1,5 +1,6 @@
 //! `check --batch`: many grasps on all cores, one JSON line each (docs/scale.md).
 
+use super::{batch_items as items, BatchItem as Item};
 use polybound_core::float_signoff::float_check_with;
 use polybound_core::route::{Request, Route};
 use polybound_core::{check_report, CheckOptions};
@@ -7,40 +8,8 @@ use polybound_model::spatial::AnyGrasp;
 use polybound_model::summary::{BatchChecked, BatchError, BatchLine};
 use rayon::prelude::*;
 use std::io::{IsTerminal, Write};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
-
-/// One grasp of a batch: its name in the output and where its text comes from.
-enum Item {
-    File(PathBuf),
-    Line { name: String, text: String },
-}
-
-/// The items of a directory (its `*.json` files, sorted by name) or of a JSON Lines file
-/// (its nonblank lines, named `FILE:LINE`).
-fn items(path: &Path) -> Result<Vec<Item>, String> {
-    if path.is_dir() {
-        let mut v: Vec<PathBuf> = std::fs::read_dir(path)
-            .map_err(|e| format!("{}: cannot read the directory: {e}", path.display()))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "json") && p.is_file())
-            .collect();
-        v.sort();
-        return Ok(v.into_iter().map(Item::File).collect());
-    }
-    crate::cmd::refuse_beyond(path, crate::cmd::MAX_BATCH_FILE_BYTES, "a batch file")?;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    Ok(text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty())
-        .map(|(i, l)| Item::Line {
-            name: format!("{}:{}", path.display(), i + 1),
-            text: l.to_string(),
-        })
-        .collect())
-}
 
 /// 0 pass, 1 fail, 2 error; and the JSON line. The route is the route table's
 /// (`polybound_core::route`), as for `check` on the file alone.

@@ -4,6 +4,7 @@ use super::guard::{self, Held};
 use super::{core_err, Common};
 use crate::render;
 use clap::ValueEnum;
+use polybound_core::route::BoundRoute;
 use polybound_core::BoundOptions;
 use polybound_exact::Quadratic;
 use polybound_geometry::Algorithm;
@@ -51,9 +52,6 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
         polybound_model::spatial::AnyGrasp::Planar(g) => g,
         polybound_model::spatial::AnyGrasp::Spatial(g3) => return super::bound3::run(&a, &g3),
     };
-    if a.summary {
-        return summary(&a, &g);
-    }
     let opts = BoundOptions {
         engine: a.common.engine.engine(),
         algorithm: match a.algorithm {
@@ -63,9 +61,13 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
         wrench_vertex: a.wrench_vertex,
         whole_set: a.whole_set,
     };
-    if a.common.json && polybound_core::bound_stream::streams(&g, &opts) {
-        guard::bound(&a.common.file, &g, a.wrench_vertex, Held::VerticesOnce)?;
-        return stream_json(&a, &g, &opts);
+    match BoundRoute::choose(&g, &opts, a.summary, a.common.json) {
+        BoundRoute::Summary => return summary(&a, &g),
+        BoundRoute::StreamJson => {
+            guard::bound(&a.common.file, &g, a.wrench_vertex, Held::VerticesOnce)?;
+            return stream_json(&a, &g, &opts);
+        }
+        BoundRoute::InMemory => {}
     }
     if a.common.engine.engine() == polybound_core::Engine::Exact && !a.whole_set {
         guard::bound(&a.common.file, &g, a.wrench_vertex, Held::EveryPiece)?;

@@ -9,11 +9,9 @@ use super::{core_err, Common};
 use crate::render::check as render;
 use polybound_core::float_signoff::{check_report_strings, float_check_with};
 use polybound_core::route::{Request, Route};
-use polybound_core::stiffness::with_knowledge;
 use polybound_core::{check_report, CheckOptions};
-use polybound_model::report::{Certificate, CheckReport, Statistics};
+use polybound_model::report::Certificate;
 use polybound_model::spatial::AnyGrasp;
-use polybound_model::Grasp;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
@@ -79,13 +77,27 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
         let fc = float_check_with(&g, super::available_memory() / 2, !a.summary)
             .map_err(core_err(file))?;
         let readable = check_report_strings(&fc.report);
-        return Ok(finish(&a, &g, &fc.report, &readable, None));
+        return Ok(render::write(
+            a.summary,
+            a.common.json,
+            &g,
+            &fc.report,
+            &readable,
+            None,
+        ));
     }
     if route == Route::Stream {
         let streamed =
             polybound_core::check::stream_report(&g, !a.summary).map_err(core_err(file))?;
         if let Some((r, stats)) = streamed {
-            return Ok(finish(&a, &g, &r, &r, Some(stats)));
+            return Ok(render::write(
+                a.summary,
+                a.common.json,
+                &g,
+                &r,
+                &r,
+                Some(stats),
+            ));
         }
     }
     // Input errors (a contact without friction) before the size guard.
@@ -102,7 +114,14 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
     if let Some(path) = &a.certificate {
         write_certificate(file, path, out.certificate.clone())?;
     }
-    Ok(finish(&a, &g, &out.report, &out.report, None))
+    Ok(render::write(
+        a.summary,
+        a.common.json,
+        &g,
+        &out.report,
+        &out.report,
+        None,
+    ))
 }
 
 /// Writes the certificate with the grasp file verbatim as its `input`.
@@ -122,39 +141,4 @@ fn write_certificate(file: &Path, path: &Path, mut cert: Certificate) -> Result<
     json.push('\n');
     std::fs::write(path, json)
         .map_err(|e| format!("{}: cannot write the certificate: {e}", path.display()))
-}
-
-/// Writes the report (full or summary, text or JSON); the exit code of its verdict. `r` is
-/// the machine report (exact strings, or the float engine's numbers), `readable` the same
-/// report with every value as a string in the input grammar, for the text; `stats` the
-/// stream's filter statistics when the stream computed it (`--summary --json` prints them).
-fn finish<V: serde::Serialize + Clone>(
-    a: &CheckArgs,
-    g: &Grasp<polybound_exact::Quadratic>,
-    r: &CheckReport<V>,
-    readable: &CheckReport<String>,
-    stats: Option<Statistics>,
-) -> u8 {
-    match (a.summary, a.common.json) {
-        (false, true) => {
-            let s = crate::cmd::report_json(&with_knowledge(r, g));
-            crate::cmd::emit(&s);
-        }
-        (false, false) => {
-            crate::cmd::emit(&render::text(g, readable));
-            if let Some(l) = polybound_core::stiffness::knowledge_line(g) {
-                crate::cmd::emitln(&l);
-            }
-        }
-        (true, true) => {
-            let s = crate::cmd::report_json(&with_knowledge(render::summary_json(r, stats), g));
-            crate::cmd::emit(&s);
-        }
-        (true, false) => crate::cmd::emit(&render::summary_text(g, readable)),
-    }
-    if r.verdict == "pass" {
-        0
-    } else {
-        1
-    }
 }

@@ -8,6 +8,7 @@ pub mod check;
 mod check3;
 mod guard;
 pub mod plot;
+mod plot3;
 pub mod preload;
 pub mod response;
 pub mod schema;
@@ -130,38 +131,41 @@ fn read_text(path: &Path) -> Result<String, String> {
     Ok(text)
 }
 
+/// One grasp of a `check --batch`: its name in the output and where its text comes from.
+pub enum BatchItem {
+    File(PathBuf),
+    Line { name: String, text: String },
+}
+
+/// The items of a directory (its `*.json` files, sorted by name) or of a JSON Lines file
+/// (its nonblank lines, named `FILE:LINE`).
+pub fn batch_items(path: &Path) -> Result<Vec<BatchItem>, String> {
+    if path.is_dir() {
+        let mut v: Vec<PathBuf> = std::fs::read_dir(path)
+            .map_err(|e| format!("{}: cannot read the directory: {e}", path.display()))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "json") && p.is_file())
+            .collect();
+        v.sort();
+        return Ok(v.into_iter().map(BatchItem::File).collect());
+    }
+    refuse_beyond(path, MAX_BATCH_FILE_BYTES, "a batch file")?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    Ok(text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(i, l)| BatchItem::Line {
+            name: format!("{}:{}", path.display(), i + 1),
+            text: l.to_string(),
+        })
+        .collect())
+}
+
 pub fn core_err(path: &Path) -> impl Fn(CoreError) -> String + '_ {
     move |e| format!("{}: {e}", path.display())
 }
 
-/// Writes a report to stdout. A closed pipe (`polybound … | head`) ends the output quietly
-/// instead of panicking.
-/// A report as pretty JSON with a final newline. A float-engine report's values (its
-/// `f64`s) become strings, each double's exact value as an integer or `p/q`
-/// (`polybound_core::floats::float_text`): reports print every value as a string in the input
-/// grammar, and scripts read float and exact reports alike. Exact reports hold no `f64`, so
-/// this changes nothing for them.
-pub fn report_json<T: serde::Serialize>(report: &T) -> String {
-    let mut v = serde_json::to_value(report).expect("reports serialize");
-    polybound_core::floats::float_values_as_text(&mut v);
-    let mut s = serde_json::to_string_pretty(&v).expect("reports serialize");
-    s.push('\n');
-    s
-}
-
-pub fn emit(text: &str) {
-    use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    if let Err(e) = out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
-        if e.kind() == std::io::ErrorKind::BrokenPipe {
-            std::process::exit(0);
-        }
-        eprintln!("polybound: cannot write the report: {e}");
-        std::process::exit(2);
-    }
-}
-
-/// [`emit`] with a newline.
-pub fn emitln(text: &str) {
-    emit(&format!("{text}\n"));
-}
+// Output helpers live with rendering; commands use them through here.
+pub use crate::render::{emit, emitln, report_json};

@@ -2,12 +2,10 @@
 //! and P̄ in kernel coordinates ν (crate `polybound-plot`). Errors read `FILE: field: message`.
 
 use super::{load_any, Common, EngineArg};
-use crate::render::plot as render;
-use polybound_exact::{parse_number, Quadratic};
-use polybound_model::spatial::{AnyGrasp, Grasp3};
-use polybound_plot::spatial::{figure3, PlotOptions3};
+use crate::render::plot::{self as render, format_name, write_picture, Format};
+use polybound_exact::Quadratic;
+use polybound_model::spatial::AnyGrasp;
 use polybound_plot::{BasisChoice, PlotOptions, View, DEFAULT_DPI};
-use serde_json::Value;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
@@ -35,12 +33,6 @@ pub struct PlotArgs {
     /// For a wrench set: the 1-based vertex whose P̄ the ν view draws (default 1).
     #[arg(long, value_name = "I")]
     pub wrench_vertex: Option<usize>,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Format {
-    Svg,
-    Png,
 }
 
 pub fn run(a: PlotArgs) -> Result<u8, String> {
@@ -95,7 +87,7 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
     }
     let g = match load_any(file)? {
         AnyGrasp::Planar(g) => g,
-        AnyGrasp::Spatial(g3) => return run3(&a, &g3, views, basis, &out, format),
+        AnyGrasp::Spatial(g3) => return super::plot3::run(&a, &g3, views, basis, &out, format),
     };
     if polybound_core::stiffness::is_known(&g) {
         let field = if g.stiffness_ratio.is_some() {
@@ -110,7 +102,7 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
         basis,
         wrench_vertex: a.wrench_vertex,
         source: file.display().to_string(),
-        application_point: application_point(file),
+        application_point: application_point_n::<2>(file),
     };
     let fig = polybound_plot::figure(&g, &opts).map_err(|e| {
         if e.field == "view" {
@@ -121,17 +113,7 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
             format!("{}: {e}", file.display())
         }
     })?;
-    let bytes = match format {
-        Format::Svg => fig.svg.clone().into_bytes(),
-        Format::Png => polybound_plot::svg_to_png(&fig.svg, a.dpi).map_err(|e| {
-            if e.field == "dpi" {
-                err("--dpi", e.message)
-            } else {
-                format!("{}: {e}", file.display())
-            }
-        })?,
-    };
-    std::fs::write(&out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
+    write_picture(file, &out, &fig.svg, format, a.dpi)?;
     if a.common.json {
         crate::cmd::emitln(&render::summary(&fig, &out, format_name(format)));
     } else {
@@ -157,88 +139,8 @@ fn unknown_view(file: &Path, name: &str) -> String {
     }
 }
 
-/// The file's `"at"` point, if the wrench was given as a force at a point. The file has
-/// already been validated by `load_any`, so anything unexpected here just means "no point".
-fn application_point(file: &Path) -> Option<[Quadratic; 2]> {
-    application_point_n::<2>(file)
-}
-
-fn application_point_n<const N: usize>(file: &Path) -> Option<[Quadratic; N]> {
-    let text = std::fs::read_to_string(file).ok()?;
-    let v: Value = serde_json::from_str(&text).ok()?;
-    let at = v.get("at")?.as_array()?;
-    if at.len() != N {
-        return None;
-    }
-    let num = |x: &Value| -> Option<Quadratic> {
-        let t = match x {
-            Value::String(s) => s.clone(),
-            Value::Number(n) => n.to_string(),
-            _ => return None,
-        };
-        parse_number(&t).ok().map(|p| p.value)
-    };
-    let xs: Option<Vec<Quadratic>> = at.iter().map(num).collect();
-    xs?.try_into().ok()
-}
-
-/// A three-dimensional file (docs/spatial.md "Pictures"): the isometric grasp view, the grasp
-/// seen along the three axes, and the per-contact envelopes in the tangent planes.
-fn run3(
-    a: &PlotArgs,
-    g: &Grasp3<Quadratic>,
-    views: Vec<View>,
-    basis: BasisChoice,
-    out: &Path,
-    format: Format,
-) -> Result<u8, String> {
-    let file = &a.common.file;
-    let err = |field: &str, msg: String| format!("{}: {field}: {msg}", file.display());
-    if basis != BasisChoice::Kernel {
-        return Err(err(
-            "--basis",
-            "the ν basis is for the planar ν view; a 3-D file has views grasp, axes and envelopes"
-                .into(),
-        ));
-    }
-    let opts = PlotOptions3 {
-        views,
-        source: file.display().to_string(),
-        application_point: application_point_n::<3>(file),
-        wrench_vertex: a.wrench_vertex,
-    };
-    let fig = figure3(g, &opts).map_err(|e| match e.field.as_str() {
-        "view" => err("--view", e.message),
-        "wrench_vertex" => err("--wrench-vertex", e.message),
-        _ => format!("{}: {e}", file.display()),
-    })?;
-    let bytes = match format {
-        Format::Svg => fig.svg.clone().into_bytes(),
-        Format::Png => polybound_plot::svg_to_png(&fig.svg, a.dpi).map_err(|e| {
-            if e.field == "dpi" {
-                err("--dpi", e.message)
-            } else {
-                format!("{}: {e}", file.display())
-            }
-        })?,
-    };
-    std::fs::write(out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
-    if a.common.json {
-        crate::cmd::emitln(&render::summary3(
-            &fig,
-            out,
-            format_name(format),
-            g.contacts.len(),
-        ));
-    } else {
-        crate::cmd::emit(&render::human3(&fig, out, format_name(format)));
-    }
-    Ok(0)
-}
-
-fn format_name(f: Format) -> &'static str {
-    match f {
-        Format::Svg => "svg",
-        Format::Png => "png",
-    }
+/// The file's `"at"` point, if the wrench was given as a force at a point (the file has
+/// been validated by `load_any`; anything unexpected here just means "no point").
+pub(super) fn application_point_n<const N: usize>(file: &Path) -> Option<[Quadratic; N]> {
+    polybound_model::json::application_point(&std::fs::read_to_string(file).ok()?)
 }

@@ -295,3 +295,42 @@ pub fn stiffness_lines(
         );
     }
 }
+
+/// Writes the report (full or summary, text or JSON); the exit code of its verdict. `r` is
+/// the machine report (exact strings, or the float engine's numbers), `readable` the same
+/// report with every value as a string in the input grammar, for the text; `stats` the
+/// stream's filter statistics when the stream computed it (`--summary --json` prints them).
+pub fn write<V: serde::Serialize + Clone>(
+    summary: bool,
+    json: bool,
+    g: &Grasp<polybound_exact::Quadratic>,
+    r: &CheckReport<V>,
+    readable: &CheckReport<String>,
+    stats: Option<Statistics>,
+) -> u8 {
+    match (summary, json) {
+        (false, true) => {
+            let s = crate::render::report_json(&polybound_core::stiffness::with_knowledge(r, g));
+            crate::render::emit(&s);
+        }
+        (false, false) => {
+            crate::render::emit(&text(g, readable));
+            if let Some(l) = polybound_core::stiffness::knowledge_line(g) {
+                crate::render::emitln(&l);
+            }
+        }
+        (true, true) => {
+            let s = crate::render::report_json(&polybound_core::stiffness::with_knowledge(
+                summary_json(r, stats),
+                g,
+            ));
+            crate::render::emit(&s);
+        }
+        (true, false) => crate::render::emit(&summary_text(g, readable)),
+    }
+    if r.verdict == "pass" {
+        0
+    } else {
+        1
+    }
+}

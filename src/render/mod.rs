@@ -12,12 +12,44 @@ use polybound_exact::Quadratic;
 use polybound_model::Grasp;
 use std::fmt::Write;
 
+/// A report as pretty JSON with a final newline. A float-engine report's values (its
+/// `f64`s) become strings, each double's exact value as an integer or `p/q`
+/// (`polybound_core::floats::float_text`): reports print every value as a string in the input
+/// grammar, and scripts read float and exact reports alike. Exact reports hold no `f64`, so
+/// this changes nothing for them.
+pub fn report_json<T: serde::Serialize>(report: &T) -> String {
+    let mut v = serde_json::to_value(report).expect("reports serialize");
+    polybound_core::floats::float_values_as_text(&mut v);
+    let mut s = serde_json::to_string_pretty(&v).expect("reports serialize");
+    s.push('\n');
+    s
+}
+
+/// Writes a report to stdout. A closed pipe (`polybound … | head`) ends the output quietly
+/// instead of panicking.
+pub fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("polybound: cannot write the report: {e}");
+        std::process::exit(2);
+    }
+}
+
+/// [`emit`] with a newline.
+pub fn emitln(text: &str) {
+    emit(&format!("{text}\n"));
+}
+
 /// The `bound --json` report, with the file's stiffness knowledge.
 pub fn bound_json(out: &BoundOutput, g: &Grasp<Quadratic>) -> String {
     use polybound_core::stiffness::with_knowledge;
     let mut s = match out {
         BoundOutput::Exact(e) => serde_json::to_string_pretty(&with_knowledge(&e.report, g)),
-        BoundOutput::Float(r) => return crate::cmd::report_json(&with_knowledge(r, g)),
+        BoundOutput::Float(r) => return crate::render::report_json(&with_knowledge(r, g)),
     }
     .expect("reports serialize");
     s.push('\n');

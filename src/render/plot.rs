@@ -103,3 +103,38 @@ pub fn human(fig: &Figure, out: &Path, format: &str) -> String {
     }
     s
 }
+
+/// The picture format (`--format`, else the output's extension).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Svg,
+    Png,
+}
+
+/// Writes the picture as SVG or PNG (rendered at `dpi`).
+pub fn write_picture(
+    file: &Path,
+    out: &Path,
+    svg: &str,
+    format: Format,
+    dpi: f32,
+) -> Result<(), String> {
+    let bytes = match format {
+        Format::Svg => svg.as_bytes().to_vec(),
+        Format::Png => polybound_plot::svg_to_png(svg, dpi).map_err(|e| {
+            if e.field == "dpi" {
+                format!("{}: --dpi: {}", file.display(), e.message)
+            } else {
+                format!("{}: {e}", file.display())
+            }
+        })?,
+    };
+    std::fs::write(out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))
+}
+
+pub fn format_name(f: Format) -> &'static str {
+    match f {
+        Format::Svg => "svg",
+        Format::Png => "png",
+    }
+}

@@ -9,10 +9,10 @@
 //! (tested on every fixture and on random grasps): one report, two ways to produce it.
 
 use crate::bound::{chosen_wrenches, exact_report, BoundOptions};
-use crate::{grasp_matrix, CoreError, Engine};
+use crate::{grasp_matrix, CoreError};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_geometry::lean::{lean_bound, LeanBound};
-use polybound_geometry::{Algorithm, Bound};
+use polybound_geometry::Bound;
 use polybound_model::report::PieceReport;
 use polybound_model::{coordinate_labels, Grasp};
 use std::io::{self, Write};
@@ -36,10 +36,7 @@ impl From<io::Error> for StreamError {
 /// wrench (the file's, a chosen vertex or the nominal wrench of a set) and no stiffness
 /// knowledge. Everything else goes through the in-memory report.
 pub fn streams(g: &Grasp<Quadratic>, opts: &BoundOptions) -> bool {
-    opts.engine == Engine::Exact
-        && opts.algorithm == Algorithm::Basis
-        && !opts.whole_set
-        && !crate::stiffness::is_known(g)
+    crate::route::BoundRoute::choose(g, opts, false, true) == crate::route::BoundRoute::StreamJson
 }
 
 /// Writes the `bound --json` report to `out`, one piece at a time. Call only when

@@ -1,6 +1,9 @@
-//! The route table: which computation answers a sign-off request (`check`, `check --batch`,
-//! `preload`), decided here and nowhere else. The commands ask [`Request::choose`] and run
-//! what it returns; the tests below check every row.
+//! The route table: which computation answers a request, decided here and nowhere else.
+//! The commands ask [`Request::choose`] (sign-off: `check`, `check --batch`, `preload`'s
+//! option check) or [`BoundRoute::choose`] (`bound`) and run what they return; the tests
+//! below check every row.
+//!
+//! ## Sign-off
 //!
 //! | engine | `--route` | certificate | file | route |
 //! |---|---|---|---|---|
@@ -16,9 +19,49 @@
 //! A 3-D certificate is written by its own pass (`spatial_certificate`), so the 3-D report
 //! itself still streams. [`Route::Stream`] falls back to the listed route inside the engine
 //! where the stream has no basis at all (a grasp of rank < 2).
+//!
+//! ## `bound` (planar; a 3-D file has its own report, `core::spatial`)
+//!
+//! | request | route |
+//! |---|---|
+//! | `--summary` | [`BoundRoute::Summary`] (exact only: the float engine is refused there) |
+//! | `--json`, exact, `--algorithm basis`, one wrench, no stiffness knowledge | [`BoundRoute::StreamJson`] |
+//! | otherwise | [`BoundRoute::InMemory`] (the report built, then rendered) |
 
-use crate::{CoreError, Engine};
+use crate::{BoundOptions, CoreError, Engine};
+use polybound_exact::Quadratic;
+use polybound_geometry::Algorithm;
 use polybound_model::spatial::AnyGrasp;
+use polybound_model::Grasp;
+
+/// How `bound` computes a planar report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BoundRoute {
+    /// Counts and extremes in O(k) memory (`core::bound_summary`).
+    Summary,
+    /// The JSON report written piece by piece, the vertices held once (`core::bound_stream`).
+    StreamJson,
+    /// The whole report in memory (`core::bound_report`): text, `--algorithm simplex`,
+    /// `--whole-set`, stiffness knowledge, the float engine.
+    InMemory,
+}
+
+impl BoundRoute {
+    pub fn choose(g: &Grasp<Quadratic>, opts: &BoundOptions, summary: bool, json: bool) -> Self {
+        if summary {
+            BoundRoute::Summary
+        } else if json
+            && opts.engine == Engine::Exact
+            && opts.algorithm == Algorithm::Basis
+            && !opts.whole_set
+            && !crate::stiffness::is_known(g)
+        {
+            BoundRoute::StreamJson
+        } else {
+            BoundRoute::InMemory
+        }
+    }
+}
 
 /// How a sign-off report is computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -95,6 +138,65 @@ impl Request {
 mod tests {
     use super::*;
     use polybound_model::spatial::parse_any;
+
+    fn planar(text: &str) -> Grasp<Quadratic> {
+        match parse_any(text).unwrap() {
+            AnyGrasp::Planar(g) => g,
+            AnyGrasp::Spatial(_) => unreachable!(),
+        }
+    }
+
+    fn bound_opts(engine: Engine, algorithm: Algorithm, whole_set: bool) -> BoundOptions {
+        BoundOptions {
+            engine,
+            algorithm,
+            wrench_vertex: None,
+            whole_set,
+        }
+    }
+
+    #[test]
+    fn bound_summary_is_its_own_route_whatever_else_is_asked() {
+        for g in [planar(PLANAR), planar(STIFF)] {
+            for engine in [Engine::Exact, Engine::Float] {
+                for json in [false, true] {
+                    let o = bound_opts(engine, Algorithm::Simplex, false);
+                    assert_eq!(BoundRoute::choose(&g, &o, true, json), BoundRoute::Summary);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn bound_json_streams_only_exact_basis_single_wrench_unrestricted() {
+        let g = planar(PLANAR);
+        let basis = bound_opts(Engine::Exact, Algorithm::Basis, false);
+        assert_eq!(
+            BoundRoute::choose(&g, &basis, false, true),
+            BoundRoute::StreamJson
+        );
+        // Text, the float engine, the simplex route, the whole set, stiffness knowledge:
+        // each keeps the report in memory.
+        assert_eq!(
+            BoundRoute::choose(&g, &basis, false, false),
+            BoundRoute::InMemory
+        );
+        for o in [
+            bound_opts(Engine::Float, Algorithm::Basis, false),
+            bound_opts(Engine::Exact, Algorithm::Simplex, false),
+            bound_opts(Engine::Exact, Algorithm::Basis, true),
+        ] {
+            assert_eq!(
+                BoundRoute::choose(&g, &o, false, true),
+                BoundRoute::InMemory
+            );
+        }
+        let stiff = planar(STIFF);
+        assert_eq!(
+            BoundRoute::choose(&stiff, &basis, false, true),
+            BoundRoute::InMemory
+        );
+    }
 
     const PLANAR: &str = r#"{"contacts": [
         {"position": [1, 0], "normal": [-1, 0]}, {"position": [-1, 0], "normal": [1, 0]},

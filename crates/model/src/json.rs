@@ -2,6 +2,7 @@
 //! `arbitrary_precision`), duplicate keys are an error with line and column, and syntax
 //! errors carry line and column too.
 
+use polybound_exact::{parse_number, Quadratic};
 use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde_json::Value;
 use std::collections::HashSet;
@@ -157,6 +158,27 @@ pub fn quoted(text: &str) -> String {
 /// The text of a JSON number exactly as written in the file.
 pub fn number_text(n: &serde_json::Number) -> String {
     n.to_string()
+}
+
+/// The `"at"` point of a grasp file's text (a force given at a point), N coordinates, exact;
+/// `None` when the file gives none. The text has been validated as a grasp file before, so
+/// anything unexpected here just means "no point".
+pub fn application_point<const N: usize>(text: &str) -> Option<[Quadratic; N]> {
+    let v: Value = serde_json::from_str(text).ok()?;
+    let at = v.get("at")?.as_array()?;
+    if at.len() != N {
+        return None;
+    }
+    let num = |x: &Value| -> Option<Quadratic> {
+        let t = match x {
+            Value::String(s) => s.clone(),
+            Value::Number(n) => n.to_string(),
+            _ => return None,
+        };
+        parse_number(&t).ok().map(|p| p.value)
+    };
+    let xs: Option<Vec<Quadratic>> = at.iter().map(num).collect();
+    xs?.try_into().ok()
 }
 
 #[cfg(test)]
