@@ -7,6 +7,10 @@
 //! the binary on it; the directory is replaced by nothing in the snapshot, so messages read
 //! `polybound: grasp.json: …`. A bad file must exit 2 with one line on stderr naming the
 //! file and the field and print nothing on stdout; a command-line error is clap's message.
+//!
+//! Why one file: it is the catalogue of every error case (one table of IDs, inputs and
+//! commands) that `docs_table_is_the_snapshots` compares with docs/errors.md as a whole;
+//! split by command, the catalogue and its completeness check would live apart.
 
 mod support;
 

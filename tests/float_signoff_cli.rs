@@ -5,6 +5,9 @@
 //! values as the doubles' exact p/q strings (never NaN, never null), cone-boundary cases, the
 //! refusals: `--certificate`, `plot` and `verify` with `--engine float`, bad input (exit 2,
 //! one line naming file and field).
+//!
+//! Why one file: every test runs both engines on the same fixture list and compares them
+//! with the same tolerance helpers; it is one comparison, by command section.
 
 mod support;
 

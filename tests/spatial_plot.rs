@@ -3,6 +3,9 @@
 //! where the panel's projection puts it, rings for frictionless contacts, stacked labels for
 //! contacts in line), PNG output, the `--json` summary, and bad input — each exits 2 with
 //! one message naming the file and field.
+//!
+//! Why one file: the tests share the SVG parsing and geometry helpers that read positions
+//! back out of the picture; a split would move those into tests/support for one user.
 
 mod support;
 
