@@ -86,30 +86,7 @@ pub fn text_report(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
             }
         );
     }
-    let _ = writeln!(s, "\n{} pieces:", r.pieces.len());
-    for p in &r.pieces {
-        let facets = if p.facets.is_empty() {
-            "none".to_string()
-        } else {
-            p.facets.join(" ")
-        };
-        let _ = writeln!(
-            s,
-            "  {}  dimension {}, facets on y = 0 for: {}",
-            p.signs, p.dimension, facets
-        );
-        for v in &p.vertices {
-            let _ = writeln!(s, "      ({})", v.join(", "));
-        }
-    }
-    let _ = writeln!(
-        s,
-        "\n{} vertices of P̄ (exact  ≈ decimal):",
-        r.vertices.len()
-    );
-    for (v, d) in r.vertices.iter().zip(&r.vertex_decimals) {
-        let _ = writeln!(s, "  ({})  ≈ ({})", v.join(", "), d.join(", "));
-    }
+    super::pieces_and_vertices(&mut s, &r.pieces, &r.vertices, &r.vertex_decimals);
     let _ = writeln!(s, "\n{CONJECTURE}");
     s
 }

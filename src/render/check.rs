@@ -35,9 +35,8 @@ pub fn summary_json<V: Clone>(r: &CheckReport<V>, stats: Option<Statistics>) -> 
     }
 }
 
-/// The `--summary` text: counts and extremes only.
-pub fn summary_text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> String {
-    let mut s = String::new();
+/// The name, the verdict line and, for the float engine, what the verdict is worth.
+fn header(s: &mut String, g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) {
     if let Some(n) = &g.name {
         let _ = writeln!(s, "{n}");
     }
@@ -51,6 +50,12 @@ pub fn summary_text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<Strin
     if r.engine == "float" {
         let _ = writeln!(s, "  {FLOAT_NOTICE}");
     }
+}
+
+/// The `--summary` text: counts and extremes only.
+pub fn summary_text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> String {
+    let mut s = String::new();
+    header(&mut s, g, r);
     let _ = writeln!(
         s,
         "  {} contacts; {} wrench vertex(es); {} vertices checked; {} failing vertex/contact/inequality triples",
@@ -154,47 +159,11 @@ fn contact_block(s: &mut String, c: &ContactCheck<String>, preload_given: bool) 
     }
 }
 
-/// The readable report.
-pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> String {
-    let float = r.engine == "float";
-    let mut s = String::new();
-    if let Some(n) = &g.name {
-        let _ = writeln!(s, "{n}");
-    }
-    let _ = writeln!(
-        s,
-        "sign-off ({}, in {}): {}",
-        r.engine,
-        r.field,
-        r.verdict.to_uppercase()
-    );
-    if float {
-        let _ = writeln!(s, "  {FLOAT_NOTICE}");
-    }
-    let _ = writeln!(
-        s,
-        "  {} contacts; wrench set with {} vertex(es); {} vertices y_B(w_r) of P̄ checked (their hull is conv P̄)",
-        r.contacts.len(),
-        r.wrench_vertices.len(),
-        r.vertex_count
-    );
-    for (i, w) in r.wrench_vertices.iter().enumerate() {
-        let _ = writeln!(s, "    wrench vertex {}: {}", i + 1, tuple(w));
-    }
-    let _ = writeln!(
-        s,
-        "  closed friction cones: |f_t| <= mu*f_n and f_n >= 0, equality allowed; force changes in α coordinates"
-    );
-    if !r.preload_given {
-        let _ = writeln!(s, "  no preload in the file: f0 = 0");
-    }
-    for c in &r.contacts {
-        contact_block(&mut s, c, r.preload_given);
-    }
-    let _ = writeln!(s);
-    match (&r.min_preload_scale, r.preload_given) {
+/// The least-preload-scale line of a readable check report (planar and 3-D alike).
+pub fn scale_line(s: &mut String, min: &Option<String>, max: &Option<String>, preload_given: bool) {
+    match (min, preload_given) {
         (Some(l), true) => {
-            let range = match &r.max_preload_scale {
+            let range = match max {
                 None => "every larger λ passes too".to_string(),
                 Some(u) => format!("λ·preload passes for λ up to {}, not beyond", approx(u)),
             };
@@ -216,6 +185,40 @@ pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> S
             );
         }
     }
+}
+
+/// The readable report.
+pub fn text(g: &Grasp<polybound_exact::Quadratic>, r: &CheckReport<String>) -> String {
+    let float = r.engine == "float";
+    let mut s = String::new();
+    header(&mut s, g, r);
+    let _ = writeln!(
+        s,
+        "  {} contacts; wrench set with {} vertex(es); {} vertices y_B(w_r) of P̄ checked (their hull is conv P̄)",
+        r.contacts.len(),
+        r.wrench_vertices.len(),
+        r.vertex_count
+    );
+    for (i, w) in r.wrench_vertices.iter().enumerate() {
+        let _ = writeln!(s, "    wrench vertex {}: {}", i + 1, tuple(w));
+    }
+    let _ = writeln!(
+        s,
+        "  closed friction cones: |f_t| <= mu*f_n and f_n >= 0, equality allowed; force changes in α coordinates"
+    );
+    if !r.preload_given {
+        let _ = writeln!(s, "  no preload in the file: f0 = 0");
+    }
+    for c in &r.contacts {
+        contact_block(&mut s, c, r.preload_given);
+    }
+    let _ = writeln!(s);
+    scale_line(
+        &mut s,
+        &r.min_preload_scale,
+        &r.max_preload_scale,
+        r.preload_given,
+    );
     if let Some(w) = &r.witness {
         let _ = writeln!(
             s,

@@ -59,30 +59,12 @@ fn header(s: &mut String, g: &Grasp3<Quadratic>, r: &CheckReport3) {
 }
 
 fn scale_line(s: &mut String, r: &CheckReport3) {
-    match (&r.min_preload_scale, r.preload_given) {
-        (Some(l), true) => {
-            let range = match &r.max_preload_scale {
-                None => "every larger λ passes too".to_string(),
-                Some(u) => format!("λ·preload passes for λ up to {}, not beyond", approx(u)),
-            };
-            let _ = writeln!(s, "least preload scale: λ = {}  ({range})", approx(l));
-        }
-        (None, true) => {
-            let _ = writeln!(
-                s,
-                "least preload scale: none — no multiple λ ≥ 0 of the preload passes"
-            );
-        }
-        (Some(_), false) => {
-            let _ = writeln!(s, "least preload scale: 0 (passes without preload)");
-        }
-        (None, false) => {
-            let _ = writeln!(
-                s,
-                "least preload scale: none (no preload in the file; run `polybound preload` to synthesise one)"
-            );
-        }
-    }
+    super::check::scale_line(
+        s,
+        &r.min_preload_scale,
+        &r.max_preload_scale,
+        r.preload_given,
+    );
 }
 
 /// The `--summary` text of a 3-D file.

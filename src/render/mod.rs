@@ -84,30 +84,7 @@ pub fn bound_text(g: &Grasp<Quadratic>, out: &BoundOutput) -> String {
             );
             let _ = writeln!(s, "  coordinates: {}", r.coordinates.join(" "));
             let _ = writeln!(s, "  -Ḡ†w = ({})", r.min_norm_solution.join(", "));
-            let _ = writeln!(s, "\n{} pieces:", r.pieces.len());
-            for p in &r.pieces {
-                let facets = if p.facets.is_empty() {
-                    "none".to_string()
-                } else {
-                    p.facets.join(" ")
-                };
-                let _ = writeln!(
-                    s,
-                    "  {}  dimension {}, facets on y = 0 for: {}",
-                    p.signs, p.dimension, facets
-                );
-                for v in &p.vertices {
-                    let _ = writeln!(s, "      ({})", v.join(", "));
-                }
-            }
-            let _ = writeln!(
-                s,
-                "\n{} vertices of P̄ (exact  ≈ decimal):",
-                r.vertices.len()
-            );
-            for (v, d) in r.vertices.iter().zip(&e.vertex_decimals) {
-                let _ = writeln!(s, "  ({})  ≈ ({})", v.join(", "), d.join(", "));
-            }
+            pieces_and_vertices(&mut s, &r.pieces, &r.vertices, &e.vertex_decimals);
         }
         BoundOutput::Float(r) => {
             let _ = writeln!(s, "polyhedral bound P̄ (float engine, f64: not certified)");
@@ -176,4 +153,34 @@ pub fn bound_summary_text(
         t += &format!("  {l}  {lo}  {hi}\n");
     }
     t
+}
+
+/// The pieces (sign vector, dimension, facets, vertices) and the vertices of P̄ with their
+/// decimals, as the readable `bound` report lists them in both dimensions.
+pub fn pieces_and_vertices(
+    s: &mut String,
+    pieces: &[polybound_model::report::PieceReport<String>],
+    vertices: &[Vec<String>],
+    decimals: &[Vec<String>],
+) {
+    let _ = writeln!(s, "\n{} pieces:", pieces.len());
+    for p in pieces {
+        let facets = if p.facets.is_empty() {
+            "none".to_string()
+        } else {
+            p.facets.join(" ")
+        };
+        let _ = writeln!(
+            s,
+            "  {}  dimension {}, facets on y = 0 for: {}",
+            p.signs, p.dimension, facets
+        );
+        for v in &p.vertices {
+            let _ = writeln!(s, "      ({})", v.join(", "));
+        }
+    }
+    let _ = writeln!(s, "\n{} vertices of P̄ (exact  ≈ decimal):", vertices.len());
+    for (v, d) in vertices.iter().zip(decimals) {
+        let _ = writeln!(s, "  ({})  ≈ ({})", v.join(", "), d.join(", "));
+    }
 }

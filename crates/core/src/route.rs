@@ -100,19 +100,14 @@ impl Request {
     /// The route for a file (errors name their field; [`Request::validate`] first).
     pub fn choose(&self, g: &AnyGrasp) -> Result<Route, CoreError> {
         self.validate()?;
+        // For a planar file with stiffness knowledge, the field that gives it.
         let (planar, stiffness) = match g {
-            AnyGrasp::Planar(g) => (true, crate::stiffness::is_known(g)),
-            AnyGrasp::Spatial(_) => (false, false),
+            AnyGrasp::Planar(g) if g.stiffness_ratio.is_some() => (true, Some("stiffness_ratio")),
+            AnyGrasp::Planar(g) if crate::stiffness::is_known(g) => (true, Some("stiffness")),
+            AnyGrasp::Planar(_) => (true, None),
+            AnyGrasp::Spatial(_) => (false, None),
         };
-        if self.certificate && stiffness {
-            let AnyGrasp::Planar(g) = g else {
-                unreachable!("3-D files have no stiffness knowledge")
-            };
-            let field = if g.stiffness_ratio.is_some() {
-                "stiffness_ratio"
-            } else {
-                "stiffness"
-            };
+        if let (true, Some(field)) = (self.certificate, stiffness) {
             return Err(CoreError::at(
                 field,
                 "--certificate covers the unrestricted bound only (a certificate lists basic solutions, which the stiffness-sharpened bound does not have): drop --certificate, or drop the file's stiffness knowledge",
@@ -126,7 +121,7 @@ impl Request {
         }
         Ok(if self.engine == Engine::Float {
             Route::Float
-        } else if self.generic || (planar && (self.certificate || stiffness)) {
+        } else if self.generic || (planar && (self.certificate || stiffness.is_some())) {
             Route::Listed
         } else {
             Route::Stream
