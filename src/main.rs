@@ -1,8 +1,7 @@
 //! `polybound`: a thin command line over the polybound libraries. Parsing of arguments and
 //! files, and rendering of reports, happen here; everything else is in `crates/`.
 
-mod cmd;
-mod render;
+use polybound::cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -94,6 +94,24 @@ fn one(item: &Item, request: Request) -> (u8, BatchLine) {
     }
 }
 
+/// Signs off every item on all cores; in input order, each item's exit code (0 pass, 1 fail,
+/// 2 error) and JSON line. `done` is called as each item finishes. The Python package's
+/// `sweep` calls this too.
+pub fn check_items(
+    items: &[Item],
+    request: Request,
+    done: impl Fn() + Sync,
+) -> Vec<(u8, BatchLine)> {
+    items
+        .par_iter()
+        .map(|it| {
+            let r = one(it, request);
+            done();
+            r
+        })
+        .collect()
+}
+
 pub fn run(path: &Path, request: Request) -> Result<u8, String> {
     let items = items(path)?;
     let bar = if std::io::stderr().is_terminal() {
@@ -110,16 +128,9 @@ pub fn run(path: &Path, request: Request) -> Result<u8, String> {
         indicatif::ProgressBar::hidden()
     };
     // Results are small; they are collected and written in input order.
-    let results: Vec<(u8, BatchLine)> = items
-        .par_iter()
-        .map(|it| {
-            let r = one(it, request);
-            bar.inc(1);
-            r
-        })
-        .collect();
+    let results = check_items(&items, request, || bar.inc(1));
     bar.finish_and_clear();
-    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    let mut out = std::io::BufWriter::new(crate::io::stdout());
     let mut code = 0u8;
     for (c, line) in &results {
         code = code.max(*c);

@@ -97,8 +97,7 @@ fn stream_json(
 ) -> Result<u8, String> {
     use polybound_core::bound_stream::{write_json, StreamError};
     use std::io::Write;
-    let stdout = std::io::stdout();
-    let mut out = std::io::BufWriter::with_capacity(1 << 16, stdout.lock());
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, crate::io::stdout());
     let written = write_json(g, opts, &mut out).and_then(|()| out.flush().map_err(StreamError::Io));
     match written {
         Ok(()) => Ok(0),

@@ -126,7 +126,7 @@ pub fn run(a: CheckArgs) -> Result<u8, String> {
 
 /// Writes the certificate with the grasp file verbatim as its `input`.
 fn write_certificate(file: &Path, path: &Path, mut cert: Certificate) -> Result<(), String> {
-    let text = std::fs::read_to_string(file)
+    let text = crate::io::read_to_string(file)
         .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
     cert.input = polybound_model::json::parse_json(&text).map_err(|e| {
         format!(
@@ -139,6 +139,6 @@ fn write_certificate(file: &Path, path: &Path, mut cert: Certificate) -> Result<
     })?;
     let mut json = serde_json::to_string_pretty(&cert).expect("certificates serialize");
     json.push('\n');
-    std::fs::write(path, json)
+    crate::io::write_file(path, json.as_bytes())
         .map_err(|e| format!("{}: cannot write the certificate: {e}", path.display()))
 }

@@ -24,7 +24,7 @@ pub fn run(a: &CheckArgs, g: &Grasp3<Quadratic>, route: Route) -> Result<u8, Str
     if let Some(path) = &a.certificate {
         let text =
             polybound_core::spatial_certificate::write_certificate3(g).map_err(core_err(file))?;
-        std::fs::write(path, text)
+        crate::io::write_file(path, text.as_bytes())
             .map_err(|e| format!("{}: cannot write the certificate: {e}", path.display()))?;
     }
     match (a.summary, a.common.json) {

@@ -67,6 +67,7 @@ fn every_piece_guard(
         return Ok(());
     }
     let mib = |b: u64| b >> 20;
+    crate::io::note_limit();
     Err(format!(
         "{}: contacts: the readable report would hold {count} vertex entries (every piece lists its vertices) with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {BYTES_PER_COORDINATE} bytes), more than half of the {} MiB available; pass --json (written piece by piece) or --summary for counts and extremes",
         file.display(),
@@ -123,6 +124,7 @@ fn vertices_guard(
         return Ok(());
     }
     let mib = |b: u64| b >> 20;
+    crate::io::note_limit();
     Err(format!(
         "{}: contacts: the full report would list {}{count} vertices of P̄ with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {per} bytes), more than half of the {} MiB available; pass --summary for counts and extremes",
         file.display(),
@@ -199,6 +201,7 @@ pub fn check(file: &Path, g: &Grasp<Quadratic>, certificate: bool) -> Result<(),
     } else {
         "check a smaller grasp, or give the file's data as rationals"
     };
+    crate::io::note_limit();
     Err(format!(
         "{}: contacts: {what}: {}{count} vertices of P̄ with {n} coordinates each, at least {} in memory ({count} × {n} × {per} bytes), more than half of the {} available; {advice}",
         file.display(),

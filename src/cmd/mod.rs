@@ -1,7 +1,7 @@
 //! Subcommands. Each command's arguments and driver live in its own module; shared
 //! argument groups and file loading live here.
 
-mod batch;
+pub mod batch;
 pub mod bound;
 mod bound3;
 pub mod check;
@@ -82,13 +82,13 @@ pub fn available_memory() -> u64 {
 
 /// Refuses, from its size alone and before reading it, a file beyond `limit` bytes.
 pub fn refuse_beyond(path: &Path, limit: u64, what: &str) -> Result<(), String> {
-    let meta =
-        std::fs::metadata(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    if meta.len() > limit {
+    let len =
+        crate::io::input_len(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    if len > limit {
+        crate::io::note_limit();
         return Err(format!(
-            "{}: file is {} bytes; the limit for {what} is {limit}",
+            "{}: file is {len} bytes; the limit for {what} is {limit}",
             path.display(),
-            meta.len()
         ));
     }
     Ok(())
@@ -110,25 +110,28 @@ pub fn load_any(path: &Path) -> Result<polybound_model::spatial::AnyGrasp, Strin
 
 /// A grasp file's text, refused from its size beyond `MAX_FILE_BYTES`.
 fn read_text(path: &Path) -> Result<String, String> {
-    let meta =
-        std::fs::metadata(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    if meta.len() > polybound_model::MAX_FILE_BYTES as u64 {
+    let len =
+        crate::io::input_len(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    if len > polybound_model::MAX_FILE_BYTES as u64 {
+        crate::io::note_limit();
         return Err(format!(
-            "{}: file is {} bytes; the limit is {}",
+            "{}: file is {len} bytes; the limit is {}",
             path.display(),
-            meta.len(),
             polybound_model::MAX_FILE_BYTES
         ));
     }
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        format!(
-            "{}: not UTF-8 text (byte {})",
-            path.display(),
-            e.utf8_error().valid_up_to()
-        )
-    })?;
-    Ok(text)
+    match crate::io::read_to_string(path) {
+        Ok(text) => Ok(text),
+        Err(e) if e.kind() == std::io::ErrorKind::InvalidData => {
+            let bytes =
+                std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+            let valid = std::str::from_utf8(&bytes)
+                .err()
+                .map_or(0, |u| u.valid_up_to());
+            Err(format!("{}: not UTF-8 text (byte {valid})", path.display()))
+        }
+        Err(e) => Err(format!("{}: cannot read: {e}", path.display())),
+    }
 }
 
 /// One grasp of a `check --batch`: its name in the output and where its text comes from.

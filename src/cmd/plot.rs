@@ -142,5 +142,5 @@ fn unknown_view(file: &Path, name: &str) -> String {
 /// The file's `"at"` point, if the wrench was given as a force at a point (the file has
 /// been validated by `load_any`; anything unexpected here just means "no point").
 pub(super) fn application_point_n<const N: usize>(file: &Path) -> Option<[Quadratic; N]> {
-    polybound_model::json::application_point(&std::fs::read_to_string(file).ok()?)
+    polybound_model::json::application_point(&crate::io::read_to_string(file).ok()?)
 }

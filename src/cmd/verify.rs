@@ -33,7 +33,7 @@ pub fn run(a: VerifyArgs) -> Result<u8, String> {
         ));
     }
     super::refuse_beyond(path, super::MAX_CERTIFICATE_BYTES, "a certificate")?;
-    let text = std::fs::read_to_string(path)
+    let text = crate::io::read_to_string(path)
         .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     // A three-dimensional certificate (`"dimension": 3`, docs/spatial.md) goes to the
     // verifier's own 3-D re-check; every other text takes the planar path unchanged.

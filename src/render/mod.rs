@@ -29,7 +29,7 @@ pub fn report_json<T: serde::Serialize>(report: &T) -> String {
 /// instead of panicking.
 pub fn emit(text: &str) {
     use std::io::Write;
-    let mut out = std::io::stdout().lock();
+    let mut out = crate::io::stdout();
     if let Err(e) = out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
         if e.kind() == std::io::ErrorKind::BrokenPipe {
             std::process::exit(0);

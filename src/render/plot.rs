@@ -129,7 +129,7 @@ pub fn write_picture(
             }
         })?,
     };
-    std::fs::write(out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))
+    crate::io::write_file(out, &bytes).map_err(|e| format!("{}: cannot write: {e}", out.display()))
 }
 
 pub fn format_name(f: Format) -> &'static str {
