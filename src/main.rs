@@ -59,6 +59,14 @@ enum Command {
     /// The JSON Schema (draft 2020-12) of a report: `polybound schema check`; without a
     /// name, the list of reports.
     Schema(cmd::schema::SchemaArgs),
+    /// Layout synthesis: of the candidate contact sites, the layout whose optimal preload
+    /// is least, exact and certified. Exit 0 found, 1 no layout passes.
+    ///
+    /// Every layout of `choose` candidates containing `fixed` is signed off with its
+    /// optimal equilibrium preload (as `polybound preload` computes it); a proven lower
+    /// bound from each layout's requirements prunes the exact evaluations without losing
+    /// the optimum (docs/design.md).
+    Design(cmd::design::DesignArgs),
 }
 
 fn main() -> ExitCode {
@@ -113,6 +121,7 @@ impl Command {
             Command::Verify(a) => &a.common.file,
             Command::Plot(a) => &a.common.file,
             Command::Response(a) => &a.file,
+            Command::Design(a) => &a.file,
             Command::Schema(_) => return "schema".to_string(),
         };
         path.display().to_string()
@@ -127,6 +136,7 @@ fn run(cli: Cli) -> Result<u8, String> {
         Command::Verify(a) => cmd::verify::run(a),
         Command::Plot(a) => cmd::plot::run(a),
         Command::Response(a) => cmd::response::run(a),
+        Command::Design(a) => cmd::design::run(a),
         Command::Schema(a) => cmd::schema::run(a),
     }
 }

@@ -6,6 +6,7 @@ pub mod bound;
 mod bound3;
 pub mod check;
 mod check3;
+pub mod design;
 mod guard;
 pub mod plot;
 mod plot3;
@@ -109,7 +110,7 @@ pub fn load_any(path: &Path) -> Result<polybound_model::spatial::AnyGrasp, Strin
 }
 
 /// A grasp file's text, refused from its size beyond `MAX_FILE_BYTES`.
-fn read_text(path: &Path) -> Result<String, String> {
+pub(crate) fn read_text(path: &Path) -> Result<String, String> {
     let len =
         crate::io::input_len(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     if len > polybound_model::MAX_FILE_BYTES as u64 {

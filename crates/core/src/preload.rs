@@ -165,7 +165,7 @@ fn preload_in<F: OrderedField>(
 /// The list of distinct vertices of P̄(W), or with stiffness intervals the LP optima of every
 /// decision form over P̄_S(W) (polybound_signoff::stiffness), which give the same
 /// requirements as the whole sharpened bound.
-fn vertex_list<F: OrderedField>(
+pub(crate) fn vertex_list<F: OrderedField>(
     g: &Grasp<Quadratic>,
     gf: &Grasp<F>,
     s: &Setup<F>,
@@ -183,7 +183,7 @@ fn vertex_list<F: OrderedField>(
 /// The least scale of the file's preload and the synthesis requirements by one streaming
 /// pass; `None` where the stream does not apply.
 #[allow(clippy::type_complexity)]
-fn streamed_needs<F: OrderedField>(
+pub(crate) fn streamed_needs<F: OrderedField>(
     s: &Setup<F>,
 ) -> Result<Option<(Option<F>, Vec<[F; 3]>)>, Unbalanced> {
     let opts = FastOptions {

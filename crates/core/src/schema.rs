@@ -33,6 +33,7 @@ pub const NAMES: &[(&str, &str)] = &[
     ("check", "check --json"),
     ("check-summary", "check --summary --json"),
     ("check-batch", "check --batch (one line)"),
+    ("design", "design --json"),
     ("preload", "preload --json"),
     ("response", "response --json"),
     ("verify", "verify --json"),
@@ -53,6 +54,7 @@ pub fn schema(name: &str) -> Option<serde_json::Value> {
         }
         "check-summary" => schemars::schema_for!(WithStiffness<CheckSummary<V>>),
         "check-batch" => schemars::schema_for!(BatchLine),
+        "design" => schemars::schema_for!(polybound_model::summary::DesignReport),
         "preload" => {
             schemars::schema_for!(EitherDimension<WithStiffness<PreloadReport<V>>, Preload3Report>)
         }

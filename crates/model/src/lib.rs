@@ -5,6 +5,7 @@
 //! every error names the field it is about ([`InputError`]). [`report`] holds the serde
 //! types of the JSON reports. Nothing here computes a bound.
 
+pub mod design;
 pub mod input;
 pub mod json;
 pub mod report;

@@ -726,13 +726,17 @@ pub enum AnyGrasp {
 /// length of the vectors. A planar file reads exactly as [`crate::parse_grasp`] reads it
 /// (same values, same errors).
 pub fn parse_any(text: &str) -> Result<AnyGrasp, InputError> {
-    let v = parse_value(text)?;
-    if dimension_of(&v)? == 3 {
-        let top = object(&v, "")?;
+    parse_any_value(&parse_value(text)?)
+}
+
+/// [`parse_any`] of a JSON document already read (`crate::json::parse_json`).
+pub fn parse_any_value(v: &Value) -> Result<AnyGrasp, InputError> {
+    if dimension_of(v)? == 3 {
+        let top = object(v, "")?;
         Reader::new()
             .grasp3(top, dimension_source(top))
             .map(AnyGrasp::Spatial)
     } else {
-        parse_grasp_value(&v).map(AnyGrasp::Planar)
+        parse_grasp_value(v).map(AnyGrasp::Planar)
     }
 }

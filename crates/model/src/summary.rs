@@ -265,3 +265,79 @@ pub struct ResponseReport {
     /// Preload + y per contact (α_t, α_n), when the file has a preload.
     pub contact_forces: Option<Vec<Vec<String>>>,
 }
+
+/// `polybound design --json` (docs/design.md): the layout of least objective.
+#[derive(Serialize, JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct DesignReport {
+    pub name: Option<String>,
+    /// 2 or 3.
+    pub dimension: u32,
+    pub engine: String,
+    pub field: String,
+    pub candidates: usize,
+    /// What the objective is: `max` (the largest normal preload) or `sum` (their total).
+    pub minimises: String,
+    /// Whether `chosen` is the exact optimum over every layout (an exhaustive search);
+    /// `false` for `--heuristic`, whose `objective` is then a proven upper bound.
+    pub optimal: bool,
+    /// The best layout: candidate indices (0-based, ascending); `null` when none passes.
+    pub chosen: Option<Vec<usize>>,
+    /// Their labels (`#i` for a candidate without one).
+    pub labels: Option<Vec<String>>,
+    /// The best layout's objective, exact, as `preload`'s `optimal.value`.
+    pub objective: Option<String>,
+    /// The best layout's optimal preload, per contact of the layout.
+    pub preload: Option<Vec<DesignPreload>>,
+    pub layouts_total: u128,
+    /// Layouts whose exact optimal preload was computed.
+    pub layouts_evaluated: usize,
+    /// The best layouts, best first (ties in layout order).
+    pub top: Vec<DesignRanked>,
+    /// When no layout passes: the most promising layouts and why each fails.
+    pub failures: Vec<DesignFailure>,
+    pub statistics: DesignStatistics,
+}
+
+#[derive(Serialize, JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct DesignPreload {
+    /// 1-based, in the layout's order.
+    pub contact: usize,
+    /// 0-based candidate index.
+    pub candidate: usize,
+    pub label: String,
+    /// α_t (planar) or (α_u, α_v) (3-D).
+    pub tangential: Vec<String>,
+    pub normal: String,
+    /// The world force.
+    pub force: Vec<String>,
+}
+
+#[derive(Serialize, JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct DesignRanked {
+    pub chosen: Vec<usize>,
+    pub labels: Vec<String>,
+    pub objective: String,
+}
+
+#[derive(Serialize, JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct DesignFailure {
+    pub chosen: Vec<usize>,
+    pub labels: Vec<String>,
+    pub reason: String,
+}
+
+#[derive(Serialize, JsonSchema, Debug, Clone, PartialEq)]
+#[schemars(deny_unknown_fields)]
+pub struct DesignStatistics {
+    /// Wall-clock time (not reproducible; tests mask it).
+    pub seconds: f64,
+    pub threads: usize,
+    /// Layouts whose requirements and lower bound were computed (planar).
+    pub layouts_bounded: usize,
+    /// Layouts never evaluated: their lower bound proved them worse than the best found.
+    pub pruned: u128,
+}
