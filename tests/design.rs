@@ -94,6 +94,16 @@ fn layout(v: &Value) -> Vec<usize> {
         .collect()
 }
 
+/// The report's `top`: (objective, layout), best first.
+fn ranking(r: &Value) -> Vec<(Quadratic, Vec<usize>)> {
+    r["top"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| (q(t["objective"].as_str().unwrap()), layout(&t["chosen"])))
+        .collect()
+}
+
 #[test]
 fn the_winner_and_the_ranking_equal_a_brute_force_over_every_layout() {
     // 10 candidates choose 4: 210 layouts, decimal CAD coordinates
@@ -103,12 +113,7 @@ fn the_winner_and_the_ranking_equal_a_brute_force_over_every_layout() {
     assert_eq!(code, 0);
     assert_eq!(r["optimal"], true);
     assert_eq!(r["layouts_total"], 210);
-    let top: Vec<(Quadratic, Vec<usize>)> = r["top"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|t| (q(t["objective"].as_str().unwrap()), layout(&t["chosen"])))
-        .collect();
+    let top = ranking(&r);
     assert_eq!(top, brute[..8].to_vec());
     assert_eq!(layout(&r["chosen"]), brute[0].1);
     assert_eq!(q(r["objective"].as_str().unwrap()), brute[0].0);
@@ -249,12 +254,7 @@ fn three_dimensional_designs_equal_their_brute_force() {
     let path = "designs/cube-6-choose-4.json";
     let brute = ranked(&brute_force(path, 4));
     let (_, r) = design(&[path, "--top", "15"]);
-    let top: Vec<(Quadratic, Vec<usize>)> = r["top"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|t| (q(t["objective"].as_str().unwrap()), layout(&t["chosen"])))
-        .collect();
+    let top = ranking(&r);
     assert_eq!(top, brute);
     assert_eq!(r["dimension"], 3);
 }

@@ -292,7 +292,7 @@ fn plot(
         view: views,
         basis,
         format: Some("svg".into()),
-        dpi: polybound_plot_dpi(),
+        dpi: polybound_plot::DEFAULT_DPI,
         wrench_vertex,
     };
     let (_, c) = run_captured(py, one_input(name, text), move || {
@@ -303,10 +303,6 @@ fn plot(
         .get(&PathBuf::from(PICTURE))
         .ok_or_else(|| InternalError::new_err("plot wrote no picture"))?;
     Ok(String::from_utf8_lossy(svg).into_owned())
-}
-
-fn polybound_plot_dpi() -> f32 {
-    polybound_plot::DEFAULT_DPI
 }
 
 /// `polybound check --batch`: per item, in input order, (exit code, JSON line). An item is

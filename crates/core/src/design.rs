@@ -70,42 +70,62 @@ pub struct DesignOutcome {
 /// Runs the search. Input errors (a candidate without friction) come first, named at the
 /// candidate.
 pub fn search(d: &Design, opts: &DesignOptions) -> Result<DesignOutcome, CoreError> {
+    check_inputs(d)?;
     let layouts = if opts.heuristic {
         crate::design_heuristic::sample(d)
     } else {
         d.layouts()
     };
-    let mut out = match &d.grasp {
-        AnyGrasp::Planar(g) => match g.radicand {
-            None => planar::<Rational>(g, &layouts, opts)?,
-            Some(_) => planar::<Quadratic>(g, &layouts, opts)?,
-        },
-        AnyGrasp::Spatial(_) => spatial(d, &layouts, opts)?,
-    };
+    let mut out = run(d, &layouts, opts)?;
     out.layouts_total = d.layouts_total();
     if opts.heuristic {
-        out = crate::design_heuristic::improve(d, opts, out, |ls| evaluate_all(d, ls, opts))?;
+        // the neighbourhoods are ranked whole (no pruning)
+        let eval = |ls: &[Vec<usize>]| {
+            let all = DesignOptions {
+                top: ls.len().max(1),
+                ..opts.clone()
+            };
+            run(d, ls, &all)
+        };
+        out = crate::design_heuristic::improve(d, opts, out, eval)?;
     }
     out.optimal = !opts.heuristic;
     Ok(out)
 }
 
-/// Evaluates every layout of `ls` exactly (no pruning): for the heuristic's neighbourhoods.
-fn evaluate_all(
+/// The input errors a search would meet, without searching: every candidate with friction
+/// needs μ (as `preload` says it, named at the candidate).
+pub fn check_inputs(d: &Design) -> Result<(), CoreError> {
+    match &d.grasp {
+        AnyGrasp::Planar(g) => setup::<Quadratic>(g, "design")
+            .map(|_| ())
+            .map_err(candidate_error),
+        AnyGrasp::Spatial(g) => {
+            for (i, c) in g.contacts.iter().enumerate() {
+                if !c.frictionless && g.mu(i).is_none() {
+                    return Err(CoreError::at(
+                        format!("candidates[{i}].friction"),
+                        "`design` needs a friction coefficient for every contact with friction: give `friction` for this candidate or for the whole file, or mark it `frictionless`",
+                    ));
+                }
+            }
+            Ok(())
+        }
+    }
+}
+
+/// The top `opts.top` of `layouts`, in the file's field.
+fn run(
     d: &Design,
-    ls: &[Vec<usize>],
+    layouts: &[Vec<usize>],
     opts: &DesignOptions,
 ) -> Result<DesignOutcome, CoreError> {
-    let all = DesignOptions {
-        top: ls.len().max(1),
-        ..opts.clone()
-    };
     match &d.grasp {
         AnyGrasp::Planar(g) => match g.radicand {
-            None => planar::<Rational>(g, ls, &all),
-            Some(_) => planar::<Quadratic>(g, ls, &all),
+            None => planar::<Rational>(g, layouts, opts),
+            Some(_) => planar::<Quadratic>(g, layouts, opts),
         },
-        AnyGrasp::Spatial(_) => spatial(d, ls, &all),
+        AnyGrasp::Spatial(_) => spatial(d, layouts, opts),
     }
 }
 
@@ -149,8 +169,7 @@ pub fn layout_bound_and_objective(
 ) -> Result<(Option<Quadratic>, Option<Quadratic>), CoreError> {
     match bound_of::<Quadratic>(g, layout, objective)? {
         Bounded::Fails(_) => Ok((None, None)),
-        Bounded::Req { lb, req } => {
-            let (_, s) = layout_setup::<Quadratic>(g, layout)?;
+        Bounded::Req { lb, req, setup: s } => {
             let v = synthesize_for(&s.grasp, req, &s.friction, objective)
                 .ok()
                 .map(|x| x.value);
@@ -160,17 +179,12 @@ pub fn layout_bound_and_objective(
 }
 
 enum Bounded<F> {
-    Req { lb: F, req: Vec<[F; 3]> },
+    Req {
+        lb: F,
+        req: Vec<[F; 3]>,
+        setup: Setup<F>,
+    },
     Fails(String),
-}
-
-fn layout_setup<F: OrderedField>(
-    g: &Grasp<Quadratic>,
-    layout: &[usize],
-) -> Result<(Grasp<Quadratic>, Setup<F>), CoreError> {
-    let sub = g.select(layout);
-    let s = setup::<F>(&sub, "design")?;
-    Ok((sub, s))
 }
 
 fn bound_of<F: OrderedField>(
@@ -178,7 +192,8 @@ fn bound_of<F: OrderedField>(
     layout: &[usize],
     objective: Objective,
 ) -> Result<Bounded<F>, CoreError> {
-    let (sub, s) = layout_setup::<F>(g, layout)?;
+    let sub = g.select(layout);
+    let s = setup::<F>(&sub, "design")?;
     let gf: Grasp<F> = sub
         .convert()
         .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
@@ -199,6 +214,7 @@ fn bound_of<F: OrderedField>(
     Ok(Bounded::Req {
         lb: lower_bound(&req, &s.friction, objective),
         req,
+        setup: s,
     })
 }
 
@@ -207,8 +223,6 @@ fn planar<F: OrderedField + Send + Sync>(
     layouts: &[Vec<usize>],
     opts: &DesignOptions,
 ) -> Result<DesignOutcome, CoreError> {
-    // Input errors before any work: every candidate needs μ.
-    setup::<F>(g, "design").map_err(candidate_error)?;
     let bounded: Vec<Bounded<F>> = layouts
         .par_iter()
         .map(|l| bound_of::<F>(g, l, opts.objective))
@@ -235,10 +249,9 @@ fn planar<F: OrderedField + Send + Sync>(
         let values: Vec<(usize, Option<F>)> = batch
             .par_iter()
             .map(|&i| {
-                let Bounded::Req { req, .. } = &bounded[i] else {
+                let Bounded::Req { req, setup: s, .. } = &bounded[i] else {
                     unreachable!("filtered")
                 };
-                let (_, s) = layout_setup::<F>(g, &layouts[i]).expect("set up in pass 1");
                 let v = synthesize_for(&s.grasp, req.clone(), &s.friction, opts.objective)
                     .ok()
                     .map(|x| x.value);
@@ -318,15 +331,6 @@ fn spatial(
     let AnyGrasp::Spatial(g) = &d.grasp else {
         unreachable!("called for 3-D designs")
     };
-    // Input errors first: every candidate with friction needs μ (as `preload` says it).
-    for (i, c) in g.contacts.iter().enumerate() {
-        if !c.frictionless && g.mu(i).is_none() {
-            return Err(CoreError::at(
-                format!("candidates[{i}].friction"),
-                "`design` needs a friction coefficient for every contact with friction: give `friction` for this candidate or for the whole file, or mark it `frictionless`",
-            ));
-        }
-    }
     let results: Vec<Result<Quadratic, String>> = layouts
         .par_iter()
         .map(|l| {

@@ -89,17 +89,16 @@ pub fn parse_design(text: &str) -> Result<Design, InputError> {
         ));
     }
     let v = parse_json(text)?;
-    let Value::Object(top) = v else {
+    let Value::Object(mut rest) = v else {
         return Err(at("", "a design file is a JSON object"));
     };
-    let mut rest = top.clone();
-    if top.contains_key("contacts") {
+    if rest.contains_key("contacts") {
         return Err(at(
             "contacts",
             "a design file gives `candidates` (the sites to choose from), not `contacts`",
         ));
     }
-    if top.contains_key("preload") {
+    if rest.contains_key("preload") {
         return Err(at(
             "preload",
             "a design file has no preload: `design` synthesises the optimal one for each layout",
