@@ -1,7 +1,8 @@
 //! `polybound design` on the bundled design files (docs/design.md, docs/performance.md):
 //! planar, 20 candidates choose 5 (15 504 layouts, 4-decimal CAD coordinates), and
-//! three-dimensional, the cube's 6 face sites choose 4 (15 layouts), exhaustive and certified.
-//! `cargo bench --bench design`.
+//! three-dimensional, the block fixture's 16 sites choose 6 (8 008 layouts, decimal
+//! coordinates) and the cube's 6 face sites choose 4 (15 layouts), exhaustive and certified.
+//! `cargo bench --bench design` (the 3-D block alone: `-- block`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use polybound_core::design::{search, DesignOptions};
@@ -27,6 +28,7 @@ fn bench(c: &mut Criterion) {
     for name in [
         "plate-20-choose-5.json",
         "plate-10-choose-4.json",
+        "block-16-choose-6.json",
         "cube-6-choose-4.json",
     ] {
         let d = load(name);

@@ -392,3 +392,66 @@ fn every_design_report_meets_its_schema() {
     r["chosen"] = serde_json::json!("0,1");
     assert!(!v.is_valid(&r));
 }
+
+/// A 3-D design with 4-decimal CAD coordinates (seven of the block fixture's sites, choose
+/// 6): the ranking of every layout equals `preload --json` on each layout's grasp file —
+/// the search's enclosure bound, streamed requirements and certified LP values against the
+/// command's own synthesis (exact simplex).
+#[test]
+fn three_dimensional_cad_design_equals_its_brute_force() {
+    let text =
+        std::fs::read_to_string(support::root().join("designs/block-16-choose-6.json")).unwrap();
+    let mut doc: Value = serde_json::from_str(&text).unwrap();
+    let keep = [4usize, 5, 7, 12, 13, 14, 15];
+    let cands: Vec<Value> = keep.iter().map(|&i| doc["candidates"][i].clone()).collect();
+    doc["candidates"] = Value::Array(cands);
+    let dir = scratch_dir("design-block-7");
+    let f = dir.join("block-7-choose-6.json");
+    std::fs::write(&f, doc.to_string()).unwrap();
+    let path = f.to_str().unwrap();
+    let brute = ranked(&brute_force(path, 6));
+    assert!(brute.len() >= 3, "only {} layouts pass", brute.len());
+    let (_, r) = design(&[path, "--top", "7"]);
+    assert_eq!(ranking(&r), brute);
+    assert_eq!(r["optimal"], true);
+}
+
+/// `--plot` draws the winner with every other candidate in grey, labelled: each unchosen
+/// label is in the SVG, and the picture's contacts are the winner's (planar and 3-D).
+#[test]
+fn the_picture_shows_the_candidates_and_the_chosen_layout() {
+    let dir = scratch_dir("design-plot");
+    for (file, k) in [
+        ("designs/plate-10-choose-4.json", 4),
+        ("designs/cube-6-choose-4.json", 4),
+    ] {
+        let out = dir.join(format!("{k}-{}.svg", file.len()));
+        let (code, r) = design(&[file, "--plot", out.to_str().unwrap()]);
+        assert_eq!(code, 0);
+        let svg = std::fs::read_to_string(&out).unwrap();
+        assert!(svg.starts_with("<svg"), "{file}");
+        let chosen = layout(&r["chosen"]);
+        let doc: Value =
+            serde_json::from_str(&std::fs::read_to_string(support::root().join(file)).unwrap())
+                .unwrap();
+        for (i, c) in doc["candidates"].as_array().unwrap().iter().enumerate() {
+            // the svg crate writes a text element's content on a line of its own
+            let label = format!("\n{}\n", c["label"].as_str().unwrap());
+            assert_eq!(
+                svg.contains(&label),
+                !chosen.contains(&i),
+                "{file}: candidate {i} {label}"
+            );
+        }
+        assert!(svg.contains(&format!("k = {k} contacts")), "{file}");
+    }
+    // a PNG by the extension
+    let png = dir.join("plate.png");
+    let (code, _) = design(&[
+        "designs/plate-10-choose-4.json",
+        "--plot",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(&std::fs::read(&png).unwrap()[1..4], b"PNG");
+}

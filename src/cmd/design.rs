@@ -3,7 +3,8 @@
 
 use super::preload::ObjectiveArg;
 use super::read_text;
-use polybound_core::design::{search, DesignOptions};
+use crate::render::plot::{write_picture, Format};
+use polybound_core::design::{check_inputs, search, DesignOptions};
 use polybound_core::design_report::{certificate, report, winner};
 use polybound_core::Objective;
 use polybound_model::design::{parse_design, MAX_EXHAUSTIVE_LAYOUTS};
@@ -29,6 +30,14 @@ pub struct DesignArgs {
     /// runs on it).
     #[arg(long, value_name = "OUT")]
     pub layout: Option<PathBuf>,
+    /// Draw the best layout (`.svg`, or `.png`): its grasp with the optimal preload, its
+    /// force envelopes (3-D: also the three axis projections), and every other candidate
+    /// site in grey with its label.
+    #[arg(long, value_name = "OUT")]
+    pub plot: Option<PathBuf>,
+    /// Dots per inch of a PNG picture.
+    #[arg(long, default_value_t = polybound_plot::DEFAULT_DPI, value_name = "DPI")]
+    pub dpi: f32,
     /// How many of the best layouts to rank.
     #[arg(long, default_value_t = 5, value_name = "N")]
     pub top: usize,
@@ -56,15 +65,8 @@ pub fn run(a: DesignArgs) -> Result<u8, String> {
     let start = std::time::Instant::now();
     let total = d.layouts_total();
     if total > MAX_EXHAUSTIVE_LAYOUTS && !a.heuristic {
-        // input errors (friction, …) first: the search reports them before any work
-        search(
-            &d,
-            &DesignOptions {
-                heuristic: true,
-                ..opts.clone()
-            },
-        )
-        .map_err(|e| at(e.to_string()))?;
+        // input errors (friction, …) first, then the limit
+        check_inputs(&d).map_err(|e| at(e.to_string()))?;
         crate::io::note_limit();
         return Err(at(format!(
             "choose: the file asks for {total} layouts, more than the exhaustive limit of {MAX_EXHAUSTIVE_LAYOUTS}: pass --heuristic (best of a sample, improved by local search; not certified optimal), or fix more candidates"
@@ -82,6 +84,17 @@ pub fn run(a: DesignArgs) -> Result<u8, String> {
         if let Some(path) = &a.layout {
             crate::io::write_file(path, w.document.as_bytes())
                 .map_err(|e| format!("{}: cannot write the layout: {e}", path.display()))?;
+        }
+        if let Some(path) = &a.plot {
+            let best = &out.top[0].layout;
+            let svg = crate::render::design_plot::svg(&d, best, w, &file.display().to_string())
+                .map_err(at)?;
+            let png = path
+                .extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+            let format = if png { Format::Png } else { Format::Svg };
+            write_picture(file, path, &svg, format, a.dpi)?;
         }
         if let Some(path) = &a.certificate {
             let c = certificate(w).map_err(|e| at(e.to_string()))?;

@@ -103,6 +103,7 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
         wrench_vertex: a.wrench_vertex,
         source: file.display().to_string(),
         application_point: application_point_n::<2>(file),
+        candidates: Vec::new(),
     };
     let fig = polybound_plot::figure(&g, &opts).map_err(|e| {
         if e.field == "view" {

@@ -32,6 +32,7 @@ pub fn run(
         source: file.display().to_string(),
         application_point: application_point_n::<3>(file),
         wrench_vertex: a.wrench_vertex,
+        candidates: Vec::new(),
     };
     let fig = figure3(g, &opts).map_err(|e| match e.field.as_str() {
         "view" => err("--view", e.message),

@@ -4,6 +4,7 @@ pub mod bound3;
 pub mod check;
 pub mod check3;
 pub mod design;
+pub mod design_plot;
 pub mod plot;
 pub mod preload;
 pub mod response;

@@ -13,14 +13,17 @@
 //!    the next layout exceeds the N-th best objective found: every layout left has a larger
 //!    objective, so the N best are exact.
 //!
-//! Three-dimensional layouts take `preload`'s 3-D synthesis for every layout (no bound yet).
+//! Three-dimensional layouts take the same two passes (`crate::design_spatial`: the
+//! streamed 3-D requirements, a bound from opposite faces of the synthesis pyramids, and the
+//! preload LP's value certified by `crate::lp`).
 
 use crate::check::{setup, unbalanced_error};
+use crate::design_spatial::{bound_of3, objective_of3, Layout3};
 use crate::preload::{preload_report, streamed_needs, vertex_list, PreloadOptions};
 use crate::{CoreError, Engine, Objective};
 use polybound_exact::{parse_number, OrderedField, Quadratic, Rational};
 use polybound_model::design::Design;
-use polybound_model::spatial::AnyGrasp;
+use polybound_model::spatial::{AnyGrasp, Grasp3};
 use polybound_model::Grasp;
 use polybound_signoff::synthesis::{requirements, synthesize_for};
 use polybound_signoff::Setup;
@@ -125,7 +128,10 @@ fn run(
             None => planar::<Rational>(g, layouts, opts),
             Some(_) => planar::<Quadratic>(g, layouts, opts),
         },
-        AnyGrasp::Spatial(_) => spatial(d, layouts, opts),
+        AnyGrasp::Spatial(g) => match g.radicand {
+            None => spatial::<Rational>(g, layouts, opts),
+            Some(_) => spatial::<Quadratic>(g, layouts, opts),
+        },
     }
 }
 
@@ -168,8 +174,11 @@ pub fn layout_bound_and_objective(
     objective: Objective,
 ) -> Result<(Option<Quadratic>, Option<Quadratic>), CoreError> {
     match bound_of::<Quadratic>(g, layout, objective)? {
-        Bounded::Fails(_) => Ok((None, None)),
-        Bounded::Req { lb, req, setup: s } => {
+        Bound::Fails(_) => Ok((None, None)),
+        Bound::Req {
+            lb,
+            layout: (req, s),
+        } => {
             let v = synthesize_for(&s.grasp, req, &s.friction, objective)
                 .ok()
                 .map(|x| x.value);
@@ -178,20 +187,21 @@ pub fn layout_bound_and_objective(
     }
 }
 
-enum Bounded<F> {
-    Req {
-        lb: F,
-        req: Vec<[F; 3]>,
-        setup: Setup<F>,
-    },
+/// Pass 1's result for one layout: its lower bound and what pass 2 needs (`layout`), or why
+/// its contacts cannot hold the object.
+pub enum Bound<F, L> {
+    Req { lb: F, layout: L },
     Fails(String),
 }
+
+/// A bounded planar layout: its requirements and setup.
+type Planar<F> = (Vec<[F; 3]>, Setup<F>);
 
 fn bound_of<F: OrderedField>(
     g: &Grasp<Quadratic>,
     layout: &[usize],
     objective: Objective,
-) -> Result<Bounded<F>, CoreError> {
+) -> Result<Bound<F, Planar<F>>, CoreError> {
     let sub = g.select(layout);
     let s = setup::<F>(&sub, "design")?;
     let gf: Grasp<F> = sub
@@ -200,7 +210,7 @@ fn bound_of<F: OrderedField>(
     let streamed = match crate::stiffness::intervals(&gf) {
         None => match streamed_needs(&s) {
             Ok(x) => x.map(|(_, req)| req),
-            Err(e) => return Ok(Bounded::Fails(unbalanced_error(&sub, &e).message)),
+            Err(e) => return Ok(Bound::Fails(unbalanced_error(&sub, &e).message)),
         },
         Some(_) => None,
     };
@@ -208,13 +218,12 @@ fn bound_of<F: OrderedField>(
         Some(req) => req,
         None => match vertex_list(&sub, &gf, &s) {
             Ok(vs) => requirements(&vs, &s.friction),
-            Err(e) => return Ok(Bounded::Fails(e.message)),
+            Err(e) => return Ok(Bound::Fails(e.message)),
         },
     };
-    Ok(Bounded::Req {
+    Ok(Bound::Req {
         lb: lower_bound(&req, &s.friction, objective),
-        req,
-        setup: s,
+        layout: (req, s),
     })
 }
 
@@ -223,22 +232,69 @@ fn planar<F: OrderedField + Send + Sync>(
     layouts: &[Vec<usize>],
     opts: &DesignOptions,
 ) -> Result<DesignOutcome, CoreError> {
-    let bounded: Vec<Bounded<F>> = layouts
+    let bounded: Vec<Bound<F, Planar<F>>> = layouts
         .par_iter()
         .map(|l| bound_of::<F>(g, l, opts.objective))
         .collect::<Result<_, _>>()?;
+    let eval = |(req, s): &Planar<F>| {
+        synthesize_for(&s.grasp, req.clone(), &s.friction, opts.objective)
+            .ok()
+            .map(|x| x.value)
+    };
+    let reason = |l: &[usize]| -> Result<String, CoreError> {
+        let r = preload_report(&g.select(l), &PreloadOptions::default())?;
+        Ok(r.report.optimal.reason.unwrap_or_default())
+    };
+    two_pass(layouts, &bounded, opts, eval, reason)
+}
+
+fn spatial<F: OrderedField + Send + Sync>(
+    g: &Grasp3<Quadratic>,
+    layouts: &[Vec<usize>],
+    opts: &DesignOptions,
+) -> Result<DesignOutcome, CoreError> {
+    let bounded: Vec<Bound<F, Layout3<F>>> = layouts
+        .par_iter()
+        .map(|l| bound_of3::<F>(g, l, opts.objective))
+        .collect::<Result<_, _>>()?;
+    let eval = |l: &Layout3<F>| objective_of3(l, opts.objective);
+    let reason = |l: &[usize]| -> Result<String, CoreError> {
+        let objective = match opts.objective {
+            Objective::Max => polybound_signoff::spatial::synthesis::Objective::Max,
+            Objective::Sum => polybound_signoff::spatial::synthesis::Objective::Sum,
+        };
+        let r = crate::spatial_preload::preload_report3(&g.select(l), Engine::Exact, objective)?;
+        Ok(r.report.optimal.reason.unwrap_or_default())
+    };
+    two_pass(layouts, &bounded, opts, eval, reason)
+}
+
+/// Pass 2 (module docs): exact objectives in increasing order of the lower bounds, in
+/// batches on all cores, until the next bound exceeds the N-th best; then, if no layout
+/// passes, the reasons of the N layouts of least bound (and of layouts that cannot balance
+/// the wrench).
+fn two_pass<F, L>(
+    layouts: &[Vec<usize>],
+    bounded: &[Bound<F, L>],
+    opts: &DesignOptions,
+    eval: impl Fn(&L) -> Option<F> + Sync,
+    reason: impl Fn(&[usize]) -> Result<String, CoreError>,
+) -> Result<DesignOutcome, CoreError>
+where
+    F: OrderedField + Send + Sync,
+    L: Sync,
+{
     let mut order: Vec<usize> = (0..layouts.len())
-        .filter(|&i| matches!(bounded[i], Bounded::Req { .. }))
+        .filter(|&i| matches!(bounded[i], Bound::Req { .. }))
         .collect();
     let lb = |i: usize| match &bounded[i] {
-        Bounded::Req { lb, .. } => lb,
-        Bounded::Fails(_) => unreachable!("filtered"),
+        Bound::Req { lb, .. } => lb,
+        Bound::Fails(_) => unreachable!("filtered"),
     };
     order.sort_by(|&a, &b| lb(a).partial_cmp(lb(b)).expect("ordered").then(a.cmp(&b)));
     let n = opts.top.max(1);
     let chunk = 2 * rayon::current_num_threads();
     let mut best: Vec<(F, usize)> = Vec::new();
-    let mut infeasible: Vec<usize> = Vec::new();
     let mut evaluated = 0;
     let mut pos = 0;
     while pos < order.len() {
@@ -249,22 +305,14 @@ fn planar<F: OrderedField + Send + Sync>(
         let values: Vec<(usize, Option<F>)> = batch
             .par_iter()
             .map(|&i| {
-                let Bounded::Req { req, setup: s, .. } = &bounded[i] else {
+                let Bound::Req { layout, .. } = &bounded[i] else {
                     unreachable!("filtered")
                 };
-                let v = synthesize_for(&s.grasp, req.clone(), &s.friction, opts.objective)
-                    .ok()
-                    .map(|x| x.value);
-                (i, v)
+                (i, eval(layout))
             })
             .collect();
         evaluated += values.len();
-        for (i, v) in values {
-            match v {
-                Some(v) => best.push((v, i)),
-                None => infeasible.push(i),
-            }
-        }
+        best.extend(values.into_iter().filter_map(|(i, v)| v.map(|v| (v, i))));
         best.sort_by(|a, b| a.0.partial_cmp(&b.0).expect("ordered").then(a.1.cmp(&b.1)));
         best.truncate(n);
         pos += batch.len();
@@ -276,111 +324,32 @@ fn planar<F: OrderedField + Send + Sync>(
             value: to_quadratic(v),
         })
         .collect();
-    let failures = if top.is_empty() {
-        planar_failures(g, layouts, &bounded, &order, n)?
-    } else {
-        Vec::new()
-    };
+    let mut failures = Vec::new();
+    if top.is_empty() {
+        for &i in order.iter().take(n) {
+            failures.push(Failed {
+                layout: layouts[i].clone(),
+                reason: reason(&layouts[i])?,
+            });
+        }
+        for (i, b) in bounded.iter().enumerate() {
+            if failures.len() >= n {
+                break;
+            }
+            if let Bound::Fails(r) = b {
+                failures.push(Failed {
+                    layout: layouts[i].clone(),
+                    reason: r.clone(),
+                });
+            }
+        }
+    }
     Ok(DesignOutcome {
         top,
         optimal: true,
         layouts_total: layouts.len() as u128,
         layouts_bounded: layouts.len(),
         layouts_evaluated: evaluated,
-        failures,
-    })
-}
-
-/// When no layout passes: the `n` layouts of least lower bound (then those the contacts
-/// cannot balance the wrench with), each with the reason `preload` gives.
-fn planar_failures<F: OrderedField>(
-    g: &Grasp<Quadratic>,
-    layouts: &[Vec<usize>],
-    bounded: &[Bounded<F>],
-    order: &[usize],
-    n: usize,
-) -> Result<Vec<Failed>, CoreError> {
-    let mut out = Vec::new();
-    for &i in order.iter().take(n) {
-        let sub = g.select(&layouts[i]);
-        let r = preload_report(&sub, &PreloadOptions::default())?;
-        out.push(Failed {
-            layout: layouts[i].clone(),
-            reason: r.report.optimal.reason.unwrap_or_default(),
-        });
-    }
-    for (i, b) in bounded.iter().enumerate() {
-        if out.len() >= n {
-            break;
-        }
-        if let Bounded::Fails(reason) = b {
-            out.push(Failed {
-                layout: layouts[i].clone(),
-                reason: reason.clone(),
-            });
-        }
-    }
-    Ok(out)
-}
-
-fn spatial(
-    d: &Design,
-    layouts: &[Vec<usize>],
-    opts: &DesignOptions,
-) -> Result<DesignOutcome, CoreError> {
-    let AnyGrasp::Spatial(g) = &d.grasp else {
-        unreachable!("called for 3-D designs")
-    };
-    let results: Vec<Result<Quadratic, String>> = layouts
-        .par_iter()
-        .map(|l| {
-            let sub = g.select(l);
-            let objective = match opts.objective {
-                Objective::Max => polybound_signoff::spatial::synthesis::Objective::Max,
-                Objective::Sum => polybound_signoff::spatial::synthesis::Objective::Sum,
-            };
-            match crate::spatial_preload::preload_report3(&sub, Engine::Exact, objective) {
-                Ok(o) => match (o.report.optimal.value, o.report.optimal.reason) {
-                    (Some(v), _) => Ok(parse_number(&v).expect("exact text").value),
-                    (None, r) => Err(r.unwrap_or_default()),
-                },
-                Err(e) => Err(e.message),
-            }
-        })
-        .collect();
-    let mut best: Vec<(Quadratic, usize)> = results
-        .iter()
-        .enumerate()
-        .filter_map(|(i, r)| r.as_ref().ok().map(|v| (v.clone(), i)))
-        .collect();
-    best.sort_by(|a, b| a.0.partial_cmp(&b.0).expect("ordered").then(a.1.cmp(&b.1)));
-    let n = opts.top.max(1);
-    best.truncate(n);
-    let failures = if best.is_empty() {
-        results
-            .iter()
-            .enumerate()
-            .take(n)
-            .map(|(i, r)| Failed {
-                layout: layouts[i].clone(),
-                reason: r.clone().err().unwrap_or_default(),
-            })
-            .collect()
-    } else {
-        Vec::new()
-    };
-    Ok(DesignOutcome {
-        top: best
-            .into_iter()
-            .map(|(value, i)| Ranked {
-                layout: layouts[i].clone(),
-                value,
-            })
-            .collect(),
-        optimal: true,
-        layouts_total: layouts.len() as u128,
-        layouts_bounded: 0,
-        layouts_evaluated: layouts.len(),
         failures,
     })
 }

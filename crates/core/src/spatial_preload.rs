@@ -20,14 +20,19 @@ use crate::spatial_certificate::{cone_name, cones_and_frames, unbalanced_error3}
 use crate::spatial_common::{grasp_matrix3, labels3};
 use crate::{CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
+use polybound_geometry::GraspMatrix;
 use polybound_model::spatial::Grasp3;
 use polybound_signoff::spatial::cones::{violation, Cone, Prepared};
+use polybound_signoff::spatial::evaluate::Setup3;
 use polybound_signoff::spatial::evaluate::{preload_scale as check_scale, root_text};
+use polybound_signoff::spatial::stream::{stream_requirements3, stream_sign_off3};
 use polybound_signoff::spatial::synthesis::{
-    linear_cone, preload_scale, synthesize, LinearCone, LinearKind, Objective, PreloadProblem,
-    SynthesisFailure, DEFAULT_SIDES,
+    linear_cone, preload_scale, requirements, synthesize_for, LinearCone, LinearKind, Objective,
+    PreloadProblem, Synthesis, SynthesisFailure, DEFAULT_SIDES,
 };
-use polybound_signoff::spatial::vertices::set_vertices;
+use polybound_signoff::spatial::vertices::{set_vertices, SetVertex};
+use polybound_signoff::spatial::Frame;
+use polybound_signoff::stream::{sign_off, ConeModel, StreamOptions, StreamSetup};
 use serde::Serialize;
 
 /// `polybound preload --json` for a three-dimensional file.
@@ -147,7 +152,21 @@ fn preload_in<F: OrderedField>(
             .iter()
             .any(|c| matches!(c.kind, LinearKind::InnerPyramid { .. }));
     let gm = grasp_matrix3(&g);
-    let vs = set_vertices(&gm, &g.wrench.vertices()).map_err(|e| unbalanced_error3(&g, &e))?;
+    let wrenches = g.wrench.vertices();
+    let prepared: Vec<Prepared<F>> = cones
+        .iter()
+        .zip(&frames)
+        .map(|(c, f)| Prepared::new(c, f))
+        .collect();
+    // The set vertices are listed only where the stream does not answer (or for the least
+    // scale of a file's preload).
+    let mut listed: Option<Vec<SetVertex<F>>> = None;
+    let vertices = |slot: &mut Option<Vec<SetVertex<F>>>| -> Result<(), CoreError> {
+        if slot.is_none() {
+            *slot = Some(set_vertices(&gm, &wrenches).map_err(|e| unbalanced_error3(&g, &e))?);
+        }
+        Ok(())
+    };
     let problem = PreloadProblem {
         grasp: &gm,
         cones: &linear,
@@ -156,20 +175,17 @@ fn preload_in<F: OrderedField>(
     // included: a value a + b√d), so it equals `check`'s min_preload_scale; only where that
     // cannot be written (a pyramid whose faces are not linear over the field, or a root
     // outside the file's field) the synthesis cones' λ, an upper bound (conservative).
-    let prepared: Vec<Prepared<F>> = cones
-        .iter()
-        .zip(&frames)
-        .map(|(c, f)| Prepared::new(c, f))
-        .collect();
     let mut scale_source = None;
     let mut scale_text: Option<String> = None;
     let mut scale_value: Option<F> = None;
     if let Some(p) = &g.preload {
+        vertices(&mut listed)?;
+        let vs = listed.as_deref().expect("listed");
         let fallback = |scale_source: &mut Option<String>| {
             *scale_source = Some("synthesis".to_string());
-            preload_scale(&problem, &vs, p).map(|(least, _)| least)
+            preload_scale(&problem, vs, p).map(|(least, _)| least)
         };
-        match check_scale(&prepared, g.radicand, &vs, p) {
+        match check_scale(&prepared, g.radicand, vs, p) {
             Ok(None) => scale_source = Some("check".into()),
             Ok(Some(sc)) => match root_text(&sc.least, g.radicand) {
                 Some(t) => {
@@ -196,7 +212,16 @@ fn preload_in<F: OrderedField>(
         ),
         _ => None,
     };
-    let result = synthesize(&problem, &vs, objective);
+    let rho: Vec<[F; 2]> = prepared.iter().map(|p| p.ratios_squared.clone()).collect();
+    let req = match stream_requirements3(&gm, &wrenches, &linear, &rho) {
+        Ok(Some((req, _))) => req,
+        Ok(None) => {
+            vertices(&mut listed)?;
+            requirements(&problem, listed.as_deref().expect("listed"))
+        }
+        Err(e) => return Err(unbalanced_error3(&g, &e)),
+    };
+    let result = synthesize_for(&problem, req, objective);
     let req = match &result {
         Ok(x) => &x.requirements,
         Err(f) => &f.requirements,
@@ -214,18 +239,14 @@ fn preload_in<F: OrderedField>(
         .collect();
     let (optimal, optimal_passes) = match &result {
         Ok(x) => {
-            // Every set vertex, with the optimal preload, in the cones `check` tests.
-            let passes = vs.iter().all(|v| {
-                (0..k).all(|i| {
-                    let a: [F; 3] =
-                        std::array::from_fn(|c| x.preload[i][c].clone() + &v.y[3 * i + c]);
-                    violation(&cones[i], &frames[i], &a).is_none()
-                        && linear[i].forms.iter().all(|q| {
-                            !(q[0].clone() * &a[0] + q[1].clone() * &a[1] + q[2].clone() * &a[2])
-                                .is_negative()
-                        })
-                })
-            }) && gm.apply(&x.preload.concat()).iter().all(|w| w.is_zero());
+            let passes = match streamed_passes(&g, &gm, &cones, &frames, &linear, &rho, x) {
+                Some(p) => p,
+                None => {
+                    vertices(&mut listed)?;
+                    let vs = listed.as_deref().expect("listed");
+                    listed_passes(&gm, &cones, &frames, &linear, vs, x)
+                }
+            };
             let entries = x
                 .preload
                 .iter()
@@ -279,6 +300,75 @@ fn preload_in<F: OrderedField>(
         },
         optimal_passes,
     })
+}
+
+/// Whether the optimal preload passes at every set vertex, by the stream: the cones `check`
+/// tests (circular ones included) and the synthesis cones, each with the preload; `None`
+/// where a stream does not apply (then [`listed_passes`]).
+fn streamed_passes<F: OrderedField>(
+    g: &Grasp3<F>,
+    gm: &GraspMatrix<F, 6>,
+    cones: &[Cone<F>],
+    frames: &[Frame<F>],
+    linear: &[LinearCone<F>],
+    rho: &[[F; 2]],
+    x: &Synthesis<F>,
+) -> Option<bool> {
+    let setup = Setup3 {
+        grasp: gm.clone(),
+        cones: cones.to_vec(),
+        frames: frames.to_vec(),
+        preload: Some(x.preload.clone()),
+        wrenches: g.wrench.vertices(),
+        field_radicand: g.radicand,
+    };
+    let check = stream_sign_off3(&setup, false).ok()??;
+    let synthesis = StreamSetup {
+        columns: gm.columns.clone(),
+        active: gm.active.clone(),
+        per: 3,
+        cones: linear
+            .iter()
+            .zip(rho)
+            .map(|(c, r)| ConeModel::Polyhedral {
+                rho: r.clone(),
+                forms: c.forms[1..].to_vec(),
+            })
+            .collect(),
+        preload: Some(x.preload.concat()),
+        wrenches: setup.wrenches.clone(),
+    };
+    let opts = StreamOptions {
+        positions: false,
+        least_slacks: false,
+    };
+    let linear_ok = sign_off(&synthesis, opts).ok()?.violations == 0;
+    Some(
+        check.signoff.evaluation.violations == 0
+            && linear_ok
+            && gm.apply(&x.preload.concat()).iter().all(|w| w.is_zero()),
+    )
+}
+
+/// [`streamed_passes`] on the listed set vertices.
+fn listed_passes<F: OrderedField>(
+    gm: &GraspMatrix<F, 6>,
+    cones: &[Cone<F>],
+    frames: &[Frame<F>],
+    linear: &[LinearCone<F>],
+    vs: &[SetVertex<F>],
+    x: &Synthesis<F>,
+) -> bool {
+    vs.iter().all(|v| {
+        (0..cones.len()).all(|i| {
+            let a: [F; 3] = std::array::from_fn(|c| x.preload[i][c].clone() + &v.y[3 * i + c]);
+            violation(&cones[i], &frames[i], &a).is_none()
+                && linear[i].forms.iter().all(|q| {
+                    !(q[0].clone() * &a[0] + q[1].clone() * &a[1] + q[2].clone() * &a[2])
+                        .is_negative()
+                })
+        })
+    }) && gm.apply(&x.preload.concat()).iter().all(|w| w.is_zero())
 }
 
 fn infeasible<F: OrderedField>(f: &SynthesisFailure<F>) -> OptimalPreload3 {

@@ -77,6 +77,40 @@ impl BasisChoice {
     }
 }
 
+/// A candidate contact site that is not in the grasp (layout design): drawn in the grasp
+/// views as a grey ring with a short normal and its label. Position and normal have 2
+/// entries (planar) or 3 (spatial).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidate {
+    pub position: Vec<Quadratic>,
+    pub normal: Vec<Quadratic>,
+    pub label: String,
+}
+
+/// A candidate as drawn: position, unit normal, label.
+#[derive(Clone, Debug)]
+pub(crate) struct Ghost<const D: usize> {
+    pub p: [f64; D],
+    pub n_hat: [f64; D],
+    pub label: String,
+}
+
+pub(crate) fn ghosts<const D: usize>(cs: &[Candidate]) -> Vec<Ghost<D>> {
+    cs.iter()
+        .filter(|c| c.position.len() == D && c.normal.len() == D)
+        .map(|c| {
+            let p: [f64; D] = std::array::from_fn(|a| scene::to_f64(&c.position[a]));
+            let n: [f64; D] = std::array::from_fn(|a| scene::to_f64(&c.normal[a]));
+            let len = n.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-300);
+            Ghost {
+                p,
+                n_hat: n.map(|x| x / len),
+                label: c.label.clone(),
+            }
+        })
+        .collect()
+}
+
 /// What to draw.
 #[derive(Clone, Debug, Default)]
 pub struct PlotOptions {
@@ -91,6 +125,8 @@ pub struct PlotOptions {
     /// The file's `"at"` point, when the wrench was given as `"force"` + `"at"`: the force
     /// arrow is drawn there (otherwise on its line of action, nearest the contacts).
     pub application_point: Option<[Quadratic; 2]>,
+    /// Candidate sites not in the grasp, drawn in the grasp view (layout design).
+    pub candidates: Vec<Candidate>,
 }
 
 /// The basis used for ν, as reported.

@@ -35,6 +35,8 @@ pub struct Scene {
     /// 0-based wrench vertex the ν view draws.
     pub nu_vertex: usize,
     pub nu: Option<NuS>,
+    /// Candidate sites not in the grasp (layout design).
+    pub ghosts: Vec<crate::Ghost<2>>,
 }
 
 pub struct ContactS {
@@ -343,5 +345,6 @@ pub fn build<F: OrderedField>(
         basis: kb.report,
         nu_vertex,
         nu,
+        ghosts: crate::ghosts(&opts.candidates),
     })
 }

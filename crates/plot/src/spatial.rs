@@ -44,6 +44,8 @@ pub struct PlotOptions3 {
     pub application_point: Option<[Quadratic; 3]>,
     /// 1-based vertex of the wrench set whose force the grasp view draws (default 1).
     pub wrench_vertex: Option<usize>,
+    /// Candidate sites not in the grasp, drawn in the grasp and axes views (layout design).
+    pub candidates: Vec<crate::Candidate>,
 }
 
 /// A drawn 3-D figure and what it shows.
@@ -88,6 +90,7 @@ struct Scene3 {
     application: Option<[f64; 3]>,
     wrench_vertex: usize,
     vertices: usize,
+    ghosts: Vec<crate::Ghost<3>>,
 }
 
 /// Computes (exactly) and draws a 3-D grasp.
@@ -254,6 +257,7 @@ fn build<F: OrderedField>(
             .map(|p| p.clone().map(|x| to_f64(&x))),
         wrench_vertex: wrench_vertex - 1,
         vertices: points.len(),
+        ghosts: crate::ghosts(&opts.candidates),
     })
 }
 

@@ -355,3 +355,78 @@ fn stiffness_witness_reproduces_the_failing_vertex() {
         "{found} of {checked} found"
     );
 }
+
+/// Preload synthesis's requirements by the stream (`stream_requirements3`, no vertex list)
+/// equal those of the listed vertices (`synthesis::requirements`), for every contact and
+/// every form of its linear cone: inscribed pyramids of circles (exact faces, or inner
+/// pyramids of rational generators), pyramids, frictionless contacts, μ = 0 (rays); integer
+/// and 4-decimal positions, one or two wrench vertices. Each requirement is a max over
+/// every set vertex, so one wrong least slack, or one vertex the stream missed, changes it.
+#[test]
+fn streamed_requirements_equal_the_listed_ones() {
+    use num_traits::ToPrimitive;
+    use polybound_signoff::spatial::stream::{requirement_bounds3, stream_requirements3};
+    use polybound_signoff::spatial::synthesis::{linear_cone, requirements, PreloadProblem};
+    use polybound_signoff::spatial::vertices::set_vertices;
+    let mut g = Rng(11);
+    let (mut done, mut tries, mut nonzero) = (0, 0, 0);
+    while done < 45 && tries < 2000 {
+        tries += 1;
+        let kind = [Kind::Circular, Kind::Pyramid, Kind::Mixed][done % 3];
+        let decimal = done % 2 == 1;
+        let k = g.int(2, 4) as usize;
+        let Some(s) = setup(&mut g, kind, k, decimal) else {
+            continue;
+        };
+        let linear: Vec<_> = s
+            .cones
+            .iter()
+            .zip(&s.frames)
+            .map(|(c, f)| linear_cone(c, f, 6, None))
+            .collect();
+        let rho: Vec<[Rational; 2]> = s
+            .prepared()
+            .iter()
+            .map(|p| p.ratios_squared.clone())
+            .collect();
+        let vs = set_vertices(&s.grasp, &s.wrenches).expect("balanced");
+        let problem = PreloadProblem {
+            grasp: &s.grasp,
+            cones: &linear,
+        };
+        let listed = requirements(&problem, &vs);
+        let Some((streamed, _)) =
+            stream_requirements3(&s.grasp, &s.wrenches, &linear, &rho).expect("balanced")
+        else {
+            continue;
+        };
+        assert_eq!(
+            streamed, listed,
+            "{kind:?} decimal={decimal} k={k} try {tries}"
+        );
+        // The enclosure pass's lower bounds: never above the exact requirement, and within
+        // the filter's error of it (the least slack's vertex has a tight enclosure; its
+        // width grows with the basis's condition, here up to a few 1e-9 relative).
+        let bounds = requirement_bounds3(&s.grasp, &s.wrenches, &linear, &rho)
+            .expect("balanced")
+            .expect("a basis");
+        for (b, r) in bounds.iter().flatten().zip(listed.iter().flatten()) {
+            let exact = r.to_f64().unwrap();
+            assert!(
+                Rational::from_float(*b).unwrap() <= *r,
+                "{kind:?} k={k}: bound {b} above requirement {r}"
+            );
+            assert!(
+                exact - b <= 1e-6 * exact.abs().max(1.0),
+                "{kind:?} k={k}: bound {b} far below requirement {exact}"
+            );
+        }
+        nonzero += listed.iter().flatten().any(|x| !x.is_zero()) as usize;
+        done += 1;
+    }
+    assert_eq!(done, 45, "only {done} grasps the stream answered");
+    assert!(
+        nonzero >= 30,
+        "only {nonzero} grasps with a nonzero requirement"
+    );
+}

@@ -8,6 +8,9 @@
 //! * [`feasible_point`] — phase 1 only: some x ≥ 0 with A x = b.
 //! * [`Problem`] — a small builder for the general form (free variables, ≤ / = / ≥ rows,
 //!   minimize or maximize), converted to standard form internally.
+//! * [`Problem::certify`] — no pivoting: decides exactly whether a guessed set of tight
+//!   rows gives an optimal vertex (primal and dual feasibility), so a fast inexact solve can
+//!   propose and exact arithmetic dispose (`certify.rs`).
 //!
 //! # Method
 //!
@@ -44,8 +47,10 @@
 //! right-hand sides — is handled without panicking. Values must all lie in one field (for
 //! [`polybound_exact::Quadratic`]: one radicand).
 
+mod certify;
 mod problem;
 
+pub use certify::Certified;
 pub use polybound_exact::OrderedField;
 pub use problem::{Problem, Relation, Sense};
 

@@ -39,11 +39,11 @@ type Constraint<F> = (Vec<(usize, F)>, Relation, F);
 /// The builder methods panic on a variable index ≥ `num_vars`.
 #[derive(Clone, Debug)]
 pub struct Problem<F> {
-    num_vars: usize,
-    free: Vec<bool>,
-    rows: Vec<Constraint<F>>,
-    sense: Sense,
-    objective: Vec<(usize, F)>,
+    pub(crate) num_vars: usize,
+    pub(crate) free: Vec<bool>,
+    pub(crate) rows: Vec<Constraint<F>>,
+    pub(crate) sense: Sense,
+    pub(crate) objective: Vec<(usize, F)>,
 }
 
 impl<F: OrderedField> Problem<F> {
@@ -60,6 +60,21 @@ impl<F: OrderedField> Problem<F> {
 
     pub fn num_vars(&self) -> usize {
         self.num_vars
+    }
+
+    /// The rows in the order added: coefficients, relation, right-hand side.
+    pub fn rows(&self) -> impl Iterator<Item = (&[(usize, F)], Relation, &F)> {
+        self.rows.iter().map(|(c, r, b)| (c.as_slice(), *r, b))
+    }
+
+    /// The objective's sense and coefficients.
+    pub fn objective(&self) -> (Sense, &[(usize, F)]) {
+        (self.sense, &self.objective)
+    }
+
+    /// Whether `var` is unrestricted in sign.
+    pub fn is_free(&self, var: usize) -> bool {
+        self.free[var]
     }
 
     /// Makes `var` unrestricted in sign.

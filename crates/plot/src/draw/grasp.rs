@@ -139,6 +139,10 @@ pub fn draw(scene: &Scene, ctx: &mut Ctx, top: f64) -> (Group, f64) {
     );
 
     let mut b = ext;
+    for c in &scene.ghosts {
+        b.include(c.p);
+        b.include(add(c.p, c.n_hat, 0.4 * l));
+    }
     for c in &scene.contacts {
         b.include(add(c.p, c.n_hat, l));
         b.include(add(c.p, c.t_hat, 0.7 * l));
@@ -177,6 +181,15 @@ pub fn draw(scene: &Scene, ctx: &mut Ctx, top: f64) -> (Group, f64) {
         );
     } else if h.len() == 2 {
         inner = inner.add(line(h[0], h[1], "#bdbdbd", 0.7).set("stroke-dasharray", "4 3"));
+    }
+    // Candidate sites not in the grasp (layout design): grey, with a short normal.
+    for c in &scene.ghosts {
+        let p = frame.map(c.p);
+        let tip = frame.map(add(c.p, c.n_hat, 0.4 * l));
+        inner = inner
+            .add(line(p, tip, GREY, 0.8))
+            .add(ring(p, 2.6, GREY, 0.9))
+            .add(text(p[0] + 4.0, p[1] + 9.0, &c.label, 6.5, Anchor::Start).set("fill", GREY));
     }
     // Object frame origin.
     let o = frame.map([0.0, 0.0]);

@@ -131,10 +131,11 @@ fn layout(scene: &Scene3) -> Layout {
     // size of the arrows: a quarter of the contacts' spread
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
-    for c in &scene.contacts {
+    let sites = scene.contacts.iter().map(|c| c.position);
+    for p in sites.chain(scene.ghosts.iter().map(|c| c.p)) {
         for a in 0..3 {
-            lo[a] = lo[a].min(c.position[a]);
-            hi[a] = hi[a].max(c.position[a]);
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
         }
     }
     let spread = (0..3).map(|a| hi[a] - lo[a]).fold(0.0, f64::max);
@@ -182,6 +183,9 @@ fn extent(scene: &Scene3, lay: &Layout, proj: Projection) -> Bounds {
         b.include(proj.apply(add(c.position, c.normal, -0.2 * len)));
         b.include(proj.apply(add(c.position, c.u, 0.7 * len)));
         b.include(proj.apply(add(c.position, c.v, 0.7 * len)));
+    }
+    for c in &scene.ghosts {
+        b.include(proj.apply(add(c.p, c.n_hat, 0.4 * len)));
     }
     b.include(proj.apply(lay.at));
     b.include(proj.apply(lay.tail));
@@ -279,6 +283,15 @@ fn draw_scene(
         }
     }
     g = g.add(edges);
+    // candidate sites not in the grasp (layout design): grey, with a short normal
+    for c in &scene.ghosts {
+        let p = map(c.p);
+        let tip = map(add(c.p, c.n_hat, 0.4 * len));
+        g = g
+            .add(line(p, tip, GREY, 0.7))
+            .add(ring(p, 2.4, GREY, 0.8))
+            .add(text(p[0] + 3.0, p[1] + 8.0, &c.label, 6.0, Anchor::Start).set("fill", GREY));
+    }
     // contacts drawn at one point: grouped, nearest first; their labels stack in that order
     let points: Vec<[f64; 2]> = scene.contacts.iter().map(|c| map(c.position)).collect();
     let mut groups: Vec<Vec<usize>> = Vec::new();

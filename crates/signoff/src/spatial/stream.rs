@@ -9,9 +9,13 @@ use crate::spatial::evaluate::{
     lemma_5_1_squared, overall_worst3, Evaluation3, Extremes3, PreloadScale3, Setup3, Signoff3,
     Violation3,
 };
+use crate::spatial::synthesis::LinearCone;
 use crate::spatial::vertices::{SetVertex, Unbalanced};
-use crate::stream::{sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats};
+use crate::stream::{
+    least_slack_bounds, sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats,
+};
 use polybound_exact::OrderedField;
+use polybound_geometry::GraspMatrix;
 
 /// A 3-D sign-off from the stream: `signoff.vertices` holds the named vertices (in list
 /// order), `index[i]` the 0-based position of `signoff.vertices[i]` in the full list of
@@ -144,4 +148,109 @@ pub fn stream_sign_off3<F: OrderedField>(
         vertex_count: r.vertex_count,
         stats: r.stats,
     }))
+}
+
+/// Lower bounds on preload synthesis's requirements ([`stream_requirements3`]), from the
+/// filter's enclosures alone ([`least_slack_bounds`]): per contact and form, max(0, −U)
+/// with U ≥ the least slack, so each is ≤ the exact requirement; f64 values, each exactly
+/// the rational it is. `Ok(None)` where the stream does not apply (no basis).
+pub fn requirement_bounds3<F: OrderedField>(
+    grasp: &GraspMatrix<F, 6>,
+    wrenches: &[[F; 6]],
+    cones: &[LinearCone<F>],
+    rho: &[[F; 2]],
+) -> Result<Option<Vec<Vec<f64>>>, Unbalanced> {
+    let st = StreamSetup {
+        columns: grasp.columns.clone(),
+        active: grasp.active.clone(),
+        per: 3,
+        cones: polyhedral(cones, rho),
+        preload: None,
+        wrenches: wrenches.to_vec(),
+    };
+    match least_slack_bounds(&st) {
+        Ok(u) => Ok(Some(
+            u.iter()
+                .map(|c| c.iter().map(|&x| (-x).max(0.0)).collect())
+                .collect(),
+        )),
+        Err(Declined::Unbalanced(w)) => Err(Unbalanced {
+            wrench: w,
+            rank: grasp.rank(),
+        }),
+        Err(Declined::NotApplicable) => Ok(None),
+    }
+}
+
+/// The stream's cones of linear cones: every form after the normal one, as inequalities.
+fn polyhedral<F: OrderedField>(cones: &[LinearCone<F>], rho: &[[F; 2]]) -> Vec<ConeModel<F>> {
+    cones
+        .iter()
+        .zip(rho)
+        .map(|(c, r)| ConeModel::Polyhedral {
+            rho: r.clone(),
+            forms: c.forms[1..].to_vec(),
+        })
+        .collect()
+}
+
+/// Per contact and form, the requirement; and the stream's statistics.
+pub type Requirements3<F> = (Vec<Vec<F>>, StreamStats);
+
+/// Preload synthesis's requirements ([`crate::spatial::synthesis::requirements`]: per
+/// contact and form of its linear cone, max(0, max_y −form·y_i) over the set vertices) by
+/// the stream, without a vertex list: each linear cone is streamed as a
+/// [`ConeModel::Polyhedral`] and its least slacks kept ([`StreamOptions::least_slacks`]).
+/// `rho` per contact is |u|²/|n|², |v|²/|n|² (the stream's tangential measure, unused
+/// here). `Ok(None)` where the stream does not apply (no basis): list the vertices instead.
+/// Memory O(k) besides degenerate solutions; one pass over the bases per wrench vertex.
+pub fn stream_requirements3<F: OrderedField>(
+    grasp: &GraspMatrix<F, 6>,
+    wrenches: &[[F; 6]],
+    cones: &[LinearCone<F>],
+    rho: &[[F; 2]],
+) -> Result<Option<Requirements3<F>>, Unbalanced> {
+    let st = StreamSetup {
+        columns: grasp.columns.clone(),
+        active: grasp.active.clone(),
+        per: 3,
+        cones: polyhedral(cones, rho),
+        preload: None,
+        wrenches: wrenches.to_vec(),
+    };
+    let opts = StreamOptions {
+        positions: false,
+        least_slacks: true,
+    };
+    let r = match sign_off(&st, opts) {
+        Ok(r) => r,
+        Err(Declined::Unbalanced(w)) => {
+            return Err(Unbalanced {
+                wrench: w,
+                rank: grasp.rank(),
+            })
+        }
+        Err(Declined::NotApplicable) => return Ok(None),
+    };
+    // max(0, −least slack); the normal's least slack is m_i over every vertex (0 included
+    // where a vertex does not touch the contact), the faces' over the touching vertices
+    // (the others have slack 0).
+    let need = |x: Option<&F>| match x {
+        Some(x) if x.is_negative() => -x.clone(),
+        _ => F::zero(),
+    };
+    let req = cones
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let least = &r.least_slacks[i];
+            (0..c.forms.len())
+                .map(|q| match q {
+                    0 => need(Some(&r.extremes[i].min_normal)),
+                    q => need(least.get(q).and_then(|x| x.as_ref())),
+                })
+                .collect()
+        })
+        .collect();
+    Ok(Some((req, r.stats)))
 }

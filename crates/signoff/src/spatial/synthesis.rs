@@ -367,9 +367,28 @@ pub fn synthesize<F: OrderedField>(
     vertices: &[SetVertex<F>],
     objective: Objective,
 ) -> Result<Synthesis<F>, SynthesisFailure<F>> {
+    synthesize_for(p, requirements(p, vertices), objective)
+}
+
+/// The LP whose optimal value is the optimal objective for the requirements `req`
+/// (variables: 3 per contact, then the max objective's bound; all free).
+pub fn optimum_problem<F: OrderedField>(
+    p: &PreloadProblem<'_, F>,
+    req: &[Vec<F>],
+    objective: Objective,
+) -> Problem<F> {
+    let all: Vec<usize> = (0..p.cones.len()).collect();
+    preload_lp(p, &p.forms(), req, &all, Some(objective))
+}
+
+/// [`synthesize`] from the requirements (listed or streamed: `stream_requirements3`).
+pub fn synthesize_for<F: OrderedField>(
+    p: &PreloadProblem<'_, F>,
+    req: Vec<Vec<F>>,
+    objective: Objective,
+) -> Result<Synthesis<F>, SynthesisFailure<F>> {
     let k = p.cones.len();
     let forms = p.forms();
-    let req = requirements(p, vertices);
     let all: Vec<usize> = (0..k).collect();
     match preload_lp(p, &forms, &req, &all, Some(objective)).solve() {
         Outcome::Optimal(s) => Ok(Synthesis {

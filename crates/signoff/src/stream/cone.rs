@@ -13,6 +13,7 @@
 //! | circular | ρ_u f_u² + ρ_v f_v² ≤ μ² f_n² | μ²f_n² − ρ_u f_u² − ρ_v f_v² |
 //! | pyramid N | face k: h_k·(f_u√ρ_u, f_v√ρ_v, f_n) ≥ 0 | that value (when √ρ ∈ F) |
 //! | frictionless | f_u = f_v = 0 | −max(\|f_u\|, \|f_v\|) |
+//! | polyhedral (spatial) | form_k · (f_u, f_v, f_n) ≥ 0 | that value |
 //!
 //! with ρ_u = |u|²/|n|², ρ_v = |v|²/|n|². Every slack is ≥ 0 inside the closed cone.
 
@@ -40,6 +41,10 @@ pub enum ConeModel<F> {
     },
     /// f_n ≥ 0, f_u = f_v = 0.
     Frictionless,
+    /// f_n ≥ 0 and form_k · (f_u, f_v, f_n) ≥ 0 for every form: a linear cone given by its
+    /// inequalities (the linear cones of preload synthesis); `rho` as for the circle, for
+    /// the tangential measure.
+    Polyhedral { rho: [F; 2], forms: Vec<[F; 3]> },
 }
 
 impl<F: OrderedField> ConeModel<F> {
@@ -49,6 +54,7 @@ impl<F: OrderedField> ConeModel<F> {
             ConeModel::Linear { .. } => 3,
             ConeModel::Circular { .. } | ConeModel::Frictionless => 2,
             ConeModel::Pyramid { faces, .. } => 1 + faces.len(),
+            ConeModel::Polyhedral { forms, .. } => 1 + forms.len(),
         }
     }
 }
@@ -77,6 +83,10 @@ pub fn slack<F: OrderedField>(cone: &ConeModel<F>, q: usize, f: &[F]) -> Option<
         ConeModel::Frictionless => {
             let (u, v) = (f[0].abs(), f[1].abs());
             Some(-(if u > v { u } else { v }))
+        }
+        ConeModel::Polyhedral { forms, .. } => {
+            let h = &forms[q - 1];
+            Some(h[0].clone() * &f[0] + h[1].clone() * &f[1] + h[2].clone() * &fnn)
         }
     }
 }
@@ -205,6 +215,16 @@ impl ConeFilter {
                 faces: Vec::new(),
                 roots: [z; 2],
             },
+            ConeModel::Polyhedral { rho, forms } => ConeFilter {
+                mu: z,
+                mu2: z,
+                rho: [fi(&rho[0]), fi(&rho[1])],
+                faces: forms
+                    .iter()
+                    .map(|h| [fi(&h[0]), fi(&h[1]), fi(&h[2])])
+                    .collect(),
+                roots: [Interval::point(1.0); 2],
+            },
         }
     }
 
@@ -229,7 +249,7 @@ impl ConeFilter {
             ConeModel::Circular { .. } => {
                 self.mu2 * fnn.sqr() - self.rho[0] * f[0].sqr() - self.rho[1] * f[1].sqr()
             }
-            ConeModel::Pyramid { .. } => {
+            ConeModel::Pyramid { .. } | ConeModel::Polyhedral { .. } => {
                 let h = &self.faces[q - 1];
                 h[0] * f[0] * self.roots[0] + h[1] * f[1] * self.roots[1] + h[2] * fnn
             }
@@ -248,7 +268,9 @@ impl ConeFilter {
 pub fn tangential<F: OrderedField>(cone: &ConeModel<F>, y: &[F]) -> F {
     match cone {
         ConeModel::Linear { .. } => y[0].abs(),
-        ConeModel::Circular { rho, .. } | ConeModel::Pyramid { rho, .. } => {
+        ConeModel::Circular { rho, .. }
+        | ConeModel::Pyramid { rho, .. }
+        | ConeModel::Polyhedral { rho, .. } => {
             rho[0].clone() * &y[0] * &y[0] + rho[1].clone() * &y[1] * &y[1]
         }
         ConeModel::Frictionless => F::zero(),
@@ -281,6 +303,10 @@ mod tests {
                 roots: Some([r(1, 1), r(1, 1)]),
             },
             ConeModel::Frictionless,
+            ConeModel::Polyhedral {
+                rho: [r(1, 1), r(4, 9)],
+                forms: vec![[r(-1, 1), r(1, 3), r(1, 2)], [r(1, 7), r(-1, 1), r(3, 10)]],
+            },
         ];
         let forces: Vec<Vec<Rational>> = vec![
             vec![r(1, 10), r(-3, 7), r(2, 1)],

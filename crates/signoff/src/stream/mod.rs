@@ -26,12 +26,14 @@
 
 mod circle;
 mod cone;
+mod enclose;
 mod excluding;
 mod positions;
 mod state;
 mod summary;
 
 pub use cone::{slack, slack_sign, span, tangential, ConeModel};
+pub use enclose::least_slack_bounds;
 pub use summary::{summary, StreamSummary};
 
 use crate::span::Span;
@@ -180,6 +182,14 @@ fn linear_form<F: OrderedField>(
             l[1] = field_interval(&h[1]) * field_interval(&rho[1]).sqrt();
             l[2] = field_interval(&h[2]);
         }
+        ConeModel::Polyhedral { forms, .. } => {
+            let h = &forms[q - 1];
+            l = [
+                field_interval(&h[0]),
+                field_interval(&h[1]),
+                field_interval(&h[2]),
+            ];
+        }
         ConeModel::Circular { .. } | ConeModel::Frictionless => return None,
     }
     Some(l)
@@ -210,7 +220,9 @@ fn contact_ctx<F: OrderedField>(
         })
         .collect();
     let tcoef = match cone {
-        ConeModel::Circular { rho, .. } | ConeModel::Pyramid { rho, .. } => [
+        ConeModel::Circular { rho, .. }
+        | ConeModel::Pyramid { rho, .. }
+        | ConeModel::Polyhedral { rho, .. } => [
             field_interval(&rho[0]) * kappa[0].sqr(),
             field_interval(&rho[1]) * kappa[1].sqr(),
         ],
