@@ -12,9 +12,11 @@
 //! where that value cannot be written, the synthesis cones' λ (an upper bound; the report
 //! says which).
 //!
-//! Cost: the set vertices (C(a, rank) solves per wrench vertex), O(#vertices · Σ N_i) for
-//! the requirements and the scale, one LP of Σ(N_i + 1) + 6 rows (and k + 1 more when it is
-//! infeasible: the deletion filter).
+//! Cost: the requirements by the stream (`stream_requirements3`: one pass over the bases
+//! per wrench vertex, no vertex list), one LP of Σ(N_i + 1) + 6 rows (and k + 1 more when it
+//! is infeasible: the deletion filter), and the optimum re-checked by two more streams. The
+//! set vertices are listed only where a stream does not apply, or for the least scale of a
+//! file's preload (O(#vertices · Σ N_i)).
 
 use crate::spatial_certificate::{cone_name, cones_and_frames, unbalanced_error3};
 use crate::spatial_common::{grasp_matrix3, labels3};
@@ -25,14 +27,14 @@ use polybound_model::spatial::Grasp3;
 use polybound_signoff::spatial::cones::{violation, Cone, Prepared};
 use polybound_signoff::spatial::evaluate::Setup3;
 use polybound_signoff::spatial::evaluate::{preload_scale as check_scale, root_text};
-use polybound_signoff::spatial::stream::{stream_requirements3, stream_sign_off3};
+use polybound_signoff::spatial::stream::{polyhedral, stream_requirements3, stream_sign_off3};
 use polybound_signoff::spatial::synthesis::{
     linear_cone, preload_scale, requirements, synthesize_for, LinearCone, LinearKind, Objective,
     PreloadProblem, Synthesis, SynthesisFailure, DEFAULT_SIDES,
 };
 use polybound_signoff::spatial::vertices::{set_vertices, SetVertex};
 use polybound_signoff::spatial::Frame;
-use polybound_signoff::stream::{sign_off, ConeModel, StreamOptions, StreamSetup};
+use polybound_signoff::stream::{sign_off, StreamOptions, StreamSetup};
 use serde::Serialize;
 
 /// `polybound preload --json` for a three-dimensional file.
@@ -327,14 +329,7 @@ fn streamed_passes<F: OrderedField>(
         columns: gm.columns.clone(),
         active: gm.active.clone(),
         per: 3,
-        cones: linear
-            .iter()
-            .zip(rho)
-            .map(|(c, r)| ConeModel::Polyhedral {
-                rho: r.clone(),
-                forms: c.forms[1..].to_vec(),
-            })
-            .collect(),
+        cones: polyhedral(linear, rho),
         preload: Some(x.preload.concat()),
         wrenches: setup.wrenches.clone(),
     };

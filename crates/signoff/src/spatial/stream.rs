@@ -183,7 +183,7 @@ pub fn requirement_bounds3<F: OrderedField>(
 }
 
 /// The stream's cones of linear cones: every form after the normal one, as inequalities.
-fn polyhedral<F: OrderedField>(cones: &[LinearCone<F>], rho: &[[F; 2]]) -> Vec<ConeModel<F>> {
+pub fn polyhedral<F: OrderedField>(cones: &[LinearCone<F>], rho: &[[F; 2]]) -> Vec<ConeModel<F>> {
     cones
         .iter()
         .zip(rho)
