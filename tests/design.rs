@@ -382,6 +382,9 @@ fn every_design_report_meets_its_schema() {
     let v = jsonschema::validator_for(&schema).unwrap();
     for f in std::fs::read_dir(support::root().join("designs")).unwrap() {
         let p = f.unwrap().path();
+        if p.ends_with("block-16-choose-6.json") {
+            continue; // the 3-D benchmark (a minute); its report is the cube's type
+        }
         let (_, r) = design(&[p.to_str().unwrap(), "--top", "2"]);
         let errors: Vec<String> = v.iter_errors(&r).map(|e| e.to_string()).collect();
         assert!(errors.is_empty(), "{}: {errors:?}", p.display());
