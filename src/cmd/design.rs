@@ -32,7 +32,7 @@ pub struct DesignArgs {
     pub layout: Option<PathBuf>,
     /// Draw the best layout (`.svg`, or `.png`): its grasp with the optimal preload, its
     /// force envelopes (3-D: also the three axis projections), and every other candidate
-    /// site in grey with its label.
+    /// site in grey with its label. Nothing is drawn when no layout passes (exit 1).
     #[arg(long, value_name = "OUT")]
     pub plot: Option<PathBuf>,
     /// Dots per inch of a PNG picture.
