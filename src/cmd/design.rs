@@ -89,12 +89,7 @@ pub fn run(a: DesignArgs) -> Result<u8, String> {
             let best = &out.top[0].layout;
             let svg = crate::render::design_plot::svg(&d, best, w, &file.display().to_string())
                 .map_err(at)?;
-            let png = path
-                .extension()
-                .and_then(|e| e.to_str())
-                .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-            let format = if png { Format::Png } else { Format::Svg };
-            write_picture(file, path, &svg, format, a.dpi)?;
+            write_picture(file, path, &svg, Format::of_path(path), a.dpi)?;
         }
         if let Some(path) = &a.certificate {
             let c = certificate(w).map_err(|e| at(e.to_string()))?;

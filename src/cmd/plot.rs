@@ -74,10 +74,7 @@ pub fn run(a: PlotArgs) -> Result<u8, String> {
                 format!("unknown format `{other}` (expected svg or png)"),
             ))
         }
-        None => match out.extension().and_then(|e| e.to_str()) {
-            Some(e) if e.eq_ignore_ascii_case("png") => Format::Png,
-            _ => Format::Svg,
-        },
+        None => Format::of_path(&out),
     };
     if let EngineArg::Float = a.common.engine {
         return Err(err(

@@ -4,6 +4,7 @@
 //! in grey with its label (docs/design.md, "The picture").
 
 use polybound_core::design_report::Winner;
+use polybound_exact::Quadratic;
 use polybound_model::design::Design;
 use polybound_model::spatial::{parse_any, AnyGrasp};
 use polybound_plot::spatial::{figure3, PlotOptions3};
@@ -11,19 +12,31 @@ use polybound_plot::{figure, Candidate, PlotOptions, View};
 
 /// The SVG of the winner `layout` of `d`; `source` goes in the title.
 pub fn svg(d: &Design, layout: &[usize], w: &Winner, source: &str) -> Result<String, String> {
-    let others = |i: &usize| !layout.contains(i);
-    let g = parse_any(&w.document).map_err(|e| format!("internal: the layout file: {e}"))?;
+    let sites: Vec<(Vec<Quadratic>, Vec<Quadratic>)> = match &d.grasp {
+        AnyGrasp::Planar(all) => all
+            .contacts
+            .iter()
+            .map(|c| (c.position.to_vec(), c.normal.to_vec()))
+            .collect(),
+        AnyGrasp::Spatial(all) => all
+            .contacts
+            .iter()
+            .map(|c| (c.position.to_vec(), c.normal.to_vec()))
+            .collect(),
+    };
+    let candidates: Vec<Candidate> = sites
+        .into_iter()
+        .enumerate()
+        .filter(|(i, _)| !layout.contains(i))
+        .map(|(i, (position, normal))| Candidate {
+            position,
+            normal,
+            label: d.label(i),
+        })
+        .collect();
     let fail = |e: polybound_plot::PlotError| format!("--plot: {e}");
-    match (&d.grasp, g) {
-        (AnyGrasp::Planar(all), AnyGrasp::Planar(g)) => {
-            let candidates = (0..all.contacts.len())
-                .filter(others)
-                .map(|i| Candidate {
-                    position: all.contacts[i].position.to_vec(),
-                    normal: all.contacts[i].normal.to_vec(),
-                    label: d.label(i),
-                })
-                .collect();
+    match parse_any(&w.document).map_err(|e| format!("internal: the layout file: {e}"))? {
+        AnyGrasp::Planar(g) => {
             let opts = PlotOptions {
                 views: vec![View::Grasp, View::Envelopes],
                 source: source.to_string(),
@@ -32,15 +45,7 @@ pub fn svg(d: &Design, layout: &[usize], w: &Winner, source: &str) -> Result<Str
             };
             Ok(figure(&g, &opts).map_err(fail)?.svg)
         }
-        (AnyGrasp::Spatial(all), AnyGrasp::Spatial(g)) => {
-            let candidates = (0..all.contacts.len())
-                .filter(others)
-                .map(|i| Candidate {
-                    position: all.contacts[i].position.to_vec(),
-                    normal: all.contacts[i].normal.to_vec(),
-                    label: d.label(i),
-                })
-                .collect();
+        AnyGrasp::Spatial(g) => {
             let opts = PlotOptions3 {
                 views: View::SPATIAL.to_vec(),
                 source: source.to_string(),
@@ -50,6 +55,5 @@ pub fn svg(d: &Design, layout: &[usize], w: &Winner, source: &str) -> Result<Str
             };
             Ok(figure3(&g, &opts).map_err(fail)?.svg)
         }
-        _ => Err("internal: the layout file changed dimension".into()),
     }
 }

@@ -111,6 +111,16 @@ pub enum Format {
     Png,
 }
 
+impl Format {
+    /// From the output's extension: `.png` (any case) is PNG, anything else SVG.
+    pub fn of_path(out: &std::path::Path) -> Format {
+        match out.extension().and_then(|e| e.to_str()) {
+            Some(e) if e.eq_ignore_ascii_case("png") => Format::Png,
+            _ => Format::Svg,
+        }
+    }
+}
+
 /// Writes the picture as SVG or PNG (rendered at `dpi`).
 pub fn write_picture(
     file: &Path,

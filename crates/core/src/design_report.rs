@@ -74,12 +74,11 @@ pub fn winner(d: &Design, l: &[usize], objective: Objective) -> Result<Winner, C
                 .unzip()
         }
         AnyGrasp::Spatial(g) => {
-            let objective = match objective {
-                Objective::Max => polybound_signoff::spatial::synthesis::Objective::Max,
-                Objective::Sum => polybound_signoff::spatial::synthesis::Objective::Sum,
-            };
-            let r =
-                crate::spatial_preload::preload_report3(&g.select(l), Engine::Exact, objective)?;
+            let r = crate::spatial_preload::preload_report3(
+                &g.select(l),
+                Engine::Exact,
+                objective.into(),
+            )?;
             let p = r.report.optimal.preload.unwrap_or_default();
             p.into_iter()
                 .zip(l)

@@ -14,15 +14,16 @@
 use crate::design::Bound;
 use crate::spatial_certificate::{cones_and_frames, unbalanced_error3};
 use crate::spatial_common::grasp_matrix3;
+use crate::spatial_preload::synthesis_cones;
 use crate::CoreError;
 use crate::Objective;
-use polybound_exact::{BigInt, OrderedField, Quadratic, Rational};
+use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_geometry::GraspMatrix;
 use polybound_model::spatial::Grasp3;
 use polybound_signoff::spatial::cones::Prepared;
 use polybound_signoff::spatial::stream::{requirement_bounds3, stream_requirements3};
 use polybound_signoff::spatial::synthesis::{
-    self, linear_cone, optimum_problem, requirements, LinearCone, PreloadProblem, DEFAULT_SIDES,
+    optimum_problem, requirements, LinearCone, PreloadProblem,
 };
 use polybound_signoff::spatial::vertices::set_vertices;
 
@@ -32,13 +33,6 @@ pub struct Layout3<F> {
     cones: Vec<LinearCone<F>>,
     rho: Vec<[F; 2]>,
     wrenches: Vec<[F; 6]>,
-}
-
-fn synthesis_objective(o: Objective) -> synthesis::Objective {
-    match o {
-        Objective::Max => synthesis::Objective::Max,
-        Objective::Sum => synthesis::Objective::Sum,
-    }
 }
 
 /// Contact i's lower bound on f0_n from its rows `forms` and requirements `req` (module
@@ -88,27 +82,9 @@ pub fn lower_bound3<F: OrderedField>(
     }
 }
 
-/// The rational value of a finite double, exactly (m·2^e).
-fn exact_f64<F: OrderedField>(x: f64) -> F {
-    if x == 0.0 || !x.is_finite() {
-        return F::zero();
-    }
-    let bits = x.to_bits();
-    let biased = ((bits >> 52) & 0x7ff) as i64;
-    let fraction = (bits & ((1u64 << 52) - 1)) as i64;
-    let (m, e) = if biased == 0 {
-        (fraction, -1074)
-    } else {
-        (fraction | (1i64 << 52), biased - 1075)
-    };
-    let m = if x < 0.0 { -m } else { m };
-    let two = BigInt::from(2);
-    let r = if e >= 0 {
-        Rational::from_integer(BigInt::from(m) * two.pow(e as u32))
-    } else {
-        Rational::new(BigInt::from(m), two.pow((-e) as u32))
-    };
-    F::from_rational(&r)
+/// A requirement's lower bound (a finite double ≥ 0) as the rational it is.
+fn exact_f64<F: OrderedField>(x: &f64) -> F {
+    Rational::from_float(*x).map_or_else(F::zero, |r| F::from_rational(&r))
 }
 
 /// Pass 1 for one layout: a proven lower bound on its objective from the filter's
@@ -124,12 +100,7 @@ pub fn bound_of3<F: OrderedField>(
         .convert()
         .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
     let (cones, frames) = cones_and_frames(&gf, "design")?;
-    let sides = gf.friction_pyramid.unwrap_or(DEFAULT_SIDES);
-    let linear: Vec<LinearCone<F>> = cones
-        .iter()
-        .zip(&frames)
-        .map(|(c, f)| linear_cone(c, f, sides, gf.radicand))
-        .collect();
+    let linear = synthesis_cones(&gf, &cones, &frames);
     let rho: Vec<[F; 2]> = cones
         .iter()
         .zip(&frames)
@@ -141,7 +112,7 @@ pub fn bound_of3<F: OrderedField>(
         Ok(Some(r)) => {
             let r: Vec<Vec<F>> = r
                 .iter()
-                .map(|c| c.iter().map(|&x| exact_f64(x)).collect())
+                .map(|c| c.iter().map(exact_f64).collect())
                 .collect();
             lower_bound3(&linear, &r, objective)
         }
@@ -172,5 +143,5 @@ pub fn objective_of3<F: OrderedField>(l: &Layout3<F>, objective: Objective) -> O
         Ok(None) => requirements(&p, &set_vertices(&l.grasp, &l.wrenches).ok()?),
         Err(_) => return None, // pass 1 found the wrenches balanced
     };
-    crate::lp::optimal_value(&optimum_problem(&p, &req, synthesis_objective(objective))).0
+    crate::lp::optimal_value(&optimum_problem(&p, &req, objective.into())).0
 }

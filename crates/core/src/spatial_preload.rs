@@ -27,15 +27,30 @@ use polybound_model::spatial::Grasp3;
 use polybound_signoff::spatial::cones::{violation, Cone, Prepared};
 use polybound_signoff::spatial::evaluate::Setup3;
 use polybound_signoff::spatial::evaluate::{preload_scale as check_scale, root_text};
-use polybound_signoff::spatial::stream::{polyhedral, stream_requirements3, stream_sign_off3};
+use polybound_signoff::spatial::stream::{stream_requirements3, stream_sign_off3, synthesis_setup};
 use polybound_signoff::spatial::synthesis::{
     linear_cone, preload_scale, requirements, synthesize_for, LinearCone, LinearKind, Objective,
     PreloadProblem, Synthesis, SynthesisFailure, DEFAULT_SIDES,
 };
 use polybound_signoff::spatial::vertices::{set_vertices, SetVertex};
 use polybound_signoff::spatial::Frame;
-use polybound_signoff::stream::{sign_off, StreamOptions, StreamSetup};
+use polybound_signoff::stream::{sign_off, StreamOptions};
 use serde::Serialize;
+
+/// Per contact, the linear cone the synthesis uses for the cone `check` tests
+/// (`friction_pyramid` sides, [`DEFAULT_SIDES`] when the file gives none).
+pub(crate) fn synthesis_cones<F: OrderedField>(
+    g: &Grasp3<F>,
+    cones: &[Cone<F>],
+    frames: &[Frame<F>],
+) -> Vec<LinearCone<F>> {
+    let sides = g.friction_pyramid.unwrap_or(DEFAULT_SIDES);
+    cones
+        .iter()
+        .zip(frames)
+        .map(|(c, f)| linear_cone(c, f, sides, g.radicand))
+        .collect()
+}
 
 /// `polybound preload --json` for a three-dimensional file.
 #[derive(Serialize, schemars::JsonSchema, Debug, Clone, PartialEq)]
@@ -143,12 +158,7 @@ fn preload_in<F: OrderedField>(
         .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
     let k = g.contacts.len();
     let (cones, frames) = cones_and_frames(&g, "preload")?;
-    let sides = g.friction_pyramid.unwrap_or(DEFAULT_SIDES);
-    let linear: Vec<LinearCone<F>> = cones
-        .iter()
-        .zip(&frames)
-        .map(|(c, f)| linear_cone(c, f, sides, g.radicand))
-        .collect();
+    let linear = synthesis_cones(&g, &cones, &frames);
     let conservative = cones.iter().any(|c| matches!(c, Cone::Circular { .. }))
         || linear
             .iter()
@@ -325,14 +335,7 @@ fn streamed_passes<F: OrderedField>(
         field_radicand: g.radicand,
     };
     let check = stream_sign_off3(&setup, false).ok()??;
-    let synthesis = StreamSetup {
-        columns: gm.columns.clone(),
-        active: gm.active.clone(),
-        per: 3,
-        cones: polyhedral(linear, rho),
-        preload: Some(x.preload.concat()),
-        wrenches: setup.wrenches.clone(),
-    };
+    let synthesis = synthesis_setup(gm, &setup.wrenches, linear, rho, Some(x.preload.concat()));
     let opts = StreamOptions {
         positions: false,
         least_slacks: false,

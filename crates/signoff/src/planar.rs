@@ -5,7 +5,8 @@
 
 use crate::cones::{lemma_5_1, overall_worst, Extremes, Inequality, PreloadScale, Violation};
 use crate::stream::{
-    sign_off as stream_sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats,
+    requirement, sign_off as stream_sign_off, ConeModel, Declined, StreamOptions, StreamSetup,
+    StreamStats,
 };
 use crate::vertices::{Unbalanced, Vertex};
 use crate::{Evaluation, Setup, Signoff};
@@ -143,16 +144,16 @@ pub fn fast_sign_off_with<F: OrderedField>(
     // max(0, −least slack) per inequality; the normal's least slack is m_i (every vertex,
     // 0 included where it does not touch the contact).
     let requirements = opts.requirements.then(|| {
-        let need = |x: Option<&F>| match x {
-            Some(x) if x.is_negative() => -x.clone(),
-            _ => F::zero(),
-        };
         extremes
             .iter()
             .zip(&r.least_slacks)
             .map(|(e, l)| {
                 let at = |q: usize| l.get(q).and_then(|x| x.as_ref());
-                [need(Some(&e.min_normal)), need(at(1)), need(at(2))]
+                [
+                    requirement(Some(&e.min_normal)),
+                    requirement(at(1)),
+                    requirement(at(2)),
+                ]
             })
             .collect()
     });

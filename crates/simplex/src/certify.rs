@@ -113,18 +113,23 @@ impl<F: OrderedField> Problem<F> {
             pivots: Vec::new(),
         };
         let mut chosen = Vec::with_capacity(n);
+        let mut m: Vec<Vec<F>> = Vec::with_capacity(n);
         for j in eq.chain(guess.iter().copied()) {
-            if chosen.len() == n || chosen.contains(&j) || j >= self.rows.len() {
+            if chosen.len() == n {
+                break;
+            }
+            if chosen.contains(&j) || j >= self.rows.len() {
                 continue;
             }
-            if echelon.offer(self.dense(j)) {
+            let a = self.dense(j);
+            if echelon.offer(a.clone()) {
                 chosen.push(j);
+                m.push(a);
             }
         }
         if chosen.len() < n {
             return None;
         }
-        let m: Vec<Vec<F>> = chosen.iter().map(|&j| self.dense(j)).collect();
         let x = solve(
             m.clone(),
             chosen.iter().map(|&j| self.rows[j].2.clone()).collect(),

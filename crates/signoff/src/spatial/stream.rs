@@ -12,7 +12,8 @@ use crate::spatial::evaluate::{
 use crate::spatial::synthesis::LinearCone;
 use crate::spatial::vertices::{SetVertex, Unbalanced};
 use crate::stream::{
-    least_slack_bounds, sign_off, ConeModel, Declined, StreamOptions, StreamSetup, StreamStats,
+    least_slack_bounds, requirement, sign_off, ConeModel, Declined, StreamOptions, StreamSetup,
+    StreamStats,
 };
 use polybound_exact::OrderedField;
 use polybound_geometry::GraspMatrix;
@@ -160,38 +161,58 @@ pub fn requirement_bounds3<F: OrderedField>(
     cones: &[LinearCone<F>],
     rho: &[[F; 2]],
 ) -> Result<Option<Vec<Vec<f64>>>, Unbalanced> {
-    let st = StreamSetup {
+    let st = synthesis_setup(grasp, wrenches, cones, rho, None);
+    let Some(u) = declined(least_slack_bounds(&st), grasp)? else {
+        return Ok(None);
+    };
+    Ok(Some(
+        u.iter()
+            .map(|c| c.iter().map(|&x| (-x).max(0.0)).collect())
+            .collect(),
+    ))
+}
+
+/// The stream setup of preload synthesis's linear cones: every form after the normal one
+/// as a [`ConeModel::Polyhedral`] inequality, with the preload `preload` (α per coordinate)
+/// or none.
+pub fn synthesis_setup<F: OrderedField>(
+    grasp: &GraspMatrix<F, 6>,
+    wrenches: &[[F; 6]],
+    cones: &[LinearCone<F>],
+    rho: &[[F; 2]],
+    preload: Option<Vec<F>>,
+) -> StreamSetup<F, 6> {
+    StreamSetup {
         columns: grasp.columns.clone(),
         active: grasp.active.clone(),
         per: 3,
-        cones: polyhedral(cones, rho),
-        preload: None,
+        cones: cones
+            .iter()
+            .zip(rho)
+            .map(|(c, r)| ConeModel::Polyhedral {
+                rho: r.clone(),
+                forms: c.forms[1..].to_vec(),
+            })
+            .collect(),
+        preload,
         wrenches: wrenches.to_vec(),
-    };
-    match least_slack_bounds(&st) {
-        Ok(u) => Ok(Some(
-            u.iter()
-                .map(|c| c.iter().map(|&x| (-x).max(0.0)).collect())
-                .collect(),
-        )),
+    }
+}
+
+/// A stream's answer in this module's terms: `Ok(None)` where it does not apply, the
+/// unbalanced wrench vertex with the grasp's rank.
+fn declined<T, F: OrderedField>(
+    r: Result<T, Declined>,
+    grasp: &GraspMatrix<F, 6>,
+) -> Result<Option<T>, Unbalanced> {
+    match r {
+        Ok(x) => Ok(Some(x)),
         Err(Declined::Unbalanced(w)) => Err(Unbalanced {
             wrench: w,
             rank: grasp.rank(),
         }),
         Err(Declined::NotApplicable) => Ok(None),
     }
-}
-
-/// The stream's cones of linear cones: every form after the normal one, as inequalities.
-pub fn polyhedral<F: OrderedField>(cones: &[LinearCone<F>], rho: &[[F; 2]]) -> Vec<ConeModel<F>> {
-    cones
-        .iter()
-        .zip(rho)
-        .map(|(c, r)| ConeModel::Polyhedral {
-            rho: r.clone(),
-            forms: c.forms[1..].to_vec(),
-        })
-        .collect()
 }
 
 /// Per contact and form, the requirement; and the stream's statistics.
@@ -210,35 +231,16 @@ pub fn stream_requirements3<F: OrderedField>(
     cones: &[LinearCone<F>],
     rho: &[[F; 2]],
 ) -> Result<Option<Requirements3<F>>, Unbalanced> {
-    let st = StreamSetup {
-        columns: grasp.columns.clone(),
-        active: grasp.active.clone(),
-        per: 3,
-        cones: polyhedral(cones, rho),
-        preload: None,
-        wrenches: wrenches.to_vec(),
-    };
+    let st = synthesis_setup(grasp, wrenches, cones, rho, None);
     let opts = StreamOptions {
         positions: false,
         least_slacks: true,
     };
-    let r = match sign_off(&st, opts) {
-        Ok(r) => r,
-        Err(Declined::Unbalanced(w)) => {
-            return Err(Unbalanced {
-                wrench: w,
-                rank: grasp.rank(),
-            })
-        }
-        Err(Declined::NotApplicable) => return Ok(None),
+    let Some(r) = declined(sign_off(&st, opts), grasp)? else {
+        return Ok(None);
     };
-    // max(0, −least slack); the normal's least slack is m_i over every vertex (0 included
-    // where a vertex does not touch the contact), the faces' over the touching vertices
-    // (the others have slack 0).
-    let need = |x: Option<&F>| match x {
-        Some(x) if x.is_negative() => -x.clone(),
-        _ => F::zero(),
-    };
+    // The normal's least slack is m_i over every vertex (0 included where a vertex does not
+    // touch the contact), the faces' over the touching vertices (the others have slack 0).
     let req = cones
         .iter()
         .enumerate()
@@ -246,8 +248,8 @@ pub fn stream_requirements3<F: OrderedField>(
             let least = &r.least_slacks[i];
             (0..c.forms.len())
                 .map(|q| match q {
-                    0 => need(Some(&r.extremes[i].min_normal)),
-                    q => need(least.get(q).and_then(|x| x.as_ref())),
+                    0 => requirement(Some(&r.extremes[i].min_normal)),
+                    q => requirement(least.get(q).and_then(|x| x.as_ref())),
                 })
                 .collect()
         })

@@ -44,6 +44,16 @@ pub enum Objective {
     Sum,
 }
 
+impl From<crate::synthesis::Objective> for Objective {
+    /// The planar synthesis's objective of the same name.
+    fn from(o: crate::synthesis::Objective) -> Self {
+        match o {
+            crate::synthesis::Objective::Max => Objective::Max,
+            crate::synthesis::Objective::Sum => Objective::Sum,
+        }
+    }
+}
+
 impl Objective {
     pub fn name(self) -> &'static str {
         match self {

@@ -47,6 +47,14 @@ use state::{ContactCtx, Ctx, State};
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
+/// A preload requirement from a least slack: max(0, −least), 0 where no vertex gave one.
+pub fn requirement<F: OrderedField>(least: Option<&F>) -> F {
+    match least {
+        Some(x) if x.is_negative() => -x.clone(),
+        _ => F::zero(),
+    }
+}
+
 /// A grasp to sign off: Ḡ by columns (`per` coordinates per contact, normal last), which
 /// coordinates may be nonzero, a cone per contact, the preload (α per coordinate, `None`
 /// for none) and the wrench vertices.
