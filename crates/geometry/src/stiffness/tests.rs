@@ -1,4 +1,4 @@
-//! Unit tests of the stiffness-sharpened bound (crates/geometry/src/stiffness.rs).
+//! Unit tests of the stiffness-sharpened bound (crates/geometry/src/stiffness/).
 
 use super::*;
 use polybound_exact::Rational;
