@@ -9,8 +9,8 @@
 //!
 //! Why not a crate's type: `bnum` 0.14 (stores bytes, chunks them per operation) measured
 //! 14 ns per 256-bit and 59 ns per 512-bit multiply-add on this machine; [`Wide`]'s
-//! schoolbook on u64 limbs is a few times faster (`benches/kernel.rs`), and 120 lines
-//! tested against `BigInt` below.
+//! schoolbook on u64 limbs is a few times faster (a one-off criterion measurement, not
+//! kept as a bench), and 120 lines tested against `BigInt` below.
 
 use num_bigint::{BigInt, Sign};
 use std::cmp::Ordering;

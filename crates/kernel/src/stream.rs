@@ -25,17 +25,17 @@
 //! the determinants, r + 1 for the bounds, one reciprocal and 2r interval products. No
 //! allocation per basis; the exact solver allocates only for BigInt grasps.
 //!
-//! Why one file: the enumeration (`first`, `descend`, `leaves`, `finish`, `from_floats`) is
-//! one recursion over private prefix state (`Level`) under the error bound (`err`) proved
-//! above. The second `impl Stream` block (comparisons and exact values of a solution, for
-//! the consumers) is the seam if the file grows.
+//! Layout: this file holds the enumeration (`first`, `descend`, `leaves`), one recursion
+//! over private prefix state (`Level`) under the error bound (`err`) proved above;
+//! `stream/quotients.rs` turns a decided basis into its solution (`finish`, `from_floats`),
+//! and `stream/predicates.rs` holds the exact comparisons and values of a solution that
+//! the consumers use.
 
 use crate::exact::{solver, Solver};
 use crate::forms::{Tables, MAX_COMPONENTS, MAX_RANK};
-use crate::interval::{down, up, Interval};
+use crate::interval::Interval;
 use crate::prepare::{Prepared, EXACT_F64, U};
 use rayon::prelude::*;
-use std::cmp::Ordering;
 use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
 
 /// A basic solution: wrench vertex `r`, its nonzero coordinates `idx[..len]` (increasing)
@@ -450,237 +450,10 @@ impl<const W: usize> Stream<W> {
             step.full(acc, &sv);
         }
     }
-
-    /// Fills `sv` (whose wrench vertex and basis are set) from exact signs and quotients.
-    fn finish(&self, sv: &mut Sv<W>, signs: &[Ordering; W], q: &[Interval; W]) {
-        let r = self.prep.rank;
-        sv.clear();
-        sv.exact = false;
-        for i in 0..r {
-            if signs[i] != Ordering::Equal {
-                let t = sv.len as usize;
-                sv.idx[t] = sv.basis[i];
-                sv.pos[t] = i as u8;
-                sv.y[t] = q[i];
-                sv.len += 1;
-            }
-        }
-        let first_negative = sv.len > 0 && signs[sv.pos[0] as usize] == Ordering::Less;
-        sv.ord = self.ord(sv.r as usize, sv, first_negative);
-    }
-
-    /// A basis the filter decided: D ≠ 0 and each N_i zero or of certain sign. The
-    /// quotients N_i/D are enclosed with the signs known, so each needs two products.
-    #[inline(always)]
-    ///
-    /// With N ∈ [x − e, x + e], D ∈ [|d| − ed, |d| + ed] (ed < |d|) and q = fl(x·fl(1/|d|)):
-    /// |N/D − x/|d|| ≤ (e + |x/|d||·ed)/(|d| − ed) and |x/|d| − q| ≤ 2.01u|x/|d||, so
-    ///   |N/D − q| ≤ 3u|q| + 1.02·(e + |q|·ed)·G,   G ≥ 1/(|d| − ed),
-    /// where the factor 1.02 also covers the rounding of the bound's own few operations. For
-    /// ρ = ed/|d| ≤ 1/2, G = (1/|d|)(1 + 2ρ) (inflated by 4u for its rounding); a larger ρ
-    /// takes the slower enclosure by interval division.
-    #[allow(clippy::wrong_self_convention)] // `self` holds the per-thread scratch
-    fn from_floats<const R: usize>(
-        &self,
-        sv: &mut Sv<W>,
-        d: f64,
-        ed: f64,
-        num: &[f64; W],
-        en: &[f64; W],
-    ) {
-        let r = R;
-        let flip = d < 0.0;
-        let da = d.abs();
-        let inv = 1.0 / da;
-        let rho = ed * inv * (1.0 + 4.0 * U);
-        if rho > 0.5 {
-            return self.from_floats_wide(sv, d, ed, num, en);
-        }
-        let g = inv * (1.0 + 2.0 * rho) * (1.0 + 4.0 * U) * 1.02;
-        let c1 = 3.0 * U + ed * g;
-        sv.clear();
-        let mut exact = ed == 0.0;
-        sv.den = da;
-        let sign = if flip { -1.0 } else { 1.0 };
-        let mut len = 0usize;
-        for i in 0..r {
-            let x = sign * num[i];
-            if x == 0.0 {
-                continue;
-            }
-            let e = en[i];
-            exact &= e == 0.0;
-            let q = x * inv;
-            let rad = q.abs() * c1 + e * g;
-            sv.idx[len] = sv.basis[i];
-            sv.pos[len] = i as u8;
-            sv.y[len] = Interval {
-                lo: down(q - rad),
-                hi: up(q + rad),
-            };
-            sv.num[len] = x;
-            len += 1;
-        }
-        sv.len = len as u8;
-        sv.exact = exact;
-        let first_negative = len > 0 && sv.num[0] < 0.0;
-        sv.ord = self.ord(sv.r as usize, sv, first_negative);
-    }
-
-    /// [`Stream::from_floats`] by interval division, for |d| within a factor 2 of its bound.
-    #[inline(never)]
-    #[allow(clippy::wrong_self_convention)] // as from_floats
-    fn from_floats_wide(&self, sv: &mut Sv<W>, d: f64, ed: f64, num: &[f64; W], en: &[f64; W]) {
-        let r = self.prep.rank;
-        let flip = d < 0.0;
-        let da = d.abs();
-        let di = Interval::around(da, ed).recip().expect("|D| > bound");
-        let mut signs = [Ordering::Equal; W];
-        let mut q = [Interval::ZERO; W];
-        for i in 0..r {
-            let x = if flip { -num[i] } else { num[i] };
-            if x != 0.0 {
-                signs[i] = if x > 0.0 {
-                    Ordering::Greater
-                } else {
-                    Ordering::Less
-                };
-                q[i] = Interval::around(x, en[i]) * di;
-            }
-        }
-        self.finish(sv, &signs, &q);
-    }
-
-    /// [`Sv::ord`].
-    #[inline(always)]
-    fn ord(&self, ri: usize, sv: &Sv<W>, first_negative: bool) -> u64 {
-        let n = self.prep.n as u64;
-        let bucket = match sv.len {
-            0 => n,
-            _ if first_negative => sv.idx[0] as u64,
-            _ => 2 * n - sv.idx[0] as u64,
-        };
-        ((ri as u64) << 32) | bucket
-    }
 }
 
-/// Exact predicates on basic solutions: the filter first, the exact solver where it cannot
-/// decide (counted in [`Stats`]).
-impl<const W: usize> Stream<W> {
-    /// y_j(u) vs y_j(v) for support entries `tu` of u and `tv` of v of the same coordinate.
-    #[inline]
-    pub fn cmp_value(&self, u: &Sv<W>, tu: usize, v: &Sv<W>, tv: usize) -> Ordering {
-        debug_assert_eq!(u.idx[tu], v.idx[tv]);
-        if let Some(o) = u.y[tu].cmp(v.y[tv]) {
-            return o;
-        }
-        self.exact_cmp(u, tu, v, tv, false)
-    }
-
-    /// |y_j(u)| vs |y_j(v)| (same coordinate).
-    #[inline]
-    pub fn cmp_abs_value(&self, u: &Sv<W>, tu: usize, v: &Sv<W>, tv: usize) -> Ordering {
-        if let Some(o) = u.y[tu].abs().cmp(v.y[tv].abs()) {
-            return o;
-        }
-        self.exact_cmp(u, tu, v, tv, true)
-    }
-
-    #[inline(never)]
-    fn exact_cmp(&self, u: &Sv<W>, tu: usize, v: &Sv<W>, tv: usize, abs: bool) -> Ordering {
-        if u.exact && v.exact {
-            // Integers below 2⁵³: the cross products are exact in i128.
-            let (mut a, mut b) = (u.num[tu] as i128, v.num[tv] as i128);
-            if abs {
-                (a, b) = (a.abs(), b.abs());
-            }
-            return (a * v.den as i128).cmp(&(b * u.den as i128));
-        }
-        Stats::bump(&self.stats.exact_comparisons);
-        self.solver.cmp(
-            (u.r as usize, u.basis(), u.pos[tu] as usize),
-            (v.r as usize, v.basis(), v.pos[tv] as usize),
-            abs,
-        )
-    }
-
-    /// κ_j = m_j / d, enclosed: y_j = κ_j · N_j / D.
-    #[inline]
-    pub fn kappa(&self, j: u32) -> Interval {
-        self.prep.kappa[j as usize]
-    }
-
-    /// The list order: wrench vertex, then lexicographic on the dense y (0 off the support).
-    pub fn cmp_list(&self, u: &Sv<W>, v: &Sv<W>) -> Ordering {
-        if u.r != v.r {
-            return u.r.cmp(&v.r);
-        }
-        let (mut p, mut q) = (0usize, 0usize);
-        let (lu, lv) = (u.len as usize, v.len as usize);
-        while p < lu || q < lv {
-            let ju = if p < lu { u.idx[p] } else { u32::MAX };
-            let jv = if q < lv { v.idx[q] } else { u32::MAX };
-            let o = if ju == jv {
-                let o = self.cmp_value(u, p, v, q);
-                p += 1;
-                q += 1;
-                o
-            } else if ju < jv {
-                p += 1;
-                self.support_sign(u, p - 1)
-            } else {
-                q += 1;
-                self.support_sign(v, q - 1).reverse()
-            };
-            if o != Ordering::Equal {
-                return o;
-            }
-        }
-        Ordering::Equal
-    }
-
-    /// The sign of support coordinate `t` of `v` (nonzero by definition): from its enclosure,
-    /// or, when the enclosure is too wide to exclude 0 (a numerator barely above its error
-    /// bound over a poorly conditioned denominator), from the exact solver. y_j = κ_j·N_j/D
-    /// with κ_j > 0 and D normalised positive, so the sign is N_j's.
-    pub fn support_sign(&self, v: &Sv<W>, t: usize) -> Ordering {
-        if let Some(s) = v.y[t].sign() {
-            return s;
-        }
-        Stats::bump(&self.stats.exact_values);
-        let (signs, _) = self
-            .solver
-            .signs_and_quotients(v.r as usize, v.basis())
-            .expect("a nonsingular basis");
-        signs[v.pos[t] as usize]
-    }
-
-    /// The exact coordinates of a basic solution on its support, in the field F.
-    pub fn exact_values<F: polybound_exact::OrderedField>(&self, v: &Sv<W>) -> Vec<(u32, F)> {
-        Stats::bump(&self.stats.exact_values);
-        let s = self.solver.solve(v.r as usize, v.basis()).expect("a basis");
-        let d = self.prep.radicand;
-        let den: F = crate::exact::surd_value(&s.den, d);
-        (0..v.len as usize)
-            .map(|t| {
-                let j = v.idx[t];
-                let (m, w) = self.prep.kappa_exact(j as usize);
-                let kappa = F::from_rational(&polybound_exact::Rational::new(m, w));
-                let num: F = crate::exact::surd_value(&s.num[v.pos[t] as usize], d);
-                (j, kappa * &num / &den)
-            })
-            .collect()
-    }
-
-    /// The dense exact vector of a basic solution.
-    pub fn dense<F: polybound_exact::OrderedField>(&self, v: &Sv<W>) -> Vec<F> {
-        let mut y = vec![F::zero(); self.prep.n];
-        for (j, x) in self.exact_values::<F>(v) {
-            y[j as usize] = x;
-        }
-        y
-    }
-}
+mod predicates;
+mod quotients;
 
 #[cfg(test)]
 mod tests;
