@@ -11,19 +11,22 @@
 //! an N-sided pyramid); contacts a solution does not touch carry the preload alone, which
 //! [`super::Excluding`] and per-contact constants account for once.
 //!
-//! Why one file: it is one type, `State`, with its fold (`add`) and its merge (`merge`); the
-//! merge goes through the fold's own comparisons (`worst_precedes`, `offer_end`, and
-//! `keep_least` of `state/least.rs`), which is what breaks ties alike whatever the order in
-//! which solutions arrive.
+//! Layout: this file holds the type, `State`, with its fold (`add`) and the per-contact
+//! results; the ends of the preload-scale set are in `state/ends.rs`, the least slacks in
+//! `state/least.rs`, and the merge in `state/merge.rs`, which goes through the fold's own
+//! comparisons (`worst_precedes`, `offer_end`, `keep_least`) — what breaks ties alike
+//! whatever the order in which solutions arrive.
 
-use super::cone::{slack, slack_sign, span, tangential, ConeFilter, ConeModel};
+use super::cone::{slack, slack_sign, tangential, ConeFilter, ConeModel};
 use super::excluding::Excluding;
-use crate::surd::Root;
 use polybound_exact::OrderedField;
 use polybound_kernel::{Interval, Stream, Sv};
 use std::cmp::Ordering;
 
+mod ends;
 mod least;
+mod merge;
+pub use ends::End;
 pub use least::Least;
 
 /// A contact's constants.
@@ -131,17 +134,6 @@ pub struct Worst<F, const W: usize> {
     pub sv: Sv<W>,
     pub approx: Interval,
     pub exact: Option<Option<F>>,
-}
-
-/// A candidate end of the set of preload scales: λ ≥ value (`lower`) or λ ≤ value.
-#[derive(Clone, Debug)]
-pub struct End<F, const W: usize> {
-    pub approx: Interval,
-    pub exact: Option<Root<F>>,
-    /// The vertex, contact and inequality it comes from.
-    pub sv: Sv<W>,
-    pub contact: u32,
-    pub q: u8,
 }
 
 #[derive(Clone, Debug)]
@@ -486,250 +478,5 @@ impl<F: OrderedField, const W: usize> State<F, W> {
         if better {
             self.per[i].worst = Some(cand);
         }
-    }
-
-    /// The exact value of an end (cached).
-    fn end_exact(ctx: &Ctx<'_, F, W>, e: &mut End<F, W>, lower: bool) -> Root<F> {
-        if e.exact.is_none() {
-            let i = e.contact as usize;
-            let c = &ctx.contacts[i];
-            let y = ctx.exact_y(&e.sv, i, &mut None);
-            let sp = span(&c.cone, e.q as usize, &c.a, &y)
-                .expect("pyramid ratios are checked before")
-                .expect("a nonempty span offered this end");
-            e.exact = Some(if lower { sp.lo } else { sp.hi }.expect("a finite end"));
-        }
-        e.exact.clone().expect("computed")
-    }
-
-    /// Keeps the greater lower end (`lower`) or the smaller upper end.
-    fn offer_end(
-        ctx: &Ctx<'_, F, W>,
-        slot: &mut Option<End<F, W>>,
-        mut cand: End<F, W>,
-        lower: bool,
-    ) {
-        let better = match slot.as_mut() {
-            None => true,
-            Some(cur) => {
-                let o = match cand.approx.cmp(cur.approx) {
-                    Some(o) => o,
-                    None => {
-                        let a = Self::end_exact(ctx, &mut cand, lower);
-                        let b = Self::end_exact(ctx, cur, lower);
-                        a.cmp(&b)
-                    }
-                };
-                if lower {
-                    o == Ordering::Greater
-                } else {
-                    o == Ordering::Less
-                }
-            }
-        };
-        if better {
-            *slot = Some(cand);
-        }
-    }
-
-    /// Folds the preload-scale sets of vertex v at loaded contact i.
-    fn spans(
-        &mut self,
-        ctx: &Ctx<'_, F, W>,
-        v: &Sv<W>,
-        i: usize,
-        pos: &[Option<u8>],
-        qv: &[Interval; 3],
-        cache: &mut Option<Vec<(u32, F)>>,
-    ) {
-        let c = &ctx.contacts[i];
-        let per = Ctx::<F, W>::PER;
-        let circular = matches!(c.cone, ConeModel::Circular { .. });
-        for q in 0..c.nq {
-            if circular && q == 0 {
-                continue; // the circle's set includes f_n ≥ 0
-            }
-            if matches!(c.cone, ConeModel::Frictionless) && q == 1 {
-                continue; // a constant, folded in once (`super::initial_ends`)
-            }
-            let decided = if circular {
-                let mut y = [Interval::ZERO; 3];
-                for k in 0..per {
-                    y[k] = c.kappa[k] * qv[k];
-                }
-                super::circle::span_filter(c, &y[..per])
-            } else {
-                linear_end(c, q, pos, qv)
-            };
-            let (lo, hi) = match decided {
-                Some(Some(x)) => x,
-                Some(None) => {
-                    self.infeasible = true;
-                    continue;
-                }
-                None => {
-                    // The filter cannot decide: the exact set.
-                    let ey = ctx.exact_y(v, i, cache);
-                    match span(&c.cone, q, &c.a, &ey).expect("checked") {
-                        None => {
-                            self.infeasible = true;
-                            continue;
-                        }
-                        Some(sp) => {
-                            let mk = |r: Option<Root<F>>| {
-                                r.map(|r| {
-                                    let ai = root_interval(&r);
-                                    (ai, Some(r))
-                                })
-                            };
-                            (mk(sp.lo), mk(sp.hi))
-                        }
-                    }
-                }
-            };
-            let mk = |x: (Interval, Option<Root<F>>)| End {
-                approx: x.0,
-                exact: x.1,
-                sv: *v,
-                contact: i as u32,
-                q: q as u8,
-            };
-            if let Some(l) = lo {
-                Self::offer_end(ctx, &mut self.lo, mk(l), true);
-            }
-            if let Some(h) = hi {
-                Self::offer_end(ctx, &mut self.hi, mk(h), false);
-            }
-        }
-    }
-
-    pub fn merge(mut self, ctx: &Ctx<'_, F, W>, o: State<F, W>) -> State<F, W> {
-        let s = ctx.s;
-        self.count += o.count;
-        self.fail_delta += o.fail_delta;
-        self.coord = self.coord.merge(s, o.coord);
-        self.contact = self.contact.merge(s, o.contact);
-        self.infeasible |= o.infeasible;
-        for (i, (mine, theirs)) in self.per.iter_mut().zip(o.per).enumerate() {
-            if let Some(m) = theirs.min_n {
-                let better = match &mine.min_n {
-                    None => true,
-                    Some(c) => match s.cmp_value(&m.sv, m.t as usize, &c.sv, c.t as usize) {
-                        Ordering::Less => true,
-                        Ordering::Equal => s.cmp_list(&m.sv, &c.sv) == Ordering::Less,
-                        Ordering::Greater => false,
-                    },
-                };
-                if better {
-                    mine.min_n = Some(m);
-                }
-            }
-            if let Some(mut m) = theirs.max_t {
-                let better = match mine.max_t.as_mut() {
-                    None => true,
-                    Some(c) => {
-                        let cone = &ctx.contacts[i].cone;
-                        let o = if matches!(cone, ConeModel::Linear { .. }) {
-                            s.cmp_abs_value(&m.sv, m.t as usize, &c.sv, c.t as usize)
-                        } else {
-                            match m.approx.cmp(c.approx) {
-                                Some(o) => o,
-                                None => {
-                                    let a = m
-                                        .exact
-                                        .get_or_insert_with(|| {
-                                            tangential(cone, &ctx.exact_y(&m.sv, i, &mut None))
-                                        })
-                                        .clone();
-                                    let b = c
-                                        .exact
-                                        .get_or_insert_with(|| {
-                                            tangential(cone, &ctx.exact_y(&c.sv, i, &mut None))
-                                        })
-                                        .clone();
-                                    a.cmp(&b)
-                                }
-                            }
-                        };
-                        match o {
-                            Ordering::Greater => true,
-                            Ordering::Equal => s.cmp_list(&m.sv, &c.sv) == Ordering::Less,
-                            Ordering::Less => false,
-                        }
-                    }
-                };
-                if better {
-                    mine.max_t = Some(m);
-                }
-            }
-            if let Some(mut w) = theirs.worst {
-                let better = match mine.worst.as_mut() {
-                    None => true,
-                    Some(cur) => Self::worst_precedes(ctx, i, &mut w, None, cur),
-                };
-                if better {
-                    mine.worst = Some(w);
-                }
-            }
-            if mine.least.len() < theirs.least.len() {
-                mine.least.resize(theirs.least.len(), None);
-            }
-            for (q, l) in theirs.least.into_iter().enumerate() {
-                if let Some(l) = l {
-                    Self::keep_least(ctx, i, q, &mut mine.least[q], l, None);
-                }
-            }
-        }
-        if let Some(l) = o.lo {
-            Self::offer_end(ctx, &mut self.lo, l, true);
-        }
-        if let Some(h) = o.hi {
-            Self::offer_end(ctx, &mut self.hi, h, false);
-        }
-        self
-    }
-}
-
-/// An enclosure of a + b√d.
-pub fn root_interval<F: OrderedField>(r: &Root<F>) -> Interval {
-    use polybound_kernel::prepare::field_interval;
-    let a = field_interval(&r.a);
-    if r.b.is_zero() || r.d.is_zero() {
-        return a;
-    }
-    a + field_interval(&r.b) * field_interval(&r.d).sqrt()
-}
-
-type EndPair<F> = (
-    Option<(Interval, Option<Root<F>>)>,
-    Option<(Interval, Option<Root<F>>)>,
-);
-
-/// The filter's set of λ for a linear inequality q at force change y: `Some(Some(ends))`
-/// decided, `Some(None)` certainly empty, `None` undecided.
-fn linear_end<F: OrderedField>(
-    c: &ContactCtx<F>,
-    q: usize,
-    pos: &[Option<u8>],
-    qv: &[Interval; 3],
-) -> Option<Option<EndPair<F>>> {
-    let (_, co) = c.lin[q].as_ref().expect("a linear inequality");
-    if !c.inv_sa[q].is_finite() {
-        return None; // 1/slack(a) not enclosed (docs/kernel.md): the exact set
-    }
-    let mut sb = Interval::ZERO;
-    for k in 0..pos.len() {
-        if pos[k].is_some() {
-            sb = sb + co[k] * qv[k];
-        }
-    }
-    match c.base_sign[q] {
-        Ordering::Equal => match sb.sign()? {
-            Ordering::Less => Some(None),
-            _ => Some(Some((None, None))),
-        },
-        // a·λ + b ≥ 0 with a > 0: λ ≥ −b/a; with a < 0: λ ≤ −b/a.
-        Ordering::Greater => Some(Some((Some((-(sb * c.inv_sa[q]), None)), None))),
-        Ordering::Less => Some(Some((None, Some((-(sb * c.inv_sa[q]), None))))),
     }
 }
