@@ -1,4 +1,4 @@
-//! Unit tests of the float sign-off (crates/float/src/signoff.rs).
+//! Unit tests of the float sign-off (crates/float/src/signoff/).
 
 use super::*;
 

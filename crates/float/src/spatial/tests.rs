@@ -1,4 +1,4 @@
-//! Unit tests of the f64 mirror of the 3-D engine (crates/float/src/spatial.rs).
+//! Unit tests of the f64 mirror of the 3-D engine (crates/float/src/spatial/).
 
 use super::*;
 

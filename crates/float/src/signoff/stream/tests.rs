@@ -1,4 +1,4 @@
-//! Unit tests of the fast float sign-off (crates/float/src/signoff_fast.rs).
+//! Unit tests of the fast float sign-off (crates/float/src/signoff/stream/).
 
 use super::*;
 use crate::basis::{self, lexicographic};
