@@ -1,4 +1,4 @@
-//! Unit tests of the float sign-off route of the core (crates/core/src/float_signoff.rs).
+//! Unit tests of the float sign-off route of the core (crates/core/src/float_signoff/).
 //!
 //! The float sign-off against the exact one: on random rational grasps (proptest) and on
 //! the exact value grammar of printed doubles.
