@@ -1,4 +1,4 @@
-//! Unit tests of the spatial verifier (crates/verify/src/spatial.rs).
+//! Unit tests of the spatial verifier (crates/verify/src/spatial/).
 //!
 //! A certificate written by `polybound_core::spatial_certificate` verifies, and every
 //! single tampering is caught (dev-dependency only: the library never calls the core).
