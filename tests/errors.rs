@@ -1,5 +1,5 @@
 //! Every error polybound reports, end to end: the exit code and stderr of each, as insta
-//! snapshots (`tests/snapshots/errors__ID.snap`), and `docs/errors.md`, whose table has one
+//! snapshots (`tests/snapshots/errors__<ID>.snap`), and `docs/errors.md`, whose table has one
 //! row per ID with the message the snapshot holds — `docs_table_is_the_snapshots` keeps the
 //! two the same, so the page cannot drift from what polybound prints.
 //!

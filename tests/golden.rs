@@ -4,7 +4,7 @@
 //! `tests/golden/cases-slow.txt`) is a line `NAME<TAB>INPUT<TAB>ARGS`: the binary runs as
 //! `polybound ARGS... INPUT` from the repository root (INPUT `-`: no input argument; ARGS
 //! split at spaces), and its stdout, exit code, stderr and written file must equal
-//! `tests/golden/out/NAME.{stdout,meta,file}` exactly. `{out}` in an argument stands for a
+//! `tests/golden/out/<NAME>.{stdout,meta,file}` exactly. `{out}` in an argument stands for a
 //! scratch path (`CARGO_TARGET_TMPDIR/golden/NAME`); the file the argument names is the
 //! case's written file. Before comparing, stdout and stderr are normalised: the scratch path
 //! reads `{out}`, and `"seconds":NUMBER` (the timing of `check --batch` lines) reads

@@ -64,7 +64,7 @@ fn triangle_embedded_reproduces_the_planar_bound() {
         let vs: Vec<Vec<Rational>> = piece.vertices.iter().map(project).collect();
         assert_eq!(vs, q.vertices);
     }
-    // the product structure: topes = planar × out-of-plane (tests/topes.rs), and U meets
+    // the product structure: topes = planar × out-of-plane (spatial_topes.rs), and U meets
     // an open orthant only where the out-of-plane coordinates could be nonzero: never
     assert_eq!(b.interior_quadrants, 0);
     assert_eq!(b.kernel_dimension, 12 - 6);

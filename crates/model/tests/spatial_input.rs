@@ -2,7 +2,7 @@
 //! message, every 3-D fixture parses (and says the truth about itself), the default frame's
 //! properties, and planar files read through `parse_any` exactly as `parse_grasp` reads them.
 //!
-//! Why one file: one reader's tests (crates/model/src/spatial.rs), in the order of its
+//! Why one file: one reader's tests (crates/model/src/spatial/), in the order of its
 //! sections: errors, fixtures, the default frame, planar files.
 
 use polybound_exact::{OrderedField, Quadratic, Rational};
