@@ -2,7 +2,7 @@
 //! paper's fixtures (insta snapshots, reviewed line by line), and every kind of bad input
 //! with its exit code and message.
 
-mod support;
+use crate::support;
 
 use std::path::PathBuf;
 use std::process::Command;

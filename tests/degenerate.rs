@@ -2,10 +2,10 @@
 //! one point, collinear contacts, a zero wrench, a wrench that makes U touch a cone of V only
 //! on its boundary, a contact force exactly on its friction cone's boundary, μ = 0, and a
 //! preload on a cone edge. Each case asserts its outcome — derived by hand in the comment
-//! above it — and snapshots the JSON report (`tests/snapshots/degenerate__*.snap`). Every
+//! above it — and snapshots the JSON report (`tests/snapshots/integration__degenerate__*.snap`). Every
 //! `bound` here also runs by the simplex route, which must print the same report.
 
-mod support;
+use crate::support;
 
 use serde_json::Value;
 use std::path::PathBuf;

@@ -4,7 +4,7 @@
 //! optimum worse; the heuristic finds a real layout no better than the optimum; bad
 //! designs exit 2 naming the field, and a design no layout passes exits 1 with reasons.
 
-mod support;
+use crate::support;
 
 use polybound_exact::{parse_number, OrderedField, Quadratic};
 use serde_json::Value;

@@ -1,5 +1,5 @@
 //! Every error polybound reports, end to end: the exit code and stderr of each, as insta
-//! snapshots (`tests/snapshots/errors__<ID>.snap`), and `docs/errors.md`, whose table has one
+//! snapshots (`tests/snapshots/integration__errors__<ID>.snap`), and `docs/errors.md`, whose table has one
 //! row per ID with the message the snapshot holds — `docs_table_is_the_snapshots` keeps the
 //! two the same, so the page cannot drift from what polybound prints.
 //!
@@ -12,7 +12,7 @@
 //! commands) that `docs_table_is_the_snapshots` compares with docs/errors.md as a whole;
 //! split by command, the catalogue and its completeness check would live apart.
 
-mod support;
+use crate::support;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -1030,7 +1030,7 @@ fn check_at_the_wrench_vertex_limit_runs() {
 fn snapshot_message(id: &str) -> Option<(String, String)> {
     let path = root()
         .join("tests/snapshots")
-        .join(format!("errors__{id}.snap"));
+        .join(format!("integration__errors__{id}.snap"));
     let s = std::fs::read_to_string(path).ok()?;
     // header between the first two `---` lines
     let body = s.splitn(3, "---\n").nth(2)?;
@@ -1081,7 +1081,7 @@ fn docs_table_is_the_snapshots() {
     for (id, exit, message) in &rows {
         match snapshot_message(id) {
             None => problems.push(format!(
-                "{id}: in docs/errors.md, but no snapshot errors__{id}.snap"
+                "{id}: in docs/errors.md, but no snapshot integration__errors__{id}.snap"
             )),
             Some((e, m)) => {
                 if &e != exit {
@@ -1097,7 +1097,7 @@ fn docs_table_is_the_snapshots() {
     for entry in std::fs::read_dir(dir).unwrap() {
         let name = entry.unwrap().file_name().to_string_lossy().into_owned();
         if let Some(id) = name
-            .strip_prefix("errors__")
+            .strip_prefix("integration__errors__")
             .and_then(|n| n.strip_suffix(".snap"))
         {
             if !rows.iter().any(|(r, _, _)| r == id) {

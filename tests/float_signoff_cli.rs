@@ -9,7 +9,7 @@
 //! Why one file: every test runs both engines on the same fixture list and compares them
 //! with the same tolerance helpers; it is one comparison, by command section.
 
-mod support;
+use crate::support;
 
 use polybound_core::floats::to_f64;
 use polybound_exact::parse_value;

@@ -18,7 +18,7 @@
 //! `GOLDEN_TIMES=FILE` writes every case's wall time there, slowest first. Every mismatch is
 //! reported, then the test fails.
 
-mod support;
+use crate::support;
 
 use std::collections::HashSet;
 use std::io::Read;

@@ -1,7 +1,7 @@
 //! `polybound plot` on the command line: the `--json` summary, the witness it reports, and
 //! bad input — each exits 2 with one message `polybound: FILE: field: message`.
 
-mod support;
+use crate::support;
 
 use serde_json::Value;
 use std::path::PathBuf;

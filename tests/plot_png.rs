@@ -2,7 +2,7 @@
 //! gives (the sheet is 595 pt wide: 1190 px at the default 144 dpi), is not blank, and
 //! shows text (fonts are embedded, so this holds on a machine without fonts too).
 
-mod support;
+use crate::support;
 
 use std::path::PathBuf;
 use support::{polybound, scratch_dir};

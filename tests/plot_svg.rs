@@ -2,7 +2,7 @@
 //! properties every sheet must have: valid SVG (usvg parses it), A4 width, a legend, axis
 //! labels with units, numbers rounded to 2 decimals, and byte-identical output on reruns.
 
-mod support;
+use crate::support;
 
 use std::path::PathBuf;
 use support::{polybound, scratch_dir};

@@ -7,7 +7,7 @@
 //! only difference allowed is the stream's `statistics` block, which the generic route
 //! does not have. And input errors come before the routes' resource guards.
 
-mod support;
+use crate::support;
 
 use polybound_crosscheck::families::family;
 use std::path::{Path, PathBuf};

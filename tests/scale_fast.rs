@@ -6,7 +6,7 @@
 //! above 2⁶³: the `i128` basis loop and the 256-bit fraction comparisons) — and the batch
 //! mode's lines and exit codes.
 
-mod support;
+use crate::support;
 
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::{GraspMatrix, PointContact};

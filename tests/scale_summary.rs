@@ -4,7 +4,7 @@
 //! greatest value equal to the extremes over that list — on random grasps in general
 //! position, degenerate grids and a Q(√2) file; and the size guard's exit code and message.
 
-mod support;
+use crate::support;
 
 use polybound_exact::{parse_number, Quadratic};
 use std::process::Command;

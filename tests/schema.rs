@@ -5,7 +5,7 @@
 //! them. tests/golden.rs proves that those stored reports are what the binary prints, so
 //! together the two say: the binary's reports follow their schemas.
 
-mod support;
+use crate::support;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;

@@ -2,7 +2,7 @@
 //! snapshotted (reviewed line by line), the paper's numbers are asserted exactly, exit codes
 //! and error messages are pinned.
 
-mod support;
+use crate::support;
 
 use serde_json::Value;
 use std::path::Path;

@@ -3,7 +3,7 @@
 //! vertex checked exactly, triangle-embedded against the planar report of the same grasp,
 //! `--summary`, the float mirror's counts, and the errors (unbalanced wrench).
 
-mod support;
+use crate::support;
 
 use polybound_core::spatial_common::grasp_matrix3;
 use polybound_exact::{parse_number, OrderedField, Quadratic};

@@ -10,7 +10,7 @@
 //! contact passes iff 1/2 ≤ μ·N = N/2, so the least scale of N·(preload) is 1/N: 1/10 for
 //! N = 10, 100 for N = 1/100; rule (18): f0_n > 2·max(0, 1/2)/μ = 2, squared 4.
 
-mod support;
+use crate::support;
 
 use std::path::Path;
 use std::process::Output;

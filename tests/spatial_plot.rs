@@ -7,7 +7,7 @@
 //! Why one file: the tests share the SVG parsing and geometry helpers that read positions
 //! back out of the picture; a split would move those into tests/support for one user.
 
-mod support;
+use crate::support;
 
 use serde_json::Value;
 use std::path::PathBuf;

@@ -3,7 +3,7 @@
 //! file, passes `check` (circular cones, although the LP used inscribed pyramids); the least
 //! scale λ passes and 99/100·λ fails.
 
-mod support;
+use crate::support;
 
 use serde_json::{json, Value};
 use std::path::Path;

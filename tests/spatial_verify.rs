@@ -5,7 +5,7 @@
 //! `polybound_core::spatial_certificate::write_certificate3` (and once from
 //! `check --certificate`, end to end).
 
-mod support;
+use crate::support;
 
 use serde_json::Value;
 use std::path::Path;

@@ -4,7 +4,7 @@
 //! stiffness input and unsupported combinations exit 2 naming the field; `response` gives
 //! the hand-derived force change.
 
-mod support;
+use crate::support;
 
 use polybound_exact::{parse_value, OrderedField, Quadratic, Rational};
 use polybound_geometry::response::response;

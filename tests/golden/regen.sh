@@ -8,7 +8,7 @@
 # (keep them in step):
 #
 # * A case is a line `NAME<TAB>INPUT<TAB>ARGS` of tests/golden/cases.txt (the fast tier, run
-#   by `cargo test --test golden`) or tests/golden/cases-slow.txt (the slow tier, run when
+#   by `cargo test --test integration golden::`) or tests/golden/cases-slow.txt (the slow tier, run when
 #   GOLDEN_SLOW=1); blank lines and lines starting with `#` are skipped. ARGS are split at
 #   spaces; INPUT `-` means no input argument. The command is `polybound ARGS... INPUT`,
 #   run from the repository root.

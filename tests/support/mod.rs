@@ -1,7 +1,8 @@
 //! The shared helper module of the integration tests: the binary, the repository root, a
-//! run of the binary and its output as text, and scratch directories. A test file declares
-//! `mod support;` and imports what it uses; each test crate uses a subset, hence the
-//! `#[allow(dead_code)]` on every item.
+//! run of the binary and its output as text, and scratch directories. `tests/main.rs`
+//! declares it once; a test module writes `use crate::support;` and imports what it uses.
+//! Items a build does not use stay allowed (`#[allow(dead_code)]`), so that a module can be
+//! compiled on its own while it is written.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

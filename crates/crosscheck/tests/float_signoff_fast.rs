@@ -1,4 +1,4 @@
-//! The streaming float sign-off (`polybound_float::signoff_fast`) against the materialised
+//! The streaming float sign-off (`polybound_float::signoff::stream`) against the materialised
 //! one (`signoff::sign_off`): wherever the fast path answers, the same report bit for bit —
 //! every value the results name, their positions in the full list, the counts, verdicts,
 //! scales, rule (18), the stiffness witness and the tolerances; where it errs, the same
@@ -6,8 +6,8 @@
 //! decline; the answers must still agree), every planar fixture, and a constructed near-tie
 //! (it must decline).
 
+use polybound_float::signoff::stream::{fast_sign_off, FastFloatSignoff};
 use polybound_float::signoff::{self as fs, FloatSetup, FloatSignoff, SignoffError};
-use polybound_float::signoff_fast::{fast_sign_off, FastFloatSignoff};
 use polybound_float::{FloatGrasp, Tolerances};
 
 const TOL: Tolerances = Tolerances { rel: 1e-9 };
@@ -451,7 +451,7 @@ fn stress_equals_the_materialised_route() {
 /// failing.
 #[test]
 fn summary_options_change_only_the_witness_and_the_positions() {
-    use polybound_float::signoff_fast::{fast_sign_off_with, FloatFastOptions};
+    use polybound_float::signoff::stream::{fast_sign_off_with, FloatFastOptions};
     let tol = Tolerances::default();
     let lean = FloatFastOptions {
         witness: false,

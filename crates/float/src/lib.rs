@@ -56,8 +56,6 @@ mod basis;
 mod pieces;
 mod prepare;
 pub mod signoff;
-/// The streaming sign-off under its first name: [`signoff::stream`].
-pub use signoff::stream as signoff_fast;
 pub mod simplex;
 pub mod spatial;
 mod svd;

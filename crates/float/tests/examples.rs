@@ -1,6 +1,6 @@
 //! The paper's examples and the error paths.
 
-mod common;
+use crate::common;
 
 use common::*;
 use polybound_float::*;

@@ -2,7 +2,7 @@
 //! are common: parallel, repeated and concurrent planes, coinciding contacts) and
 //! generic real grasps.
 
-mod common;
+use crate::common;
 
 use common::*;
 use polybound_float::*;

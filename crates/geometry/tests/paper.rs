@@ -1,7 +1,7 @@
 //! Facts the paper states about its examples, checked exactly. Expected values are derived
 //! by hand in the comments (and in docs/examples.md).
 
-mod common;
+use crate::common;
 use common::*;
 use polybound_exact::{OrderedField, Quadratic};
 use polybound_geometry::{bound, Algorithm, SignVector};

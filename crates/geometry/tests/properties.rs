@@ -2,7 +2,7 @@
 //! one. Data are small integers, so degenerate arrangements (parallel normals, repeated
 //! columns, concurrent lines) come up often.
 
-mod common;
+use crate::common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::linalg::{affine_dimension, dot3, rank};

@@ -1,8 +1,7 @@
 //! The 3-D bound: the basis route against the LP route, LP-vertices, interior quadrants by
 //! vertex supports, equilibrium of every vertex, the unbalanced-wrench error.
 
-#[path = "spatial_common/mod.rs"]
-mod common;
+use crate::spatial_common as common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::SignVector;

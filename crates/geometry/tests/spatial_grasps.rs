@@ -2,8 +2,7 @@
 //! planar bound on its planar coordinates; the tripod's bound is derived by hand; box4
 //! against the brute-force routes.
 
-#[path = "spatial_common/mod.rs"]
-mod common;
+use crate::spatial_common as common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::incremental::topes_brute_force;

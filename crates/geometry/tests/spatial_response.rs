@@ -2,8 +2,7 @@
 //! diagonal Σ lies in P̄, and responses with Σ concentrated on a basis approach the
 //! vertices.
 
-#[path = "spatial_common/mod.rs"]
-mod common;
+use crate::spatial_common as common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::response::response;

@@ -1,8 +1,7 @@
 //! Topes of the arrangement in R⁶: the incremental construction against the brute force,
 //! the general-position count, the product structure of triangle-embedded, rank 5.
 
-#[path = "spatial_common/mod.rs"]
-mod common;
+use crate::spatial_common as common;
 use common::*;
 use polybound_exact::OrderedField;
 use polybound_geometry::incremental::{topes, topes_brute_force, topes_with_points};

@@ -2,7 +2,7 @@
 //! against independent routes: the unrestricted bound, exact LPs over the lifted pieces, and
 //! the eq.-(25) responses of stiffnesses drawn inside the intervals.
 
-mod common;
+use crate::common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::response::response;

@@ -5,7 +5,7 @@
 //! as a scan of that list. Random grasps, including exactly degenerate ones (repeated and
 //! opposite contacts, normals through one point).
 
-mod common;
+use crate::common;
 use common::q;
 use polybound_exact::{OrderedField, Quadratic};
 use polybound_geometry::topes::{first_conforming_tope, tope_count, topes, topes_generic};

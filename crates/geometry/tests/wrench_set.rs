@@ -1,7 +1,7 @@
 //! P̄ over a convex wrench set (`bound_over_set`, the paper's Proposition 3.2), checked
 //! against single-wrench bounds, sampling, an independent LP route and the paper's Example 6.
 
-mod common;
+use crate::common;
 use common::*;
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::basic::basic_solutions;

@@ -8,7 +8,7 @@
 //! on the cases built for it. The same in Q(√3): exact 30° ties, and normals cut from √3
 //! to 8 … 40 decimals beside the exact ray.
 
-mod support;
+use crate::support;
 
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::{GraspMatrix, PointContact};

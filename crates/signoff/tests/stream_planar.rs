@@ -5,7 +5,7 @@
 //! their positions in the full list), per-contact and overall worst violations, violation
 //! count, preload scales, rule (18) and stiffness witness.
 
-mod support;
+use crate::support;
 
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_geometry::{GraspMatrix, PointContact};

@@ -1,6 +1,6 @@
 //! Property tests against an exact brute force over all basic solutions (tests/common).
 
-mod common;
+use crate::common;
 
 use common::*;
 use polybound_exact::{OrderedField, Quadratic, Rational};

@@ -1,6 +1,6 @@
 //! Hand-derived LPs, each with its derivation.
 
-mod common;
+use crate::common;
 
 use common::*;
 use polybound_exact::{parse_number, OrderedField, Quadratic, Rational};

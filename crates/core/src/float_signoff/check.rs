@@ -15,7 +15,7 @@ use polybound_model::{coordinate_labels, Grasp};
 
 /// The float sign-off and its report.
 ///
-/// From the streaming path (`polybound_float::signoff_fast`) `signoff.vertices` holds only
+/// From the streaming path (`polybound_float::signoff::stream`) `signoff.vertices` holds only
 /// the vertices the report names; `vertex_index[i]` is the 0-based position of
 /// `signoff.vertices[i]` in the full list of `vertex_count` vertices (from the materialised
 /// route: 0, 1, 2, …).
@@ -49,7 +49,7 @@ pub fn materialised_bytes(s: &FloatSetup) -> u64 {
     u64::try_from(bytes).unwrap_or(u64::MAX)
 }
 
-/// The f64 sign-off by the streaming path (`polybound_float::signoff_fast`), which gives
+/// The f64 sign-off by the streaming path (`polybound_float::signoff::stream`), which gives
 /// the materialised route's report bit for bit wherever it answers; where it declines, by
 /// the materialised route (`signoff::sign_off`) — unless that would need more than
 /// `limit_bytes` for its vertex list ([`materialised_bytes`]): then an error suggesting the
@@ -68,11 +68,11 @@ pub fn float_check_with(
 ) -> Result<FloatCheck, CoreError> {
     let s = float_setup(g, "check")?;
     let tol = tolerances();
-    let opts = polybound_float::signoff_fast::FloatFastOptions {
+    let opts = polybound_float::signoff::stream::FloatFastOptions {
         witness: full,
         positions: full,
     };
-    let fast = polybound_float::signoff_fast::fast_sign_off_with(&s, &tol, opts)
+    let fast = polybound_float::signoff::stream::fast_sign_off_with(&s, &tol, opts)
         .map_err(|e| signoff_error(g, e))?;
     let (r, vertex_index, vertex_count, streamed) = match fast {
         Some(f) => (f.signoff, f.index, f.vertex_count, true),

@@ -19,7 +19,7 @@
 //!   reports are `String`-valued) each double is its shortest round-trip decimal
 //!   ([`decimal`]): a value in the input grammar that reads back as the same double, bit
 //!   for bit. The binary's text reports use these strings.
-//! - [`float_check`] runs the streaming sign-off (`polybound_float::signoff_fast`) first,
+//! - [`float_check`] runs the streaming sign-off (`polybound_float::signoff::stream`) first,
 //!   which gives the materialised route's report bit for bit or declines; only then the
 //!   materialised route (`signoff::sign_off`), refused by [`float_check_within`] when its
 //!   vertex list would exceed a byte limit. Report vertex indices come from the streaming

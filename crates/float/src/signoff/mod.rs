@@ -67,7 +67,7 @@
 //! after the file of `polybound_signoff` it mirrors: `vertices` (the vertex set), `cones`
 //! (extremes, verdict, preload scale, rule (18)), `witness` (the stiffness witness),
 //! `synthesis` (the optimal preload) and `stream` (the streaming route, also reachable as
-//! `polybound_float::signoff_fast`; cf. `polybound_signoff::stream`); `lp` is the
+//! `polybound_float::signoff::stream`; cf. `polybound_signoff::stream`); `lp` is the
 //! general-form LP the witness and the synthesis lower to [`crate::simplex`] (cf.
 //! `polybound_simplex::Problem`).
 

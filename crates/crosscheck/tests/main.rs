@@ -1,0 +1,8 @@
+//! The integration tests of this package as one test crate: one link instead of one per
+//! file (docs/performance.md, "CI time"). Each module is one file of `tests/` with its own
+//! module doc. Run one file's tests with `cargo test --test integration <module>::`.
+
+mod float_signoff_fast;
+mod float_signoff_vs_exact;
+mod spatial_sweep;
+mod sweep;

@@ -1,0 +1,13 @@
+//! The integration tests of this package as one test crate: one link instead of one per
+//! file (docs/performance.md, "CI time"). Each module is one file of `tests/` with its own
+//! module doc. Run one file's tests with `cargo test --test integration <module>::`.
+
+mod support;
+
+mod crosscheck;
+mod filter_edge;
+mod spatial_signoff3;
+mod spatial_stream3;
+mod spatial_tope_count;
+mod stiffness;
+mod stream_planar;
