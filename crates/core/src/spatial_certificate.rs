@@ -15,14 +15,12 @@ use polybound_model::report::{
 use polybound_model::spatial::{Grasp3, WrenchSet6};
 use polybound_signoff::spatial::cones::{pyramid_directions, violation, Cone, Frame, Violated};
 use polybound_signoff::spatial::vertices::{set_vertices, Unbalanced};
-use serde_json::{json, Value};
+use serde::Serialize;
+use serde_json::Value;
 
-fn s<F: OrderedField>(x: &F) -> Value {
-    Value::String(x.exact_string())
-}
-
-fn strings<F: OrderedField>(v: &[F]) -> Value {
-    Value::Array(v.iter().map(s).collect())
+/// Exact values as strings in the input grammar.
+fn texts<F: OrderedField>(v: &[F]) -> Vec<String> {
+    v.iter().map(|x| x.exact_string()).collect()
 }
 
 /// Per contact: the cone and the frame (u, v, n).
@@ -123,52 +121,95 @@ pub(crate) fn witness_inequality<F: OrderedField>(
 
 /// The grasp as a canonical three-dimensional grasp file: every frame, μ and the wrench key
 /// explicit, the preload in α components — a file `polybound check` reads to the same
-/// answer, and all the verifier needs.
+/// answer, and all the verifier needs. The keys in the order of docs/spatial.md's examples.
+#[derive(Serialize)]
+struct CanonicalGrasp3 {
+    dimension: u32,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    name: Option<String>,
+    contacts: Vec<CanonicalContact3>,
+    #[serde(flatten)]
+    wrench: CanonicalWrench6,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    preload: Option<Vec<CanonicalPreload3>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    friction_pyramid: Option<u32>,
+}
+
+#[derive(Serialize)]
+struct CanonicalContact3 {
+    position: Vec<String>,
+    normal: Vec<String>,
+    tangents: [Vec<String>; 2],
+    /// `true` or absent.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    frictionless: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    friction: Option<String>,
+}
+
+/// One of the three wrench keys of a grasp file, by name.
+#[derive(Serialize)]
+enum CanonicalWrench6 {
+    #[serde(rename = "wrench")]
+    Single(Vec<String>),
+    #[serde(rename = "wrenches")]
+    Hull(Vec<Vec<String>>),
+    #[serde(rename = "wrench_box")]
+    Box {
+        center: Vec<String>,
+        half_width: Vec<String>,
+    },
+}
+
+#[derive(Serialize)]
+struct CanonicalPreload3 {
+    tangential: [String; 2],
+    normal: String,
+}
+
 fn canonical_grasp(g: &Grasp3<Quadratic>) -> Value {
-    let contacts: Vec<Value> = g
+    let contacts = g
         .contacts
         .iter()
         .enumerate()
-        .map(|(i, c)| {
-            let mut o = json!({
-                "position": strings(&c.position),
-                "normal": strings(&c.normal),
-                "tangents": [strings(&c.tangents[0]), strings(&c.tangents[1])],
-            });
-            if c.frictionless {
-                o["frictionless"] = Value::Bool(true);
-            } else if let Some(m) = g.mu(i) {
-                o["friction"] = s(m);
-            }
-            o
+        .map(|(i, c)| CanonicalContact3 {
+            position: texts(&c.position),
+            normal: texts(&c.normal),
+            tangents: [texts(&c.tangents[0]), texts(&c.tangents[1])],
+            frictionless: c.frictionless,
+            friction: if c.frictionless {
+                None
+            } else {
+                g.mu(i).map(|m| m.exact_string())
+            },
         })
         .collect();
-    let mut out = json!({"dimension": 3});
-    if let Some(n) = &g.name {
-        out["name"] = Value::String(n.clone());
-    }
-    out["contacts"] = Value::Array(contacts);
-    match &g.wrench {
-        WrenchSet6::Single(w) => out["wrench"] = strings(w),
-        WrenchSet6::Hull(ws) => {
-            out["wrenches"] = Value::Array(ws.iter().map(|w| strings(w)).collect())
-        }
-        WrenchSet6::Box { center, half_width } => {
-            out["wrench_box"] =
-                json!({"center": strings(center), "half_width": strings(half_width)})
-        }
-    }
-    if let Some(p) = &g.preload {
-        out["preload"] = Value::Array(
-            p.iter()
-                .map(|a| json!({"tangential": [s(&a[0]), s(&a[1])], "normal": s(&a[2])}))
-                .collect(),
-        );
-    }
-    if let Some(n) = g.friction_pyramid {
-        out["friction_pyramid"] = json!(n);
-    }
-    out
+    let wrench = match &g.wrench {
+        WrenchSet6::Single(w) => CanonicalWrench6::Single(texts(w)),
+        WrenchSet6::Hull(ws) => CanonicalWrench6::Hull(ws.iter().map(|w| texts(w)).collect()),
+        WrenchSet6::Box { center, half_width } => CanonicalWrench6::Box {
+            center: texts(center),
+            half_width: texts(half_width),
+        },
+    };
+    let preload = g.preload.as_ref().map(|p| {
+        p.iter()
+            .map(|a| CanonicalPreload3 {
+                tangential: [a[0].exact_string(), a[1].exact_string()],
+                normal: a[2].exact_string(),
+            })
+            .collect()
+    });
+    let file = CanonicalGrasp3 {
+        dimension: 3,
+        name: g.name.clone(),
+        contacts,
+        wrench,
+        preload,
+        friction_pyramid: g.friction_pyramid,
+    };
+    serde_json::to_value(file).expect("strings, numbers and arrays serialise")
 }
 
 /// The certificate of a three-dimensional grasp's sign-off, as pretty JSON with a final
@@ -257,9 +298,6 @@ fn certificate_in<F: OrderedField>(g3: &Grasp3<Quadratic>) -> Result<Certificate
                 break 'search;
             }
         }
-    }
-    fn texts<G: OrderedField>(v: &[G]) -> Vec<String> {
-        v.iter().map(|x| x.exact_string()).collect()
     }
     Ok(Certificate3 {
         format: "polybound-certificate".into(),
