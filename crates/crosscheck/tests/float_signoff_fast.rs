@@ -413,7 +413,7 @@ fn errs_as_the_materialised_route() {
 /// exact degeneracies become near-ties of every kind). Agreement wherever the fast path
 /// answers; how often it declines is printed.
 #[test]
-#[ignore = "slow (about a minute in release): run with --ignored when changing signoff_fast.rs"]
+#[ignore = "slow (about a minute in release): run with --ignored when changing crates/float/src/signoff/stream/"]
 fn stress_equals_the_materialised_route() {
     let mut rng = Rng(0x5eed_0004);
     let (mut answered, mut declined, mut errors) = (0, [0; 3], 0);

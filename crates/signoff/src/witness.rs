@@ -21,9 +21,11 @@
 //! −sign(ḡ·p). An inactive coordinate (a frictionless contact's tangential one) gets σ = 0:
 //! it transmits no force.
 
+use num_integer::Integer;
+use polybound_exact::BigInt;
 use polybound_exact::{approx_decimal, parse_number, OrderedField, Rational};
 use polybound_geometry::incremental::strict_point;
-use polybound_geometry::linalg::solve_square;
+use polybound_geometry::linalg::{integer_row, solve_integer_unreduced, solve_square};
 use polybound_geometry::response::response;
 use polybound_geometry::topes::{first_conforming_tope, interior_point, interior_point_lp, topes};
 use polybound_geometry::{GraspMatrix, SignVector};
@@ -132,7 +134,8 @@ pub fn stiffness_witness<F: OrderedField, const W: usize>(
         .iter()
         .map(|s| s.as_ref().map(F::from_rational))
         .collect();
-    let gram = SplitGram::new(g, &sigma_support);
+    let mut gram = SplitGram::new(g, &sigma_support);
+    gram.integer = IntegerGram::new(g, &gram, &smallest, w);
     let mut eps = smallest;
     for e in 1..=MAX_EPSILON_EXPONENT {
         eps /= &ten;
@@ -149,7 +152,9 @@ pub fn stiffness_witness<F: OrderedField, const W: usize>(
         let eps_f = F::from_rational(&eps);
         // The response only when it is within the tolerance (first coordinate out of it
         // ends this ε early): the same answer as computing it whole and then testing.
-        let Some(resp) = gram.response_within(g, &sigma_f, &eps_f, w, y, &out.tolerance) else {
+        let sigma_both = (&sigma[..], &sigma_f[..]);
+        let Some(resp) = gram.response_within(g, sigma_both, (e, &eps_f), w, y, &out.tolerance)
+        else {
             continue;
         };
         let dist = max_abs(resp.iter().zip(y).map(|(a, b)| a.clone() - b));
@@ -301,6 +306,81 @@ struct SplitGram<F> {
     rows: Vec<usize>,
     support: Vec<Vec<F>>,
     rest: Vec<Vec<F>>,
+    /// The same system on integers, when every entry is rational.
+    integer: Option<IntegerGram>,
+}
+
+/// [`SplitGram`]'s system on integers: with ε = base · 10^−e, row a of
+/// 10^e · (support + ε · rest | w) is 10^e · s_a + r_a | 10^e · w_a, where s_a, r_a, w_a are
+/// support_a, base · rest_a and w_a times the lcm of their denominators (the same
+/// solutions). Each ε then costs O(r²) integer products and one fraction-free solve
+/// (docs/math.md fact 11) instead of O(r²) rational operations with their gcds.
+struct IntegerGram {
+    support: Vec<Vec<BigInt>>,
+    rest: Vec<Vec<BigInt>>,
+    rhs: Vec<BigInt>,
+    /// Per column j of Ḡ, on the rows: (C_j, L_j) with ḡ_j = C_j / L_j, C_j integer.
+    columns: Vec<(Vec<BigInt>, BigInt)>,
+}
+
+impl IntegerGram {
+    fn new<F: OrderedField, const W: usize>(
+        g: &GraspMatrix<F, W>,
+        gram: &SplitGram<F>,
+        base: &Rational,
+        w: &[F; W],
+    ) -> Option<Self> {
+        let q = |x: &F| x.to_quadratic().as_rational().cloned();
+        let columns = (g.columns.iter())
+            .map(|c| {
+                let on_rows: Vec<Rational> =
+                    gram.rows.iter().map(|&a| q(&c[a])).collect::<Option<_>>()?;
+                let l = on_rows
+                    .iter()
+                    .fold(BigInt::from(1), |l, x| l.lcm(x.denom()));
+                let ints = integer_row(on_rows.iter());
+                Some((ints, l))
+            })
+            .collect::<Option<_>>()?;
+        let r = gram.rows.len();
+        let (mut support, mut rest, mut rhs) = (Vec::new(), Vec::new(), Vec::new());
+        for a in 0..r {
+            let row: Vec<Rational> = (gram.support[a].iter().map(q))
+                .chain(gram.rest[a].iter().map(|x| q(x).map(|x| x * base)))
+                .chain(std::iter::once(q(&w[gram.rows[a]])))
+                .collect::<Option<_>>()?;
+            let mut ints = integer_row(row.iter());
+            rhs.push(ints.pop().expect("the w entry"));
+            rest.push(ints.split_off(r));
+            support.push(ints);
+        }
+        Some(IntegerGram {
+            support,
+            rest,
+            rhs,
+            columns,
+        })
+    }
+
+    /// q = x / d with (support + base · 10^−e · rest) q = w, if the matrix is nonsingular.
+    fn solve(&self, e: u32) -> Option<(Vec<BigInt>, BigInt)> {
+        let t = BigInt::from(10).pow(e);
+        let m = (self.support.iter().zip(&self.rest).zip(&self.rhs))
+            .map(|((s, r), w)| {
+                (s.iter().zip(r).map(|(s, r)| &t * s + r))
+                    .chain(std::iter::once(&t * w))
+                    .collect()
+            })
+            .collect();
+        solve_integer_unreduced(m)
+    }
+
+    /// The response's coordinate j, −σ_j ḡ_j·q = −σ_j (C_j·x) / (L_j d): one reduction.
+    fn response(&self, j: usize, (x, d): &(Vec<BigInt>, BigInt), sigma: &Rational) -> Rational {
+        let (c, l) = &self.columns[j];
+        let dot = c.iter().zip(x).fold(BigInt::from(0), |s, (a, b)| s + a * b);
+        Rational::new(-(sigma.numer() * dot), sigma.denom() * l * d)
+    }
 }
 
 impl<F: OrderedField> SplitGram<F> {
@@ -330,6 +410,7 @@ impl<F: OrderedField> SplitGram<F> {
             rows,
             support,
             rest,
+            integer: None,
         }
     }
 
@@ -337,25 +418,29 @@ impl<F: OrderedField> SplitGram<F> {
     fn response_within<const W: usize>(
         &self,
         g: &GraspMatrix<F, W>,
-        sigma: &[F],
-        eps: &F,
+        (sigma_q, sigma): (&[Rational], &[F]),
+        (e, eps): (u32, &F),
         w: &[F; W],
         y: &[F],
         tol: &F,
     ) -> Option<Vec<F>> {
-        let Some(q) = self.solve(eps, w) else {
-            let resp = response(g, sigma, w)?;
-            let dist = max_abs(resp.iter().zip(y).map(|(a, b)| a.clone() - b));
-            return (dist <= *tol).then_some(resp);
-        };
-        let r = |j: usize| {
-            let c = &g.columns[j];
-            let d = self
-                .rows
-                .iter()
-                .zip(&q)
-                .fold(F::zero(), |s, (&a, qa)| s + c[a].clone() * qa);
-            -(sigma[j].clone() * &d)
+        // Coordinate j of the response, on integers when the system is rational.
+        let r: Box<dyn Fn(usize) -> F + '_> = match &self.integer {
+            Some(integer) => match integer.solve(e) {
+                Some(xd) => {
+                    Box::new(move |j| F::from_rational(&integer.response(j, &xd, &sigma_q[j])))
+                }
+                None => return self.response_whole(g, sigma, w, y, tol),
+            },
+            None => match self.solve(eps, w) {
+                Some(q) => Box::new(move |j| {
+                    let c = &g.columns[j];
+                    let d = (self.rows.iter().zip(&q))
+                        .fold(F::zero(), |s, (&a, qa)| s + c[a].clone() * qa);
+                    -(sigma[j].clone() * &d)
+                }),
+                None => return self.response_whole(g, sigma, w, y, tol),
+            },
         };
         // The support first: while ε is too large, those are the coordinates out of the
         // tolerance (off the support the response is O(ε)), so a rejected ε costs O(1)
@@ -377,6 +462,21 @@ impl<F: OrderedField> SplitGram<F> {
                 .map(|x| x.expect("every coordinate"))
                 .collect(),
         )
+    }
+
+    /// The response from scratch (the split Gram matrix is singular on its rows), if it
+    /// exists and is within `tol` of `y`.
+    fn response_whole<const W: usize>(
+        &self,
+        g: &GraspMatrix<F, W>,
+        sigma: &[F],
+        w: &[F; W],
+        y: &[F],
+        tol: &F,
+    ) -> Option<Vec<F>> {
+        let resp = response(g, sigma, w)?;
+        let dist = max_abs(resp.iter().zip(y).map(|(a, b)| a.clone() - b));
+        (dist <= *tol).then_some(resp)
     }
 
     /// q with the split Gram matrix times q = w (on the rows), if it is nonsingular.
