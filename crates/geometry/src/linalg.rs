@@ -109,15 +109,17 @@ pub fn solve_square_rational(
     solve_integer(
         a.iter()
             .zip(b)
-            .map(|(row, bi)| integer_row(row.iter().chain(std::iter::once(bi))))
+            .map(|(row, bi)| integer_row(row.iter().chain(std::iter::once(bi))).0)
             .collect(),
     )
 }
 
-/// The row times the lcm of its denominators: integers in the same ratios.
-pub fn integer_row<'a>(row: impl Iterator<Item = &'a BigRational> + Clone) -> Vec<BigInt> {
+/// The row times the lcm L of its denominators — integers in the same ratios — and L.
+pub fn integer_row<'a>(
+    row: impl Iterator<Item = &'a BigRational> + Clone,
+) -> (Vec<BigInt>, BigInt) {
     let l = row.clone().fold(BigInt::from(1), |l, x| l.lcm(x.denom()));
-    row.map(|x| x.numer() * (&l / x.denom())).collect()
+    (row.map(|x| x.numer() * (&l / x.denom())).collect(), l)
 }
 
 /// Solves the integer system [A | b] (n rows of n + 1 entries) by fraction-free

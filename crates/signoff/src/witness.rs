@@ -21,7 +21,6 @@
 //! −sign(ḡ·p). An inactive coordinate (a frictionless contact's tangential one) gets σ = 0:
 //! it transmits no force.
 
-use num_integer::Integer;
 use polybound_exact::BigInt;
 use polybound_exact::{approx_decimal, parse_number, OrderedField, Rational};
 use polybound_geometry::incremental::strict_point;
@@ -335,11 +334,7 @@ impl IntegerGram {
             .map(|c| {
                 let on_rows: Vec<Rational> =
                     gram.rows.iter().map(|&a| q(&c[a])).collect::<Option<_>>()?;
-                let l = on_rows
-                    .iter()
-                    .fold(BigInt::from(1), |l, x| l.lcm(x.denom()));
-                let ints = integer_row(on_rows.iter());
-                Some((ints, l))
+                Some(integer_row(on_rows.iter()))
             })
             .collect::<Option<_>>()?;
         let r = gram.rows.len();
@@ -349,7 +344,7 @@ impl IntegerGram {
                 .chain(gram.rest[a].iter().map(|x| q(x).map(|x| x * base)))
                 .chain(std::iter::once(q(&w[gram.rows[a]])))
                 .collect::<Option<_>>()?;
-            let mut ints = integer_row(row.iter());
+            let (mut ints, _) = integer_row(row.iter());
             rhs.push(ints.pop().expect("the w entry"));
             rest.push(ints.split_off(r));
             support.push(ints);

@@ -6,25 +6,26 @@ use polybound_exact::{OrderedField, Quadratic};
 /// An external wrench (f_x, f_y, τ).
 pub type Wrench<F> = [F; 3];
 
-/// The external wrench of the file: one wrench or a convex set given by its vertices.
+/// The external wrench of the file: one wrench or a convex set given by its vertices. W = 3
+/// in the plane (`Wrench`), 6 in space (`crate::spatial::Wrench6`; `WrenchSet6` is
+/// `WrenchSet<F, 6>`).
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub enum WrenchSet<F> {
+pub enum WrenchSet<F, const W: usize = 3> {
     /// `"wrench"` or `"force"` + `"at"`.
-    Single(Wrench<F>),
+    Single([F; W]),
     /// `"wrenches"`: the convex hull of these.
-    Hull(Vec<Wrench<F>>),
+    Hull(Vec<[F; W]>),
     /// `"wrench_box"`: center ± half widths.
-    Box {
-        center: Wrench<F>,
-        half_width: Wrench<F>,
-    },
+    Box { center: [F; W], half_width: [F; W] },
 }
 
-impl<F: OrderedField> WrenchSet<F> {
-    /// The vertices of the set (distinct; a box with zero half widths collapses).
-    pub fn vertices(&self) -> Vec<Wrench<F>> {
-        let mut out: Vec<Wrench<F>> = Vec::new();
-        let mut push = |w: Wrench<F>| {
+impl<F: OrderedField, const W: usize> WrenchSet<F, W> {
+    /// The vertices of the set, distinct, in the order given (a box: corner c has
+    /// center_a + half_width_a where bit a of c is set, else center_a − half_width_a; up to
+    /// 2^W corners, fewer when a half width is zero).
+    pub fn vertices(&self) -> Vec<[F; W]> {
+        let mut out: Vec<[F; W]> = Vec::new();
+        let mut push = |w: [F; W]| {
             if !out.contains(&w) {
                 out.push(w)
             }
@@ -33,32 +34,36 @@ impl<F: OrderedField> WrenchSet<F> {
             WrenchSet::Single(w) => push(w.clone()),
             WrenchSet::Hull(ws) => ws.iter().cloned().for_each(push),
             WrenchSet::Box { center, half_width } => {
-                for corner in 0..8 {
-                    let w = std::array::from_fn(|a| {
-                        let h = half_width[a].clone();
+                for corner in 0..1usize << W {
+                    push(std::array::from_fn(|a| {
                         if corner >> a & 1 == 1 {
-                            center[a].clone() + h
+                            center[a].clone() + &half_width[a]
                         } else {
-                            center[a].clone() - h
+                            center[a].clone() - &half_width[a]
                         }
-                    });
-                    push(w);
+                    }));
                 }
             }
         }
         out
     }
+}
 
-    fn map<G>(&self, f: &impl Fn(&F) -> G) -> WrenchSet<G> {
-        let m = |w: &Wrench<F>| -> Wrench<G> { [f(&w[0]), f(&w[1]), f(&w[2])] };
-        match self {
-            WrenchSet::Single(w) => WrenchSet::Single(m(w)),
-            WrenchSet::Hull(ws) => WrenchSet::Hull(ws.iter().map(m).collect()),
+impl<F, const W: usize> WrenchSet<F, W> {
+    /// The same set with every number mapped by `f`; `None` where `f` gives `None`.
+    pub(crate) fn try_map<G>(&self, f: impl Fn(&F) -> Option<G>) -> Option<WrenchSet<G, W>> {
+        let m = |w: &[F; W]| -> Option<[G; W]> {
+            let v: Vec<G> = w.iter().map(&f).collect::<Option<_>>()?;
+            v.try_into().ok()
+        };
+        Some(match self {
+            WrenchSet::Single(w) => WrenchSet::Single(m(w)?),
+            WrenchSet::Hull(ws) => WrenchSet::Hull(ws.iter().map(m).collect::<Option<_>>()?),
             WrenchSet::Box { center, half_width } => WrenchSet::Box {
-                center: m(center),
-                half_width: m(half_width),
+                center: m(center)?,
+                half_width: m(half_width)?,
             },
-        }
+        })
     }
 }
 
@@ -137,7 +142,7 @@ impl Grasp<Quadratic> {
                     friction: c.friction.as_ref().map(f),
                 })
                 .collect(),
-            wrench: self.wrench.map(&f),
+            wrench: self.wrench.try_map(|x| Some(f(x)))?,
             preload: self.preload.as_ref().map(|p| p.iter().map(pair).collect()),
             stiffness: self.stiffness.as_ref().map(|s| {
                 s.iter()

@@ -7,44 +7,9 @@ use polybound_exact::{OrderedField, Quadratic};
 /// A wrench (f_x, f_y, f_z, τ_x, τ_y, τ_z), τ = p × f about the object-frame origin.
 pub type Wrench6<F> = [F; 6];
 
-/// The external wrench: one wrench or a convex set given by its vertices.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum WrenchSet6<F> {
-    Single(Wrench6<F>),
-    Hull(Vec<Wrench6<F>>),
-    Box {
-        center: Wrench6<F>,
-        half_width: Wrench6<F>,
-    },
-}
-
-impl<F: OrderedField> WrenchSet6<F> {
-    /// The distinct vertices of the set (a box has up to 64).
-    pub fn vertices(&self) -> Vec<Wrench6<F>> {
-        let mut out: Vec<Wrench6<F>> = Vec::new();
-        let mut push = |w: Wrench6<F>| {
-            if !out.contains(&w) {
-                out.push(w)
-            }
-        };
-        match self {
-            WrenchSet6::Single(w) => push(w.clone()),
-            WrenchSet6::Hull(ws) => ws.iter().cloned().for_each(push),
-            WrenchSet6::Box { center, half_width } => {
-                for corner in 0..64 {
-                    push(std::array::from_fn(|a| {
-                        if corner >> a & 1 == 1 {
-                            center[a].clone() + &half_width[a]
-                        } else {
-                            center[a].clone() - &half_width[a]
-                        }
-                    }));
-                }
-            }
-        }
-        out
-    }
-}
+/// The external wrench: one wrench or a convex set given by its vertices (the planar type at
+/// W = 6: a box has up to 64 vertices).
+pub type WrenchSet6<F> = crate::input::WrenchSet<F, 6>;
 
 /// One point contact in three dimensions.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -139,10 +104,6 @@ impl Grasp3<Quadratic> {
     pub fn convert<G: OrderedField>(&self) -> Option<Grasp3<G>> {
         let f = |x: &Quadratic| G::from_quadratic(x);
         let v3 = |v: &[Quadratic; 3]| -> Option<[G; 3]> { Some([f(&v[0])?, f(&v[1])?, f(&v[2])?]) };
-        let v6 = |v: &[Quadratic; 6]| -> Option<[G; 6]> {
-            let xs: Option<Vec<G>> = v.iter().map(f).collect();
-            xs?.try_into().ok()
-        };
         let contacts = self
             .contacts
             .iter()
@@ -160,16 +121,7 @@ impl Grasp3<Quadratic> {
                 })
             })
             .collect::<Option<Vec<_>>>()?;
-        let wrench = match &self.wrench {
-            WrenchSet6::Single(w) => WrenchSet6::Single(v6(w)?),
-            WrenchSet6::Hull(ws) => {
-                WrenchSet6::Hull(ws.iter().map(v6).collect::<Option<Vec<_>>>()?)
-            }
-            WrenchSet6::Box { center, half_width } => WrenchSet6::Box {
-                center: v6(center)?,
-                half_width: v6(half_width)?,
-            },
-        };
+        let wrench = self.wrench.try_map(f)?;
         let preload = match &self.preload {
             Some(p) => Some(p.iter().map(v3).collect::<Option<Vec<_>>>()?),
             None => None,
