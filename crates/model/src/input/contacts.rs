@@ -13,24 +13,7 @@ impl Reader {
         top: &Map<String, Value>,
         file_mu: &Option<Quadratic>,
     ) -> Result<Vec<Contact<Quadratic>>, InputError> {
-        let list = array(
-            top.get("contacts").ok_or_else(|| {
-                InputError::at("contacts", "missing field: the file must list its contacts")
-            })?,
-            "contacts",
-        )?;
-        if list.len() < 2 {
-            return Err(InputError::at(
-                "contacts",
-                format!("a grasp needs at least 2 contacts, found {}", list.len()),
-            ));
-        }
-        if list.len() > MAX_CONTACTS {
-            return Err(InputError::at(
-                "contacts",
-                format!("{} contacts; the limit is {MAX_CONTACTS}", list.len()),
-            ));
-        }
+        let list = contact_list(top)?;
         let mut out = Vec::with_capacity(list.len());
         for (i, c) in list.iter().enumerate() {
             let path = format!("contacts[{i}]");
@@ -64,4 +47,27 @@ impl Reader {
         }
         Ok(out)
     }
+}
+
+/// The file's `"contacts"` (either dimension): an array of 2 to [`MAX_CONTACTS`] entries.
+pub(crate) fn contact_list(top: &Map<String, Value>) -> Result<&Vec<Value>, InputError> {
+    let list = array(
+        top.get("contacts").ok_or_else(|| {
+            InputError::at("contacts", "missing field: the file must list its contacts")
+        })?,
+        "contacts",
+    )?;
+    if list.len() < 2 {
+        return Err(InputError::at(
+            "contacts",
+            format!("a grasp needs at least 2 contacts, found {}", list.len()),
+        ));
+    }
+    if list.len() > MAX_CONTACTS {
+        return Err(InputError::at(
+            "contacts",
+            format!("{} contacts; the limit is {MAX_CONTACTS}", list.len()),
+        ));
+    }
+    Ok(list)
 }

@@ -13,12 +13,14 @@
 //! here, with the limits below.
 
 mod contacts;
+pub(crate) use contacts::contact_list;
 mod grasp;
 mod planar;
 mod preload;
 mod reader;
 mod stiffness;
 mod wrench;
+pub(crate) use wrench::at_of;
 
 pub use grasp::{Contact, Grasp, StiffnessInterval, Wrench, WrenchSet};
 pub(crate) use reader::{array, check_keys, declared_dimension, join, kind, object, Reader};

@@ -2,7 +2,7 @@
 //! coefficient, and the tangent frame, given (checked exactly) or the default one.
 
 use super::{cross, default_tangents, dot, Contact3};
-use crate::input::{array, check_keys, join, kind, object, InputError, Reader, MAX_CONTACTS};
+use crate::input::{array, check_keys, contact_list, join, kind, object, InputError, Reader};
 use polybound_exact::{OrderedField, Quadratic};
 use serde_json::{Map, Value};
 
@@ -14,24 +14,7 @@ impl Reader {
         top: &Map<String, Value>,
         source: &str,
     ) -> Result<Vec<Contact3<Quadratic>>, InputError> {
-        let list = array(
-            top.get("contacts").ok_or_else(|| {
-                InputError::at("contacts", "missing field: the file must list its contacts")
-            })?,
-            "contacts",
-        )?;
-        if list.len() < 2 {
-            return Err(InputError::at(
-                "contacts",
-                format!("a grasp needs at least 2 contacts, found {}", list.len()),
-            ));
-        }
-        if list.len() > MAX_CONTACTS {
-            return Err(InputError::at(
-                "contacts",
-                format!("{} contacts; the limit is {MAX_CONTACTS}", list.len()),
-            ));
-        }
+        let list = contact_list(top)?;
         let mut out = Vec::with_capacity(list.len());
         for (i, c) in list.iter().enumerate() {
             let path = format!("contacts[{i}]");

@@ -28,7 +28,7 @@ pub const PYRAMID_SIDES: std::ops::RangeInclusive<u32> = 3..=64;
 
 impl Reader {
     /// An N-vector of a 3-D file; a vector of the planar length is the mixed-dimension error.
-    pub(super) fn vector3d<const N: usize>(
+    pub(crate) fn vector3d<const N: usize>(
         &mut self,
         v: &Value,
         path: &str,
