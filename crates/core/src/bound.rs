@@ -190,6 +190,24 @@ fn finish<F: OrderedField>(
     }
 }
 
+/// The pieces of an exact bound as the report lists them (facets by coordinate label,
+/// vertices as exact strings), planar and 3-D alike.
+pub(crate) fn piece_reports<F: OrderedField>(
+    b: &Bound<F>,
+    labels: &[String],
+) -> Vec<PieceReport<String>> {
+    let s = |v: &Vec<F>| v.iter().map(|x| x.exact_string()).collect::<Vec<String>>();
+    b.pieces
+        .iter()
+        .map(|p| PieceReport {
+            signs: p.signs.to_string(),
+            dimension: p.dimension,
+            facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
+            vertices: p.vertices.iter().map(s).collect(),
+        })
+        .collect()
+}
+
 /// The report of an exact bound (docs/format.md, "bound report").
 pub fn exact_report<F: OrderedField>(b: &Bound<F>, k: usize, field: &str) -> BoundReport<String> {
     let labels = coordinate_labels(k);
@@ -201,16 +219,7 @@ pub fn exact_report<F: OrderedField>(b: &Bound<F>, k: usize, field: &str) -> Bou
         kernel_dimension: b.kernel_dimension,
         topes: b.topes.len(),
         interior_quadrants: b.interior_quadrants,
-        pieces: b
-            .pieces
-            .iter()
-            .map(|p| PieceReport {
-                signs: p.signs.to_string(),
-                dimension: p.dimension,
-                facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
-                vertices: p.vertices.iter().map(s).collect(),
-            })
-            .collect(),
+        pieces: piece_reports(b, &labels),
         vertices: b.vertices.iter().map(s).collect(),
         engine: "exact".into(),
         rank: b.rank,

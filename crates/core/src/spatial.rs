@@ -6,6 +6,7 @@
 //! engine `polybound_geometry::bound` runs generic over it. Cost: the engine's (topes,
 //! C(n, r) basic solutions); the report adds O(V·k) strings.
 
+use crate::bound::piece_reports;
 use crate::spatial_common::{grasp_matrix3, labels3, require_balanced};
 use crate::CoreError;
 use polybound_exact::{approx_decimal, OrderedField, Quadratic, Rational};
@@ -166,16 +167,7 @@ pub fn exact_report3<F: OrderedField>(
         kernel_dimension: b.kernel_dimension,
         topes: b.topes.len(),
         interior_quadrants: b.interior_quadrants,
-        pieces: b
-            .pieces
-            .iter()
-            .map(|p| PieceReport {
-                signs: p.signs.to_string(),
-                dimension: p.dimension,
-                facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
-                vertices: p.vertices.iter().map(s).collect(),
-            })
-            .collect(),
+        pieces: piece_reports(b, &labels),
         vertices: b.vertices.iter().map(s).collect(),
         engine: "exact".into(),
         rank: b.rank,

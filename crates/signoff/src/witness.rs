@@ -57,6 +57,26 @@ impl<F: OrderedField> StiffnessWitness<F> {
     pub fn found(&self) -> bool {
         self.stiffness.is_some()
     }
+
+    /// Nothing found yet for the point y, with its tolerance: 1 % of max|y| (of 1 when
+    /// y = 0).
+    fn unfound(y: &[F]) -> Self {
+        let size = max_abs(y.iter().cloned());
+        let hundred = F::from_i64(100);
+        let tolerance = if size.is_zero() {
+            F::one() / &hundred
+        } else {
+            size / &hundred
+        };
+        StiffnessWitness {
+            tope: None,
+            stiffness: None,
+            epsilon_exponent: None,
+            response: None,
+            distance: None,
+            tolerance,
+        }
+    }
 }
 
 fn to_rational<F: OrderedField>(v: &F) -> Rational {
@@ -93,21 +113,7 @@ pub fn stiffness_witness<F: OrderedField, const W: usize>(
     y: &[F],
     w: &[F; W],
 ) -> StiffnessWitness<F> {
-    let size = max_abs(y.iter().cloned());
-    let hundred = F::from_i64(100);
-    let tolerance = if size.is_zero() {
-        F::one() / &hundred
-    } else {
-        size.clone() / &hundred
-    };
-    let mut out = StiffnessWitness {
-        tope: None,
-        stiffness: None,
-        epsilon_exponent: None,
-        response: None,
-        distance: None,
-        tolerance,
-    };
+    let mut out = StiffnessWitness::unfound(y);
     let Some((x, p)) = cell_of(g, y) else {
         return out;
     };
@@ -234,21 +240,7 @@ pub fn stiffness_witness_reference<F: OrderedField>(
     y: &[F],
     w: &[F; 3],
 ) -> StiffnessWitness<F> {
-    let size = max_abs(y.iter().cloned());
-    let hundred = F::from_i64(100);
-    let tolerance = if size.is_zero() {
-        F::one() / &hundred
-    } else {
-        size.clone() / &hundred
-    };
-    let mut out = StiffnessWitness {
-        tope: None,
-        stiffness: None,
-        epsilon_exponent: None,
-        response: None,
-        distance: None,
-        tolerance,
-    };
+    let mut out = StiffnessWitness::unfound(y);
     let signs = SignVector::of(y);
     let Some(x) = topes(g).into_iter().find(|x| signs.conforms_to(x)) else {
         return out;
