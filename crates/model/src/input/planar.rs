@@ -3,7 +3,7 @@
 //! into a [`Grasp`].
 
 use super::preload::check_equilibrium;
-use super::{check_keys, declared_dimension, kind, object, Grasp, InputError, Reader};
+use super::{check_keys, declared_dimension, object, Grasp, InputError, Reader};
 use polybound_exact::{OrderedField, Quadratic};
 use serde_json::Value;
 
@@ -33,20 +33,7 @@ impl Reader {
                 "a three-dimensional file (docs/spatial.md); this reads planar files only",
             ));
         }
-        let name = match top.get("name") {
-            None => None,
-            Some(Value::String(s)) => Some(s.clone()),
-            Some(other) => {
-                return Err(InputError::at(
-                    "name",
-                    format!("expected a string, found {}", kind(other)),
-                ))
-            }
-        };
-        let file_mu = match top.get("friction") {
-            None => None,
-            Some(x) => Some(self.nonnegative(x, "friction", "the friction coefficient")?),
-        };
+        let (name, file_mu) = self.name_and_friction(top)?;
         let contacts = self.contacts(top, &file_mu)?;
         let wrench = self.wrench(top)?;
         let preload = match top.get("preload") {

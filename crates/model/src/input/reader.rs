@@ -189,4 +189,27 @@ impl Reader {
         }
         Ok(x)
     }
+
+    /// The file's `"name"` (a string) and `"friction"` (μ ≥ 0), both optional; the same
+    /// keys in either dimension.
+    pub(crate) fn name_and_friction(
+        &mut self,
+        top: &Map<String, Value>,
+    ) -> Result<(Option<String>, Option<Quadratic>), InputError> {
+        let name = match top.get("name") {
+            None => None,
+            Some(Value::String(s)) => Some(s.clone()),
+            Some(other) => {
+                return Err(InputError::at(
+                    "name",
+                    format!("expected a string, found {}", kind(other)),
+                ))
+            }
+        };
+        let friction = match top.get("friction") {
+            None => None,
+            Some(x) => Some(self.nonnegative(x, "friction", "the friction coefficient")?),
+        };
+        Ok((name, friction))
+    }
 }

@@ -64,20 +64,7 @@ impl Reader {
             }
         }
         check_keys(top, TOP_KEYS3, "")?;
-        let name = match top.get("name") {
-            None => None,
-            Some(Value::String(s)) => Some(s.clone()),
-            Some(other) => {
-                return Err(InputError::at(
-                    "name",
-                    format!("expected a string, found {}", kind(other)),
-                ))
-            }
-        };
-        let friction = match top.get("friction") {
-            None => None,
-            Some(x) => Some(self.nonnegative(x, "friction", "the friction coefficient")?),
-        };
+        let (name, friction) = self.name_and_friction(top)?;
         let contacts = self.contacts3(top, source)?;
         let wrench = self.wrench3(top, source)?;
         let preload = match top.get("preload") {
