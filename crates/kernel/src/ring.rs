@@ -108,6 +108,23 @@ impl<const L: usize> Wide<L> {
     fn negative(&self) -> bool {
         (self.0[L - 1] as i64) < 0
     }
+
+    /// |x| (as unsigned limbs; −2^(64L−1) maps to itself, which is its magnitude read
+    /// unsigned) and whether x < 0.
+    #[inline]
+    fn magnitude(&self) -> (Self, bool) {
+        if self.negative() {
+            (Int::neg(self), true)
+        } else {
+            (*self, false)
+        }
+    }
+}
+
+/// The number of limbs up to the highest nonzero one.
+#[inline]
+fn used_limbs(x: &[u64]) -> usize {
+    x.iter().rposition(|&l| l != 0).map_or(0, |i| i + 1)
 }
 
 impl<const L: usize> Int for Wide<L> {
@@ -168,21 +185,39 @@ impl<const L: usize> Int for Wide<L> {
     }
     #[inline]
     fn mul(&self, o: &Self) -> Self {
-        // Schoolbook, keeping the low L limbs: the product modulo 2^(64L), which is the
-        // signed product when it fits (two's complement multiplies like unsigned).
+        // Schoolbook on the magnitudes' nonzero limbs, keeping the low L limbs, then the
+        // sign: the product modulo 2^(64L), which is the signed product when it fits. Values
+        // are mostly far below the width sized for the largest one (the early levels of a
+        // determinant hold products of few entries), so trimming to the used limbs makes a
+        // multiply O(used²) instead of O(L²).
+        let (a, na) = self.magnitude();
+        let (b, nb) = o.magnitude();
+        let la = used_limbs(&a.0);
+        let lb = used_limbs(&b.0);
         let mut out = [0u64; L];
-        for i in 0..L {
-            if self.0[i] == 0 {
+        for i in 0..la {
+            let ai = a.0[i] as u128;
+            if ai == 0 {
                 continue;
             }
             let mut carry: u128 = 0;
-            for j in 0..L - i {
-                let t = (self.0[i] as u128) * (o.0[j] as u128) + out[i + j] as u128 + carry;
+            let end = lb.min(L - i);
+            for j in 0..end {
+                let t = ai * (b.0[j] as u128) + out[i + j] as u128 + carry;
                 out[i + j] = t as u64;
                 carry = t >> 64;
             }
+            if i + end < L {
+                // Row i has not reached limb i + lb before: it is still 0.
+                out[i + end] = carry as u64;
+            }
         }
-        Wide(out)
+        let w = Wide(out);
+        if na != nb {
+            Int::neg(&w)
+        } else {
+            w
+        }
     }
     #[inline]
     fn neg(&self) -> Self {
