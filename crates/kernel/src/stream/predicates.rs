@@ -53,10 +53,22 @@ impl<const W: usize> Stream<W> {
         self.prep.kappa[j as usize]
     }
 
+    /// u and v are one solution: the same wrench vertex and the same support. The support's
+    /// columns are independent (a subset of a basis), so A_S·y_S = w has one solution
+    /// (docs/kernel.md, "One support, one solution"): a vertex met again through another
+    /// basis of a degenerate vertex costs no exact comparison.
+    #[inline]
+    pub fn same_solution(&self, u: &Sv<W>, v: &Sv<W>) -> bool {
+        u.r == v.r && u.support() == v.support()
+    }
+
     /// The list order: wrench vertex, then lexicographic on the dense y (0 off the support).
     pub fn cmp_list(&self, u: &Sv<W>, v: &Sv<W>) -> Ordering {
         if u.r != v.r {
             return u.r.cmp(&v.r);
+        }
+        if self.same_solution(u, v) {
+            return Ordering::Equal;
         }
         let (mut p, mut q) = (0usize, 0usize);
         let (lu, lv) = (u.len as usize, v.len as usize);

@@ -127,6 +127,12 @@ fn check<const W: usize>(cols: &[[Q; W]], wrenches: &[[Q; W]]) -> u64 {
                     dense[a].cmp(&dense[b]),
                     "list order {a} vs {b}"
                 );
+                // One support, one solution (and equal solutions have equal supports).
+                assert_eq!(
+                    s.same_solution(&got[a], &got[b]),
+                    dense[a] == dense[b],
+                    "same_solution {a} vs {b}"
+                );
                 for (ta, &j) in got[a].support().iter().enumerate() {
                     if let Some(tb) = got[b].support().iter().position(|&x| x == j) {
                         let (x, y) = (&dense[a][j as usize], &dense[b][j as usize]);

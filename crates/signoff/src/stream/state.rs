@@ -99,6 +99,27 @@ impl<F: OrderedField, const W: usize> Ctx<'_, F, W> {
         y
     }
 
+    /// Whether u and v give contact i the same force: one solution
+    /// (`Stream::same_solution`, from the supports alone), or the same support there and
+    /// equal coordinates (`Stream::cmp_value`, filter first, exact where it cannot decide).
+    /// Every value the fold derives at contact i (slacks, the tangential measure, the ends
+    /// of the preload-scale sets) is a function of that force, so such a pair is a tie
+    /// decided without exact field values; degenerate vertices and structured layouts
+    /// give many.
+    pub(super) fn same_force(&self, i: usize, u: &Sv<W>, v: &Sv<W>) -> bool {
+        if self.s.same_solution(u, v) {
+            return true;
+        }
+        let per = Self::PER as u32;
+        let first = i as u32 * per;
+        let at = |s: &Sv<W>, j: u32| s.idx[..s.len as usize].iter().position(|&x| x == j);
+        (first..first + per).all(|j| match (at(u, j), at(v, j)) {
+            (None, None) => true,
+            (Some(a), Some(b)) => self.s.cmp_value(u, a, v, b) == Ordering::Equal,
+            _ => false,
+        })
+    }
+
     fn exact_f(&self, v: &Sv<W>, i: usize, cache: &mut Option<Vec<(u32, F)>>) -> Vec<F> {
         let c = &self.contacts[i];
         self.exact_y(v, i, cache)
@@ -346,6 +367,7 @@ impl<F: OrderedField, const W: usize> State<F, W> {
                 } else {
                     match approx.cmp(m.approx) {
                         Some(o) => o,
+                        None if ctx.same_force(i, v, &m.sv) => Ordering::Equal,
                         None => {
                             let e = tangential(&c.cone, &ctx.exact_y(v, i, cache));
                             let me = m
@@ -405,6 +427,7 @@ impl<F: OrderedField, const W: usize> State<F, W> {
         let o = if ctx.contacts[i].comparable {
             match cand.approx.cmp(cur.approx) {
                 Some(o) => o,
+                None if cand.q == cur.q && ctx.same_force(i, &cand.sv, &cur.sv) => Ordering::Equal,
                 None => {
                     let a = Self::worst_exact(ctx, i, cand, cand_cache);
                     let b = Self::worst_exact(ctx, i, cur, None);

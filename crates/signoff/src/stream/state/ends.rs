@@ -48,6 +48,12 @@ impl<F: OrderedField, const W: usize> State<F, W> {
             Some(cur) => {
                 let o = match cand.approx.cmp(cur.approx) {
                     Some(o) => o,
+                    None if cand.contact == cur.contact
+                        && cand.q == cur.q
+                        && ctx.same_force(cand.contact as usize, &cand.sv, &cur.sv) =>
+                    {
+                        Ordering::Equal
+                    }
                     None => {
                         let a = Self::end_exact(ctx, &mut cand, lower);
                         let b = Self::end_exact(ctx, cur, lower);

@@ -61,7 +61,7 @@ impl<F: OrderedField, const W: usize> State<F, W> {
                 // The same force at contact i (compared coordinate by coordinate, the
                 // kernel's exact comparisons) is the same slack: a tie, decided without
                 // exact values. Structured layouts give many such repeats.
-                None if same_force(ctx, i, &cand.sv, &cur.sv) => false,
+                None if ctx.same_force(i, &cand.sv, &cur.sv) => false,
                 None => {
                     let a = Self::least_exact(ctx, i, q, &mut cand, cache);
                     a < Self::least_exact(ctx, i, q, cur, None)
@@ -93,22 +93,4 @@ impl<F: OrderedField, const W: usize> State<F, W> {
         };
         Self::keep_least(ctx, i, q, &mut least[q], cand, Some(cache));
     }
-}
-
-/// Whether u and v give contact i the same force (the same support there, and equal
-/// coordinates: `Stream::cmp_value`, filter first, exact where it cannot decide).
-fn same_force<F: OrderedField, const W: usize>(
-    ctx: &Ctx<'_, F, W>,
-    i: usize,
-    u: &Sv<W>,
-    v: &Sv<W>,
-) -> bool {
-    let per = Ctx::<F, W>::PER as u32;
-    let first = i as u32 * per;
-    let at = |s: &Sv<W>, j: u32| s.idx[..s.len as usize].iter().position(|&x| x == j);
-    (first..first + per).all(|j| match (at(u, j), at(v, j)) {
-        (None, None) => true,
-        (Some(a), Some(b)) => ctx.s.cmp_value(u, a, v, b) == Ordering::Equal,
-        _ => false,
-    })
 }

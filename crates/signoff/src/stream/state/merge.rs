@@ -39,6 +39,7 @@ impl<F: OrderedField, const W: usize> State<F, W> {
                         } else {
                             match m.approx.cmp(c.approx) {
                                 Some(o) => o,
+                                None if ctx.same_force(i, &m.sv, &c.sv) => Ordering::Equal,
                                 None => {
                                     let a = m
                                         .exact
