@@ -8,6 +8,12 @@ use num_traits::{Pow, Zero};
 /// `v` rounded to `sig` significant digits (half away from zero), like `%g`:
 /// `0.353553`, `-12.5`, `1.5e-7`, `2.5e8`. Exact values stay exact elsewhere; this is for eyes.
 pub fn approx_decimal<F: OrderedField>(v: &F, sig: usize) -> String {
+    approx_from(v, sig, true)
+}
+
+/// The scan starts from the estimate (`estimate`) or from 0 (the reference the tests
+/// compare with).
+fn approx_from<F: OrderedField>(v: &F, sig: usize, estimate: bool) -> String {
     let sig = sig.clamp(1, 30);
     if v.is_zero() {
         return "0".to_string();
@@ -15,8 +21,13 @@ pub fn approx_decimal<F: OrderedField>(v: &F, sig: usize) -> String {
     let neg = v.is_negative();
     let x = v.abs();
     let ten = BigInt::from(10);
-    // Find e with 10^e ≤ x < 10^(e+1) by scanning; values are bounded by input limits.
-    let mut e: i64 = 0;
+    // Find e with 10^e ≤ x < 10^(e+1) by scanning, exactly, from an estimate (the scan
+    // decides; the estimate only shortens it); values are bounded by input limits.
+    let mut e: i64 = if estimate {
+        decimal_exponent_estimate(&x.to_quadratic())
+    } else {
+        0
+    };
     let pow = |k: i64| -> BigInt { Pow::pow(&ten, k.unsigned_abs()) };
     // ⌊x·10^(-e)⌋ ≥ 1 and < 10
     loop {
@@ -60,6 +71,25 @@ pub fn approx_decimal<F: OrderedField>(v: &F, sig: usize) -> String {
         format!("-{body}")
     } else {
         body
+    }
+}
+
+/// About log10 |x| (within a few units unless the two parts of a + b√d nearly cancel), from
+/// bit lengths: log2 |p/q| is bits(p) − bits(q) within 1. Clamped to the scan's range, so
+/// that the scan's stops are reached as they would be from 0.
+fn decimal_exponent_estimate(x: &crate::Quadratic) -> i64 {
+    let log2 = |r: &num_rational::BigRational| -> Option<i64> {
+        (!Zero::is_zero(r)).then(|| r.numer().bits() as i64 - r.denom().bits() as i64)
+    };
+    let a = log2(x.rational_part());
+    let b = log2(x.sqrt_coefficient()).map(|l| {
+        l + x
+            .radicand()
+            .map_or(0, |d| (64 - d.leading_zeros() as i64) / 2)
+    });
+    match a.max(b) {
+        Some(l) => (l * 30103 / 100000).clamp(-2000, 2000),
+        None => 0,
     }
 }
 
@@ -112,5 +142,47 @@ mod tests {
         assert_eq!(a("999999.7"), "1e6");
         assert_eq!(a("0"), "0");
         assert_eq!(a("1-sqrt(2)"), "-0.414214");
+    }
+
+    /// The scan from the estimate ends where the scan from 0 ends: huge, tiny, powers of
+    /// ten and their neighbours (where the estimate is off by one), nearly cancelling
+    /// a + b√d (where it is far off), and the stops beyond 10^±2000.
+    #[test]
+    fn estimate_changes_no_output() {
+        use crate::Quadratic;
+        use num_rational::BigRational;
+        let ten = BigInt::from(10);
+        let pow = |k: u32| BigRational::from_integer(Pow::pow(&ten, k));
+        let int = |v: i64| BigRational::from_integer(v.into());
+        let mut values: Vec<Quadratic> = Vec::new();
+        for k in [0u32, 1, 7, 30, 49, 120, 300] {
+            let p = pow(k);
+            for r in [
+                p.clone(),
+                p.recip(),
+                &p - int(1),
+                (&p + int(1)).recip(),
+                &p * int(7) / int(3),
+                -&p / int(9),
+                p.recip() * int(3),
+            ] {
+                if !Zero::is_zero(&r) {
+                    values.push(Quadratic::from_rational(r));
+                }
+            }
+            values.push(Quadratic::new(int(0), p.clone(), 3));
+            values.push(Quadratic::new(p.clone(), -p.clone(), 2));
+        }
+        // 1351/780 − √3 ≈ 2.5e-7 and 18817 − 10864√3 ≈ 2.7e-5: parts of size 1e0 and 1e4.
+        values.push(Quadratic::new(int(1351) / int(780), int(-1), 3));
+        values.push(Quadratic::new(int(18817), int(-10864), 3));
+        // Beyond the scan's stops (the reference scans 2 000 steps: once each).
+        values.push(Quadratic::from_rational(pow(2001)));
+        values.push(Quadratic::from_rational(pow(2001).recip()));
+        for v in &values {
+            for sig in [1, 6, 12] {
+                assert_eq!(approx_from(v, sig, true), approx_from(v, sig, false), "{v}");
+            }
+        }
     }
 }
