@@ -383,13 +383,27 @@ impl<F: OrderedField> SplitGram<F> {
             if !active {
                 continue;
             }
+            // The upper triangle (the matrix is symmetric), σ_j·c_a once per row.
             for (a, &ra) in rows.iter().enumerate() {
-                for (b, &rb) in rows.iter().enumerate() {
-                    let p = c[ra].clone() * &c[rb];
-                    match s {
-                        Some(s) => support[a][b] = support[a][b].clone() + &(p * s),
-                        None => rest[a][b] = rest[a][b].clone() + &p,
+                if c[ra].is_zero() {
+                    continue;
+                }
+                let sa = match s {
+                    Some(s) => c[ra].clone() * s,
+                    None => c[ra].clone(),
+                };
+                let m = if s.is_some() { &mut support } else { &mut rest };
+                for (b, &rb) in rows.iter().enumerate().skip(a) {
+                    if !c[rb].is_zero() {
+                        m[a][b] = m[a][b].clone() + &(sa.clone() * &c[rb]);
                     }
+                }
+            }
+        }
+        for m in [&mut support, &mut rest] {
+            for a in 0..r {
+                for b in 0..a {
+                    m[a][b] = m[b][a].clone();
                 }
             }
         }
