@@ -115,13 +115,20 @@ impl<const W: usize> Stream<W> {
         Stats::bump(&self.stats.exact_values);
         let s = self.solver.solve(v.r as usize, v.basis()).expect("a basis");
         let d = self.prep.radicand;
+        let zero = num_bigint::BigInt::from(0);
         let den: F = crate::exact::surd_value(&s.den, d);
         (0..v.len as usize)
             .map(|t| {
                 let j = v.idx[t];
                 let (m, w) = self.prep.kappa_exact(j as usize);
+                let n = &s.num[v.pos[t] as usize];
+                if n.b == zero && s.den.b == zero {
+                    // Rational: κ·N/D = (m·N)/(w·D), reduced once.
+                    let q = polybound_exact::Rational::new(m * &n.a, w * &s.den.a);
+                    return (j, F::from_rational(&q));
+                }
                 let kappa = F::from_rational(&polybound_exact::Rational::new(m, w));
-                let num: F = crate::exact::surd_value(&s.num[v.pos[t] as usize], d);
+                let num: F = crate::exact::surd_value(n, d);
                 (j, kappa * &num / &den)
             })
             .collect()
