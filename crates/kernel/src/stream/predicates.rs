@@ -67,16 +67,27 @@ impl<const W: usize> Stream<W> {
         if u.r != v.r {
             return u.r.cmp(&v.r);
         }
-        if self.same_solution(u, v) {
-            return Ordering::Equal;
-        }
         let (mut p, mut q) = (0usize, 0usize);
         let (lu, lv) = (u.len as usize, v.len as usize);
+        let mut asked = false;
         while p < lu || q < lv {
             let ju = if p < lu { u.idx[p] } else { u32::MAX };
             let jv = if q < lv { v.idx[q] } else { u32::MAX };
             let o = if ju == jv {
-                let o = self.cmp_value(u, p, v, q);
+                let o = match u.y[p].cmp(v.y[q]) {
+                    Some(o) => o,
+                    None => {
+                        // Before the first exact comparison (once: the supports do not
+                        // change), one solution met twice is equal without any.
+                        if !asked {
+                            asked = true;
+                            if self.same_solution(u, v) {
+                                return Ordering::Equal;
+                            }
+                        }
+                        self.exact_cmp(u, p, v, q, false)
+                    }
+                };
                 p += 1;
                 q += 1;
                 o
