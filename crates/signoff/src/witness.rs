@@ -384,6 +384,7 @@ impl<F: OrderedField> SplitGram<F> {
                 continue;
             }
             // The upper triangle (the matrix is symmetric), σ_j·c_a once per row.
+            let m = if s.is_some() { &mut support } else { &mut rest };
             for (a, &ra) in rows.iter().enumerate() {
                 if c[ra].is_zero() {
                     continue;
@@ -392,7 +393,6 @@ impl<F: OrderedField> SplitGram<F> {
                     Some(s) => c[ra].clone() * s,
                     None => c[ra].clone(),
                 };
-                let m = if s.is_some() { &mut support } else { &mut rest };
                 for (b, &rb) in rows.iter().enumerate().skip(a) {
                     if !c[rb].is_zero() {
                         m[a][b] = m[a][b].clone() + &(sa.clone() * &c[rb]);

@@ -5,6 +5,7 @@
 
 use super::{Stats, Stream, Sv};
 use crate::interval::Interval;
+use num_traits::Zero;
 use std::cmp::Ordering;
 
 /// Exact predicates on basic solutions: the filter first, the exact solver where it cannot
@@ -126,14 +127,13 @@ impl<const W: usize> Stream<W> {
         Stats::bump(&self.stats.exact_values);
         let s = self.solver.solve(v.r as usize, v.basis()).expect("a basis");
         let d = self.prep.radicand;
-        let zero = num_bigint::BigInt::from(0);
         let den: F = crate::exact::surd_value(&s.den, d);
         (0..v.len as usize)
             .map(|t| {
                 let j = v.idx[t];
                 let (m, w) = self.prep.kappa_exact(j as usize);
                 let n = &s.num[v.pos[t] as usize];
-                if n.b == zero && s.den.b == zero {
+                if n.b.is_zero() && s.den.b.is_zero() {
                     // Rational: κ·N/D = (m·N)/(w·D), reduced once.
                     let q = polybound_exact::Rational::new(m * &n.a, w * &s.den.a);
                     return (j, F::from_rational(&q));
