@@ -101,7 +101,19 @@ pub struct Solution<F> {
 pub fn minimize_standard<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F]) -> Outcome<F> {
     let n = c.len();
     check_dims(a, b, n);
-    let Some(mut t) = phase_one(a, b, n) else {
+    minimize(a, b, c, Col::identity(n))
+}
+
+/// [`minimize_standard`] over the standard-form columns `cols`, of which `a` and `c` hold
+/// only the stored ones (a column that is the negation of another is read, not stored).
+pub(crate) fn minimize<F: OrderedField>(
+    a: &[Vec<F>],
+    b: &[F],
+    c: &[F],
+    cols: Vec<Col>,
+) -> Outcome<F> {
+    let n = cols.len();
+    let Some(mut t) = phase_one(a, b, cols) else {
         return Outcome::Infeasible;
     };
     // Phase 2 reduced costs from scratch for the current basis: z_j = c_j − Σ_i c_{B(i)} T_ij,
@@ -112,7 +124,7 @@ pub fn minimize_standard<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F]) -> Out
         .chain(std::iter::once(F::zero()))
         .collect();
     for (row, &bv) in t.t.iter().zip(&t.basis) {
-        let cb = &c[bv];
+        let cb = t.value(c, bv);
         if cb.is_zero() {
             continue;
         }
@@ -127,7 +139,7 @@ pub fn minimize_standard<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F]) -> Out
         return Outcome::Unbounded;
     }
     let x = t.point(n);
-    let value = -t.z[n].clone();
+    let value = -t.z[t.width()].clone();
     Outcome::Optimal(Solution {
         x,
         value,
@@ -146,7 +158,7 @@ pub fn minimize_standard<F: OrderedField>(a: &[Vec<F>], b: &[F], c: &[F]) -> Out
 pub fn feasible_point<F: OrderedField>(a: &[Vec<F>], b: &[F]) -> Option<Vec<F>> {
     let n = a.first().map_or(0, Vec::len);
     check_dims(a, b, n);
-    phase_one(a, b, n).map(|t| t.point(n))
+    phase_one(a, b, Col::identity(n)).map(|t| t.point(n))
 }
 
 fn check_dims<F>(a: &[Vec<F>], b: &[F], n: usize) {
@@ -173,28 +185,80 @@ fn take<F: OrderedField>(v: &mut F) -> F {
     std::mem::replace(v, F::zero())
 }
 
+/// Where a standard-form column is stored: column `at` of the tableau, or its negation.
+///
+/// A free variable's column x⁻ is −(its column x⁺) in A, hence in every tableau (each is
+/// B⁻¹ times a column of A, and B⁻¹ is linear), and so is its entry of every reduced-cost
+/// row (c of x⁻ is −c of x⁺). So it is not stored: its entries are read as negations of
+/// x⁺'s. The values, and so every choice of Bland's rule, are those of the tableau that
+/// stores both, with less work on every row the free variables fill (5 % of the
+/// instructions of the planar preload synthesis at 50 contacts).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Col {
+    pub(crate) at: usize,
+    pub(crate) neg: bool,
+}
+
+impl Col {
+    /// Every column stored as itself.
+    fn identity(n: usize) -> Vec<Col> {
+        (0..n).map(|at| Col { at, neg: false }).collect()
+    }
+}
+
 /// A dense simplex tableau in canonical form for `basis`.
 #[derive(Clone, Debug)]
 struct Tableau<F> {
-    /// rows × (cols + 1), row-major; the last entry of each row is the right-hand side.
-    /// Column `basis[i]` is the i-th unit vector.
+    /// rows × (stored columns + 1), row-major; the last entry of each row is the right-hand
+    /// side. Column `basis[i]` is the i-th unit vector.
     t: Vec<Vec<F>>,
-    /// Reduced costs (length cols + 1); the last entry is −(current objective value).
+    /// Reduced costs (stored columns + 1); the last entry is −(current objective value).
     z: Vec<F>,
-    /// The basic column of each row.
+    /// The basic column of each row (a standard-form column).
     basis: Vec<usize>,
     /// Original constraint rows still represented (filled in by phase 1).
     kept_rows: Vec<usize>,
+    /// Where each standard-form column is stored.
+    cols: Vec<Col>,
 }
 
 impl<F: OrderedField> Tableau<F> {
-    fn cols(&self) -> usize {
+    /// The stored columns (the index of the right-hand side).
+    fn width(&self) -> usize {
         self.z.len() - 1
+    }
+
+    /// Entry j (a standard-form column) of a tableau or reduced-cost row.
+    fn value(&self, row: &[F], j: usize) -> F {
+        let c = self.cols[j];
+        if c.neg {
+            -row[c.at].clone()
+        } else {
+            row[c.at].clone()
+        }
+    }
+
+    fn positive(&self, row: &[F], j: usize) -> bool {
+        let c = self.cols[j];
+        if c.neg {
+            row[c.at].is_negative()
+        } else {
+            row[c.at].is_positive()
+        }
+    }
+
+    fn negative(&self, row: &[F], j: usize) -> bool {
+        let c = self.cols[j];
+        if c.neg {
+            row[c.at].is_positive()
+        } else {
+            row[c.at].is_negative()
+        }
     }
 
     /// Pivots column `s` into the basis in row `r` (T_rs must be nonzero).
     fn pivot(&mut self, r: usize, s: usize) {
-        let p = self.t[r][s].clone();
+        let p = self.value(&self.t[r], s);
         debug_assert!(!p.is_zero(), "pivot on a zero entry");
         if p != F::one() {
             for v in self.t[r].iter_mut().filter(|v| !v.is_zero()) {
@@ -208,8 +272,13 @@ impl<F: OrderedField> Tableau<F> {
             .filter(|(_, v)| !v.is_zero())
             .map(|(j, v)| (j, v.clone()))
             .collect();
+        let col = self.cols[s];
         let eliminate = |row: &mut Vec<F>| {
-            let f = row[s].clone();
+            let f = if col.neg {
+                -row[col.at].clone()
+            } else {
+                row[col.at].clone()
+            };
             if f.is_zero() {
                 return;
             }
@@ -239,9 +308,9 @@ impl<F: OrderedField> Tableau<F> {
     /// Bland's choice of the next pivot `(row, column)`; `Ok(None)` at an optimum, `Err(s)`
     /// if entering column `s` has no positive entry (unbounded).
     fn choose(&self) -> Result<Option<(usize, usize)>, usize> {
-        let rhs = self.cols();
+        let rhs = self.width();
         // Smallest-index entering column with a negative reduced cost.
-        let Some(s) = (0..rhs).find(|&j| self.z[j].is_negative()) else {
+        let Some(s) = (0..self.cols.len()).find(|&j| self.negative(&self.z, j)) else {
             return Ok(None);
         };
         // Ratio test over rows with a positive entry in column s; ties go to the smallest
@@ -249,10 +318,10 @@ impl<F: OrderedField> Tableau<F> {
         // no-cycling proof needs both halves to use the same order of the variables.
         let mut leave: Option<(usize, F)> = None;
         for (i, row) in self.t.iter().enumerate() {
-            if !row[s].is_positive() {
+            if !self.positive(row, s) {
                 continue;
             }
-            let ratio = row[rhs].clone() / &row[s];
+            let ratio = row[rhs].clone() / &self.value(row, s);
             let better = match &leave {
                 None => true,
                 Some((k, best)) => match ratio.cmp(best) {
@@ -273,7 +342,7 @@ impl<F: OrderedField> Tableau<F> {
 
     /// The basic solution, in the first `n` columns.
     fn point(&self, n: usize) -> Vec<F> {
-        let rhs = self.cols();
+        let rhs = self.width();
         let mut x = vec![F::zero(); n];
         for (row, &bv) in self.t.iter().zip(&self.basis) {
             if bv < n {
@@ -284,18 +353,20 @@ impl<F: OrderedField> Tableau<F> {
     }
 }
 
-/// Phase 1. Returns a feasible tableau over the `n` real columns (redundant rows dropped,
-/// `z` left for the caller to set), or `None` if infeasible.
+/// Phase 1. Returns a feasible tableau over the real columns `cols` (redundant rows dropped,
+/// `z` left for the caller to set), or `None` if infeasible. `a` holds the stored columns.
 ///
 /// Artificial variables are not stored as columns: the artificial of original row k has
 /// index n + k and appears only in `basis`. Once one leaves the basis it is not allowed back,
 /// so its column is never needed. That is sound: fixing a nonbasic artificial at 0 keeps
 /// the current basis feasible and keeps the phase-1 optimum 0 when the LP is feasible, and
 /// Bland's rule cannot cycle between the finitely many such removals.
-fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], n: usize) -> Option<Tableau<F>> {
+fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], cols: Vec<Col>) -> Option<Tableau<F>> {
     let m = a.len();
+    let n = cols.len();
+    let width = cols.iter().map(|c| c.at + 1).max().unwrap_or(0);
     // Rows with bᵢ < 0 are negated so that x = 0 with artificials |b| is feasible.
-    let mut t: Vec<Vec<F>> = a
+    let t: Vec<Vec<F>> = a
         .iter()
         .zip(b)
         .map(|(row, bi)| {
@@ -310,23 +381,30 @@ fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], n: usize) -> Option<Tableau
     // can be basic in row i from the start, after scaling the row: its value bᵢ/a_ij ≥ 0.
     // Rows without one get an artificial. For the general form (≤ rows with b ≥ 0) this
     // skips phase 1 entirely instead of spending a pivot per row on it.
-    let mut basis: Vec<usize> = (n..n + m).collect();
+    let mut tab = Tableau {
+        t,
+        z: Vec::new(),
+        basis: (n..n + m).collect(),
+        kept_rows: (0..m).collect(),
+        cols,
+    };
     for j in 0..n {
-        let mut nz = (0..m).filter(|&i| !t[i][j].is_zero());
+        let at = tab.cols[j].at;
+        let mut nz = (0..m).filter(|&i| !tab.t[i][at].is_zero());
         if let (Some(i), None) = (nz.next(), nz.next()) {
-            if basis[i] >= n && t[i][j].is_positive() {
-                let p = t[i][j].clone();
-                for v in t[i].iter_mut().filter(|v| !v.is_zero()) {
+            if tab.basis[i] >= n && tab.positive(&tab.t[i], j) {
+                let p = tab.value(&tab.t[i], j);
+                for v in tab.t[i].iter_mut().filter(|v| !v.is_zero()) {
                     *v = take(v) / &p;
                 }
-                basis[i] = j;
+                tab.basis[i] = j;
             }
         }
     }
     // Phase 1 objective: minimize the sum of the artificials. Its reduced costs at this
     // basis: z_j = −Σ_{artificial rows} T_ij for a real column j, z_rhs = −Σ_{artificial rows} bᵢ.
-    let mut z = vec![F::zero(); n + 1];
-    for (row, &bv) in t.iter().zip(&basis) {
+    let mut z = vec![F::zero(); width + 1];
+    for (row, &bv) in tab.t.iter().zip(&tab.basis) {
         if bv < n {
             continue;
         }
@@ -336,17 +414,12 @@ fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], n: usize) -> Option<Tableau
             }
         }
     }
-    let mut tab = Tableau {
-        t,
-        z,
-        basis,
-        kept_rows: (0..m).collect(),
-    };
+    tab.z = z;
     // The phase-1 objective is bounded below by 0, so "unbounded" cannot happen here.
     if tab.run().is_err() {
         unreachable!("phase 1 of the simplex is bounded below by zero");
     }
-    if tab.z[n].is_negative() {
+    if tab.z[width].is_negative() {
         return None; // the minimum of Σ artificials is positive
     }
     // Drive the artificials (all at value 0 now) out of the basis. Pivoting on any nonzero
@@ -361,7 +434,7 @@ fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], n: usize) -> Option<Tableau
                 return false;
             }
             debug_assert_eq!(tab.basis[r], n + r);
-            match (0..n).find(|&j| !tab.t[r][j].is_zero()) {
+            match (0..n).find(|&j| !tab.t[r][tab.cols[j].at].is_zero()) {
                 Some(j) => {
                     tab.pivot(r, j);
                     false
@@ -375,7 +448,7 @@ fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], n: usize) -> Option<Tableau
     let mut keep = redundant.iter().map(|d| !d);
     tab.basis.retain(|_| keep.next().unwrap_or(true));
     tab.kept_rows = (0..m).filter(|&k| !redundant[k]).collect();
-    tab.z = vec![F::zero(); n + 1];
+    tab.z = vec![F::zero(); width + 1];
     Some(tab)
 }
 
@@ -422,6 +495,7 @@ mod tests {
             z,
             basis: vec![3, 2],
             kept_rows: vec![0, 1],
+            cols: Col::identity(4),
         };
         assert_eq!(tab.choose(), Ok(Some((1, 0))));
         // A negative reduced cost over a column with no positive entry: unbounded.
@@ -431,6 +505,7 @@ mod tests {
             z: vec![i(-1), i(0), i(0)],
             basis: vec![1],
             kept_rows: vec![0],
+            cols: Col::identity(2),
         };
         assert_eq!(tab.choose(), Err(0));
         let tab = Tableau {
@@ -458,8 +533,9 @@ mod tests {
             z,
             basis: vec![0, 1, 2],
             kept_rows: vec![0, 1, 2],
+            cols: Col::identity(7),
         };
-        let rhs = tab.cols();
+        let rhs = tab.width();
         let mut seen = vec![tab.basis.clone()];
         for _ in 0..6 {
             let s = (0..rhs)

@@ -1,6 +1,6 @@
-//! The general form: a builder that converts to standard form for [`minimize_standard`].
+//! The general form: a builder that converts to the standard form of [`minimize_standard`] (a free variable's x⁻ column read as a negation, not stored).
 
-use crate::{minimize_standard, OrderedField, Outcome, Solution};
+use crate::{minimize, Col, OrderedField, Outcome, Solution};
 
 /// The relation of a constraint row to its right-hand side.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -108,35 +108,34 @@ impl<F: OrderedField> Problem<F> {
     /// sense (the maximum, for [`Sense::Maximize`]).
     pub fn solve(&self) -> Outcome<F> {
         let nv = self.num_vars;
-        // Column of xᵢ⁻ for each free variable.
-        let mut neg_col = vec![None; nv];
-        let mut ncols = nv;
-        for (i, slot) in neg_col.iter_mut().enumerate() {
-            if self.free[i] {
-                *slot = Some(ncols);
-                ncols += 1;
-            }
-        }
-        let first_slack = ncols;
-        ncols += self
+        let slacks = self
             .rows
             .iter()
             .filter(|(_, rel, _)| *rel != Relation::Eq)
             .count();
+        // The standard-form columns: the variables, then xᵢ⁻ = −xᵢ⁺'s column per free
+        // variable (read as a negation, not stored), then the slacks.
+        let mut cols: Vec<Col> = (0..nv).map(|at| Col { at, neg: false }).collect();
+        let mut neg_col = vec![None; nv];
+        for i in 0..nv {
+            if self.free[i] {
+                neg_col[i] = Some(cols.len());
+                cols.push(Col { at: i, neg: true });
+            }
+        }
+        cols.extend((nv..nv + slacks).map(|at| Col { at, neg: false }));
+        let stored = nv + slacks;
 
-        // Writes coefficient v of variable i into a dense standard-form row.
+        // Adds coefficient v of variable i to a dense stored row.
         let put = |row: &mut Vec<F>, i: usize, v: &F| {
             row[i] = std::mem::replace(&mut row[i], F::zero()) + v;
-            if let Some(k) = neg_col[i] {
-                row[k] = std::mem::replace(&mut row[k], F::zero()) - v;
-            }
         };
 
         let mut a = Vec::with_capacity(self.rows.len());
         let mut b = Vec::with_capacity(self.rows.len());
-        let mut slack = first_slack;
+        let mut slack = nv;
         for (coeffs, rel, rhs) in &self.rows {
-            let mut row = vec![F::zero(); ncols];
+            let mut row = vec![F::zero(); stored];
             for (i, v) in coeffs {
                 put(&mut row, *i, v);
             }
@@ -152,7 +151,7 @@ impl<F: OrderedField> Problem<F> {
             b.push(rhs.clone());
         }
         // Maximize c·x = −minimize (−c)·x.
-        let mut c = vec![F::zero(); ncols];
+        let mut c = vec![F::zero(); stored];
         for (i, v) in &self.objective {
             let v = match self.sense {
                 Sense::Minimize => v.clone(),
@@ -161,7 +160,7 @@ impl<F: OrderedField> Problem<F> {
             put(&mut c, *i, &v);
         }
 
-        match minimize_standard(&a, &b, &c) {
+        match minimize(&a, &b, &c, cols) {
             Outcome::Optimal(s) => {
                 let x = (0..nv)
                     .map(|i| match neg_col[i] {

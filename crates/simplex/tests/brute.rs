@@ -186,6 +186,56 @@ fn convert(
     (a, b, c, cols)
 }
 
+/// The general problem in the crate's own standard-form layout (the variables, one xᵢ⁻
+/// per free variable, the slacks), every column stored: the tableau before free variables'
+/// negative columns were read as negations instead of stored.
+#[allow(clippy::type_complexity)]
+fn crate_layout(
+    g: &General,
+) -> (
+    Vec<Vec<Rational>>,
+    Vec<Rational>,
+    Vec<Rational>,
+    Vec<Option<usize>>,
+) {
+    let (free, rows, obj, maximize) = g;
+    let nv = free.len();
+    let mut neg = vec![None; nv];
+    let mut n = nv;
+    for (i, &f) in free.iter().enumerate() {
+        if f {
+            neg[i] = Some(n);
+            n += 1;
+        }
+    }
+    n += rows.iter().filter(|(_, rel, _)| *rel != 1).count();
+    let put = |row: &mut Vec<Rational>, i: usize, v: i64| {
+        row[i] = r(v);
+        if let Some(k) = neg[i] {
+            row[k] = r(-v);
+        }
+    };
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let mut slack = n - rows.iter().filter(|(_, rel, _)| *rel != 1).count();
+    for (coeffs, rel, rhs) in rows {
+        let mut row = vec![r(0); n];
+        for (i, &v) in coeffs.iter().enumerate() {
+            put(&mut row, i, v);
+        }
+        if *rel != 1 {
+            row[slack] = r(if *rel == 0 { 1 } else { -1 });
+            slack += 1;
+        }
+        a.push(row);
+        b.push(r(*rhs));
+    }
+    let mut c = vec![r(0); n];
+    for (i, &v) in obj.iter().enumerate() {
+        put(&mut c, i, if *maximize { -v } else { v });
+    }
+    (a, b, c, neg)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(512))]
 
@@ -235,6 +285,39 @@ proptest! {
                 prop_assert!(ok, "row {:?} {} {} violated by {:?}", coeffs, rel, rhs, s.x);
             }
             prop_assert_eq!(dot(&ints::<Rational>(obj), &s.x), s.value.clone());
+        }
+    }
+    /// Reading a free variable's x⁻ column as the negation of x⁺'s changes no choice of
+    /// Bland's rule: the same basis, rows, point and value as the tableau that stores
+    /// every column (the same pivots on the same values).
+    #[test]
+    fn negated_columns_pivot_as_stored_ones(g in general()) {
+        let (free, rows, obj, maximize) = &g;
+        let mut p = Problem::new(free.len());
+        for (i, &f) in free.iter().enumerate() {
+            if f { p.set_free(i); }
+        }
+        for (coeffs, rel, rhs) in rows {
+            p.add_constraint(coeffs.iter().enumerate().map(|(i, &v)| (i, r(v))).collect(), relation(*rel), r(*rhs));
+        }
+        let sense = if *maximize { Sense::Maximize } else { Sense::Minimize };
+        p.set_objective(sense, obj.iter().enumerate().map(|(i, &v)| (i, r(v))).collect());
+        let (a, b, c, neg) = crate_layout(&g);
+        match (p.solve(), minimize_standard(&a, &b, &c)) {
+            (Outcome::Optimal(got), Outcome::Optimal(all)) => {
+                prop_assert_eq!(&got.basis, &all.basis);
+                prop_assert_eq!(&got.rows, &all.rows);
+                let value = if *maximize { -all.value.clone() } else { all.value.clone() };
+                prop_assert_eq!(&got.value, &value);
+                for (i, x) in got.x.iter().enumerate() {
+                    let want = match neg[i] {
+                        Some(k) => all.x[i].clone() - &all.x[k],
+                        None => all.x[i].clone(),
+                    };
+                    prop_assert_eq!(x, &want);
+                }
+            }
+            (got, all) => prop_assert_eq!(summary(&got), summary(&all)),
         }
     }
 }
