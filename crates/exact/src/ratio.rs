@@ -14,25 +14,95 @@
 //! which spends O(n²) on such a pair; [`gcd`] takes remainders (Euclid, one division
 //! O(n·m) per step) while the lengths differ and finishes in machine words when the
 //! numbers fit.
+//!
+//! Nothing is allocated for a gcd with an operand of one word (the remainder of the other
+//! is read from its digits in place) or of two operands of at most two words (Stein's
+//! algorithm in `u128`), and a gcd of one word divides digit by digit; a gcd of 1 leaves
+//! its operands borrowed, not copied. These are the common cases of exact tableaux and
+//! solutions: on the planar preload synthesis at 50 contacts this took 38 % of the
+//! instructions off the integer ring and halved the time on the 4-decimal one
+//! (docs/performance.md).
 
 use num_bigint::{BigInt, BigUint};
 use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::{One, Signed, Zero};
+use num_traits::{Signed, Zero};
 
 /// gcd(|a|, |b|) (0 when both are 0), as `num_integer` gives it.
 pub fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
-    let (mut x, mut y): (BigUint, BigUint) = (a.magnitude().clone(), b.magnitude().clone());
+    match factor(a, b) {
+        Factor::Word(w) => BigInt::from(w),
+        Factor::Long(g) => g,
+    }
+}
+
+/// A gcd as the operations use it: a word (most of them, often 1) or a long integer.
+enum Factor {
+    Word(u64),
+    Long(BigInt),
+}
+
+impl Factor {
+    fn of_u128(g: u128) -> Factor {
+        match u64::try_from(g) {
+            Ok(w) => Factor::Word(w),
+            Err(_) => Factor::Long(BigInt::from(g)),
+        }
+    }
+
+    fn is_one(&self) -> bool {
+        matches!(self, Factor::Word(1))
+    }
+
+    /// v / self (an exact division; self ≠ 0), or `None` when self is 1 (v stays as it
+    /// is). A word divides digit by digit.
+    fn cut(&self, v: &BigInt) -> Option<BigInt> {
+        debug_assert!(
+            !matches!(self, Factor::Word(0)),
+            "a gcd of zeros divides nothing"
+        );
+        match self {
+            Factor::Word(1) => None,
+            Factor::Word(w) => Some(v / *w),
+            Factor::Long(g) => Some(v / g),
+        }
+    }
+}
+
+/// gcd(|a|, |b|) as a [`Factor`].
+fn factor(a: &BigInt, b: &BigInt) -> Factor {
+    let (ma, mb) = (a.magnitude(), b.magnitude());
+    // An operand of one word (the common case: a short denominator): one remainder of the
+    // other by it, read from the digits in place, then words. No copy of either operand.
+    for (long, short) in [(ma, mb), (mb, ma)] {
+        if let Some(s) = u64_of(short) {
+            return if s == 0 {
+                match u64_of(long) {
+                    Some(w) => Factor::Word(w),
+                    None => Factor::Long(BigInt::from(long.clone())),
+                }
+            } else {
+                Factor::Word(gcd_u64(s, rem_u64(long, s)))
+            };
+        }
+    }
+    if let (Some(p), Some(q)) = (u128_of(ma), u128_of(mb)) {
+        return Factor::of_u128(gcd_u128(p, q));
+    }
+    let (mut x, mut y): (BigUint, BigUint) = (ma.clone(), mb.clone());
     if x < y {
         std::mem::swap(&mut x, &mut y);
     }
     loop {
-        if y.is_zero() {
-            return BigInt::from(x);
+        if let (Some(p), Some(q)) = (u128_of(&x), u128_of(&y)) {
+            return Factor::of_u128(gcd_u128(p, q));
         }
         if let Some(small) = u64_of(&y) {
-            let r = u64_of(&(&x % &y)).expect("a remainder below a word");
-            return BigInt::from(gcd_u64(small, r));
+            return if small == 0 {
+                Factor::Long(BigInt::from(x))
+            } else {
+                Factor::Word(gcd_u64(small, rem_u64(&x, small)))
+            };
         }
         if x.bits() > y.bits() {
             // Euclid's step (measured faster here than Stein's from one bit of difference
@@ -42,18 +112,69 @@ pub fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
             y = r;
         } else {
             // Equal lengths: Stein's algorithm, which needs no division.
-            return BigInt::from(x.gcd(&y));
+            let g = x.gcd(&y);
+            return match u64_of(&g) {
+                Some(w) => Factor::Word(w),
+                None => Factor::Long(BigInt::from(g)),
+            };
         }
     }
 }
 
+/// gcd(|t|, g) for a gcd g of earlier operands.
+fn factor_with(t: &BigInt, g: &Factor) -> Factor {
+    match g {
+        Factor::Word(w) if *w != 0 => Factor::Word(gcd_u64(*w, rem_u64(t.magnitude(), *w))),
+        Factor::Word(_) => factor(t, &BigInt::zero()),
+        Factor::Long(g) => factor(t, g),
+    }
+}
+
+/// x as one word, if it fits (without allocating).
 fn u64_of(x: &BigUint) -> Option<u64> {
-    let d = x.to_u64_digits();
-    match d.len() {
-        0 => Some(0),
-        1 => Some(d[0]),
+    let mut d = x.iter_u64_digits();
+    match (d.next(), d.next()) {
+        (None, _) => Some(0),
+        (Some(w), None) => Some(w),
         _ => None,
     }
+}
+
+/// x as two words, if it fits (without allocating).
+fn u128_of(x: &BigUint) -> Option<u128> {
+    let mut d = x.iter_u64_digits();
+    match (d.next(), d.next(), d.next()) {
+        (None, _, _) => Some(0),
+        (Some(w), None, _) => Some(w as u128),
+        (Some(lo), Some(hi), None) => Some(((hi as u128) << 64) | lo as u128),
+        _ => None,
+    }
+}
+
+/// Stein's binary gcd in two words.
+fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    if a == 0 || b == 0 {
+        return a | b;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+/// x mod s (s ≠ 0), digit by digit from the most significant (without allocating).
+fn rem_u64(x: &BigUint, s: u64) -> u64 {
+    x.iter_u64_digits().rev().fold(0u64, |r, w| {
+        ((((r as u128) << 64) | w as u128) % s as u128) as u64
+    })
 }
 
 fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
@@ -68,18 +189,15 @@ pub fn mul(x: &BigRational, y: &BigRational) -> BigRational {
     if x.is_zero() || y.is_zero() {
         return BigRational::zero();
     }
-    let g1 = gcd(x.numer(), y.denom());
-    let g2 = gcd(y.numer(), x.denom());
-    let (n1, d2) = if g1.is_one() {
-        (x.numer().clone(), y.denom().clone())
-    } else {
-        (x.numer() / &g1, y.denom() / &g1)
-    };
-    let (n2, d1) = if g2.is_one() {
-        (y.numer().clone(), x.denom().clone())
-    } else {
-        (y.numer() / &g2, x.denom() / &g2)
-    };
+    let g1 = factor(x.numer(), y.denom());
+    let g2 = factor(y.numer(), x.denom());
+    // Borrow the operands a gcd of 1 leaves as they are (the common case).
+    let (n1, d2) = (g1.cut(x.numer()), g1.cut(y.denom()));
+    let (n2, d1) = (g2.cut(y.numer()), g2.cut(x.denom()));
+    let n1 = n1.as_ref().unwrap_or(x.numer());
+    let d2 = d2.as_ref().unwrap_or(y.denom());
+    let n2 = n2.as_ref().unwrap_or(y.numer());
+    let d1 = d1.as_ref().unwrap_or(x.denom());
     BigRational::new_raw(n1 * n2, d1 * d2)
 }
 
@@ -93,22 +211,20 @@ pub fn add(x: &BigRational, y: &BigRational) -> BigRational {
     }
     let (a, b) = (x.numer(), x.denom());
     let (c, d) = (y.numer(), y.denom());
-    let g = gcd(b, d);
+    let g = factor(b, d);
     if g.is_one() {
         // gcd(ad + cb, bd) = 1 when gcd(a, b) = gcd(c, d) = gcd(b, d) = 1.
         return BigRational::new_raw(a * d + c * b, b * d);
     }
-    let bg = b / &g;
-    let t: BigInt = a * (d / &g) + c * &bg;
+    let bg = g.cut(b).expect("g is not 1");
+    let t: BigInt = a * g.cut(d).expect("g is not 1") + c * &bg;
     if t.is_zero() {
         return BigRational::zero();
     }
-    let g2 = gcd(&t, &g);
-    if g2.is_one() {
-        BigRational::new_raw(t, bg * d)
-    } else {
-        BigRational::new_raw(t / &g2, bg * (d / g2))
-    }
+    let g2 = factor_with(&t, &g);
+    let d2 = g2.cut(d);
+    let den = bg * d2.as_ref().unwrap_or(d);
+    BigRational::new_raw(g2.cut(&t).unwrap_or(t), den)
 }
 
 /// x − a·b, reduced: the update of a simplex tableau entry.
@@ -120,13 +236,24 @@ pub fn sub_mul(x: &BigRational, a: &BigRational, b: &BigRational) -> BigRational
     add(x, &-p)
 }
 
-/// x / y (y ≠ 0), reduced.
+/// x / y (y ≠ 0), reduced: x · (1/y) as [`mul`] computes it (the same gcds, of the
+/// numerators and of the denominators), without building 1/y.
 pub fn div(x: &BigRational, y: &BigRational) -> BigRational {
     assert!(!y.is_zero(), "division by zero");
-    let inv = if y.numer().is_negative() {
-        BigRational::new_raw(-y.denom().clone(), -y.numer().clone())
+    if x.is_zero() {
+        return BigRational::zero();
+    }
+    let (a, b) = (x.numer(), x.denom());
+    let (c, d) = (y.numer(), y.denom());
+    let g1 = factor(a, c);
+    let g2 = factor(d, b);
+    let (a1, c1) = (g1.cut(a), g1.cut(c));
+    let (d1, b1) = (g2.cut(d), g2.cut(b));
+    let num = a1.as_ref().unwrap_or(a) * d1.as_ref().unwrap_or(d);
+    let den = b1.as_ref().unwrap_or(b) * c1.as_ref().unwrap_or(c);
+    if den.is_negative() {
+        BigRational::new_raw(-num, -den)
     } else {
-        BigRational::new_raw(y.denom().clone(), y.numer().clone())
-    };
-    mul(x, &inv)
+        BigRational::new_raw(num, den)
+    }
 }

@@ -82,4 +82,30 @@ fn cancelling_and_zero_cases() {
         ratio::gcd(&-big.clone(), &BigInt::from(-8)),
         BigInt::from(4)
     );
+    // The one- and two-word paths at their edges: operands of exactly one word
+    // (u64::MAX), of just two (2^64, 2^64 + 1), of exactly two (u128::MAX, 2^127) and of
+    // just three (3·u128::MAX), against num_integer's gcd.
+    let w = BigInt::from(u64::MAX);
+    let two = BigInt::from(1u128 << 64);
+    for (a, b) in [
+        (w.clone(), two.clone()),
+        (&two * BigInt::from(6), &w * BigInt::from(3)),
+        (&two + BigInt::from(1), w.clone()),
+        (&big * &w, w.clone()),
+        (-(&big * BigInt::from(5)), BigInt::from(u64::MAX - 4)),
+        (BigInt::from(u128::MAX), BigInt::from(u128::MAX / 5 * 3)),
+        (BigInt::from(1u128 << 127), BigInt::from(3u128 << 100)),
+        (
+            BigInt::from(u128::MAX) * BigInt::from(3),
+            BigInt::from(u128::MAX),
+        ),
+        (
+            BigInt::from(u128::MAX) * BigInt::from(6),
+            &two * BigInt::from(9),
+        ),
+    ] {
+        let g = num_integer::Integer::gcd(&a, &b);
+        assert_eq!(ratio::gcd(&a, &b), g);
+        assert_eq!(ratio::gcd(&b, &a), g);
+    }
 }
