@@ -96,6 +96,10 @@ pub trait OrderedField:
     fn sub_mul(self, a: &Self, b: &Self) -> Self {
         self - a.clone() * b
     }
+    /// self + a·b (a dot product's step); fields may compute it with less work.
+    fn add_mul(self, a: &Self, b: &Self) -> Self {
+        self + a.clone() * b
+    }
     /// self / p for p ≠ 0; fields may compute it with less work.
     fn div_by(self, p: &Self) -> Self {
         self / p

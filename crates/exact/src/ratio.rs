@@ -10,10 +10,12 @@
 //! g₂ = gcd(t, g) the sum is (t/g₂) / ((b/g)(d/g₂)).
 //!
 //! Most of these gcds pair a long integer with a short one (a huge numerator with a
-//! small denominator). `num_integer`'s gcd of big integers is Stein's binary algorithm,
-//! which spends O(n²) on such a pair; [`gcd`] takes remainders (Euclid, one division
-//! O(n·m) per step) while the lengths differ and finishes in machine words when the
-//! numbers fit.
+//! small denominator). `num_integer`'s gcd of big integers is Stein's binary algorithm:
+//! a shift and a subtraction of the whole numbers per bit. [`gcd`] takes Lehmer's steps
+//! instead (Knuth, §4.5.2, Algorithm L): Euclid's quotients from the leading 63 bits,
+//! applied to the full numbers once per run of certain quotients; a full division
+//! (Euclid, O(n·m)) when the leading bits decide none (lengths far apart); machine words
+//! when the numbers fit.
 //!
 //! Nothing is allocated for a gcd with an operand of one word (the remainder of the other
 //! is read from its digits in place) or of two operands of at most two words (Stein's
@@ -24,7 +26,6 @@
 //! (docs/performance.md).
 
 use num_bigint::{BigInt, BigUint};
-use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
@@ -104,20 +105,58 @@ fn factor(a: &BigInt, b: &BigInt) -> Factor {
                 Factor::Word(gcd_u64(small, rem_u64(&x, small)))
             };
         }
-        if x.bits() > y.bits() {
-            // Euclid's step (measured faster here than Stein's from one bit of difference
-            // on: preload synthesis at k = 30 on 4-decimal data, 4.2 s → 3.6 s).
-            let r = &x % &y;
-            x = y;
-            y = r;
-        } else {
-            // Equal lengths: Stein's algorithm, which needs no division.
-            let g = x.gcd(&y);
-            return match u64_of(&g) {
-                Some(w) => Factor::Word(w),
-                None => Factor::Long(BigInt::from(g)),
-            };
+        lehmer_step(&mut x, &mut y);
+    }
+}
+
+/// One step of Lehmer's gcd (Knuth, TAOCP vol. 2, §4.5.2, Algorithm L) on x ≥ y > 2^64:
+/// Euclid's quotients taken from the leading 63 bits of x (and the same bits of y) while
+/// they are certain (both bounds give the same quotient), applied to the full numbers as
+/// one 2×2 matrix; one full division step when no quotient is certain. The matrix is a
+/// product of [[0, 1], [1, −q]], so it has determinant ±1 and keeps gcd(x, y) whatever
+/// the quotients; Knuth's condition makes them Euclid's, so both results are ≥ 0 and
+/// smaller. Cofactors stay below 2^63 in magnitude; every product fits an i128.
+fn lehmer_step(x: &mut BigUint, y: &mut BigUint) {
+    let shift = x.bits().saturating_sub(63);
+    let (mut u, mut v) = (top(x, shift) as i128, top(y, shift) as i128);
+    let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
+    while v + c > 0 && v + d > 0 {
+        let q = (u + a) / (v + c);
+        if q != (u + b) / (v + d) {
+            break;
         }
+        (a, c) = (c, a - q * c);
+        (b, d) = (d, b - q * d);
+        (u, v) = (v, u - q * v);
+    }
+    if b == 0 {
+        let r = &*x % &*y;
+        *x = std::mem::replace(y, r);
+        return;
+    }
+    let (xi, yi) = (
+        BigInt::from(std::mem::take(x)),
+        BigInt::from(std::mem::take(y)),
+    );
+    let nx = &xi * BigInt::from(a) + &yi * BigInt::from(b);
+    let ny = xi * BigInt::from(c) + yi * BigInt::from(d);
+    *x = nx.into_parts().1;
+    *y = ny.into_parts().1;
+    if *x < *y {
+        std::mem::swap(x, y);
+    }
+}
+
+/// ⌊v / 2^shift⌋ for v < 2^(shift + 64), read from the digits.
+fn top(v: &BigUint, shift: u64) -> u64 {
+    let (word, bit) = ((shift / 64) as usize, (shift % 64) as u32);
+    let mut d = v.iter_u64_digits().skip(word);
+    let lo = d.next().unwrap_or(0);
+    let hi = d.next().unwrap_or(0);
+    if bit == 0 {
+        lo
+    } else {
+        (lo >> bit) | (hi << (64 - bit))
     }
 }
 
@@ -225,6 +264,30 @@ pub fn add(x: &BigRational, y: &BigRational) -> BigRational {
     let d2 = g2.cut(d);
     let den = bg * d2.as_ref().unwrap_or(d);
     BigRational::new_raw(g2.cut(&t).unwrap_or(t), den)
+}
+
+/// n/d (d ≠ 0) in lowest terms with a positive denominator: `BigRational::new(n, d)`,
+/// reduced by this module's gcd.
+pub fn new(n: BigInt, d: BigInt) -> BigRational {
+    assert!(!d.is_zero(), "denominator == 0");
+    if n.is_zero() {
+        return BigRational::zero();
+    }
+    let g = factor(&n, &d);
+    let (n, d) = match (g.cut(&n), g.cut(&d)) {
+        (Some(n), Some(d)) => (n, d),
+        _ => (n, d),
+    };
+    if d.is_negative() {
+        BigRational::new_raw(-n, -d)
+    } else {
+        BigRational::new_raw(n, d)
+    }
+}
+
+/// x + a·b, reduced (a dot product's step).
+pub fn add_mul(x: &BigRational, a: &BigRational, b: &BigRational) -> BigRational {
+    add(x, &mul(a, b))
 }
 
 /// x − a·b, reduced: the update of a simplex tableau entry.

@@ -50,6 +50,9 @@ impl OrderedField for BigRational {
     fn sub_mul(self, a: &Self, b: &Self) -> Self {
         crate::ratio::sub_mul(&self, a, b)
     }
+    fn add_mul(self, a: &Self, b: &Self) -> Self {
+        crate::ratio::add_mul(&self, a, b)
+    }
     fn div_by(self, p: &Self) -> Self {
         crate::ratio::div(&self, p)
     }

@@ -37,6 +37,13 @@ proptest! {
         prop_assert_eq!(ratio::mul(&x, &y), &x * &y);
         prop_assert_eq!(ratio::add(&x, &y), &x + &y);
         prop_assert_eq!(ratio::sub_mul(&x, &y, &z), &x - &y * &z);
+        prop_assert_eq!(ratio::add_mul(&x, &y, &z), &x + &y * &z);
+        prop_assert_eq!(x.clone().add_mul(&y, &z), &x + &y * &z);
+        // n/d from unreduced parts of either sign, as BigRational::new reduces them.
+        let (n, d) = (x.numer() * z.denom(), -(y.denom() * z.numer()));
+        if !num_traits::Zero::is_zero(&d) {
+            prop_assert_eq!(ratio::new(n.clone(), d.clone()), BigRational::new(n, d));
+        }
         if !num_traits::Zero::is_zero(&y) {
             prop_assert_eq!(ratio::div(&x, &y), &x / &y);
             prop_assert_eq!(x.clone().div_by(&y), &x / &y);
@@ -57,6 +64,24 @@ proptest! {
         prop_assert_eq!(ratio::gcd(&a, &b), num_integer::Integer::gcd(&a, &b));
         prop_assert_eq!(ratio::gcd(&b, &a), num_integer::Integer::gcd(&a, &b));
         prop_assert_eq!(ratio::gcd(&a, y.denom()), num_integer::Integer::gcd(&a, y.denom()));
+    }
+
+    /// Long operands of similar lengths (Lehmer's steps) with a long common factor, and of
+    /// different lengths (division steps), against num_integer's gcd.
+    #[test]
+    fn long_gcds_agree_with_num_integer(
+        x in prop::collection::vec(any::<u64>(), 1..8),
+        y in prop::collection::vec(any::<u64>(), 1..8),
+        f in prop::collection::vec(any::<u64>(), 0..4),
+        neg in any::<bool>(),
+    ) {
+        let big = |d: &[u64]| d.iter().rev().fold(BigInt::from(0), |acc, w| (acc << 64) + BigInt::from(*w));
+        let g = big(&f) + BigInt::from(1);
+        let (a, b) = (big(&x) * &g, big(&y) * &g);
+        let a = if neg { -a } else { a };
+        let want = num_integer::Integer::gcd(&a, &b);
+        prop_assert_eq!(ratio::gcd(&a, &b), want.clone());
+        prop_assert_eq!(ratio::gcd(&b, &a), want);
     }
 
     #[test]

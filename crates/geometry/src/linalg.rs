@@ -133,7 +133,7 @@ pub fn solve_integer(m: Vec<Vec<BigInt>>) -> Option<Vec<BigRational>> {
     let (x, d) = solve_integer_unreduced(m)?;
     Some(
         x.into_iter()
-            .map(|xi| BigRational::new(xi, d.clone()))
+            .map(|xi| polybound_exact::ratio::new(xi, d.clone()))
             .collect(),
     )
 }

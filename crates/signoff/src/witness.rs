@@ -175,7 +175,7 @@ pub fn stiffness_witness<F: OrderedField, const W: usize>(
 fn dot<F: OrderedField, const W: usize>(c: &[F; W], p: &[F; W]) -> F {
     c.iter().zip(p).fold(
         F::zero(),
-        |s, (a, b)| if a.is_zero() { s } else { s + a.clone() * b },
+        |s, (a, b)| if a.is_zero() { s } else { s.add_mul(a, b) },
     )
 }
 
@@ -366,7 +366,7 @@ impl IntegerGram {
     fn response(&self, j: usize, (x, d): &(Vec<BigInt>, BigInt), sigma: &Rational) -> Rational {
         let (c, l) = &self.columns[j];
         let dot = c.iter().zip(x).fold(BigInt::from(0), |s, (a, b)| s + a * b);
-        Rational::new(-(sigma.numer() * dot), sigma.denom() * l * d)
+        polybound_exact::ratio::new(-(sigma.numer() * dot), sigma.denom() * l * d)
     }
 }
 

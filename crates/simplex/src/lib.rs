@@ -130,7 +130,7 @@ pub(crate) fn minimize<F: OrderedField>(
         }
         for (zj, tij) in z.iter_mut().zip(row) {
             if !tij.is_zero() {
-                *zj = take(zj) - cb.clone() * tij;
+                *zj = take(zj).sub_mul(&cb, tij);
             }
         }
     }
@@ -321,7 +321,7 @@ impl<F: OrderedField> Tableau<F> {
             if !self.positive(row, s) {
                 continue;
             }
-            let ratio = row[rhs].clone() / &self.value(row, s);
+            let ratio = row[rhs].clone().div_by(&self.value(row, s));
             let better = match &leave {
                 None => true,
                 Some((k, best)) => match ratio.cmp(best) {
@@ -395,7 +395,7 @@ fn phase_one<F: OrderedField>(a: &[Vec<F>], b: &[F], cols: Vec<Col>) -> Option<T
             if tab.basis[i] >= n && tab.positive(&tab.t[i], j) {
                 let p = tab.value(&tab.t[i], j);
                 for v in tab.t[i].iter_mut().filter(|v| !v.is_zero()) {
-                    *v = take(v) / &p;
+                    *v = take(v).div_by(&p);
                 }
                 tab.basis[i] = j;
             }

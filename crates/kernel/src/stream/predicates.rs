@@ -135,10 +135,10 @@ impl<const W: usize> Stream<W> {
                 let n = &s.num[v.pos[t] as usize];
                 if n.b.is_zero() && s.den.b.is_zero() {
                     // Rational: κ·N/D = (m·N)/(w·D), reduced once.
-                    let q = polybound_exact::Rational::new(m * &n.a, w * &s.den.a);
+                    let q = polybound_exact::ratio::new(m * &n.a, w * &s.den.a);
                     return (j, F::from_rational(&q));
                 }
-                let kappa = F::from_rational(&polybound_exact::Rational::new(m, w));
+                let kappa = F::from_rational(&polybound_exact::ratio::new(m, w));
                 let num: F = crate::exact::surd_value(n, d);
                 (j, kappa * &num / &den)
             })
