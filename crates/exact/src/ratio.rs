@@ -21,9 +21,9 @@
 //! is read from its digits in place) or of two operands of at most two words (Stein's
 //! algorithm in `u128`), and a gcd of one word divides digit by digit; a gcd of 1 leaves
 //! its operands borrowed, not copied. These are the common cases of exact tableaux and
-//! solutions: on the planar preload synthesis at 50 contacts this took 38 % of the
-//! instructions off the integer ring and halved the time on the 4-decimal one
-//! (docs/performance.md).
+//! solutions: with Lehmer's steps, the planar preload synthesis takes 39 % fewer
+//! instructions on the integer ring at 50 contacts and 64 % fewer on the 4-decimal ring
+//! at 20 (docs/performance.md, "Cheaper exact arithmetic").
 
 use num_bigint::{BigInt, BigUint};
 use num_rational::BigRational;
