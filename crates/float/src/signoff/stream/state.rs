@@ -37,6 +37,17 @@ pub(super) struct Low {
 }
 
 impl Low {
+    /// Whether a candidate with this slack can enter the list. When it cannot, records
+    /// what [`Low::insert`] would (the truncation), so that the caller need not build it.
+    #[inline]
+    pub(super) fn admits(&mut self, slack: f64) -> bool {
+        if self.list.len() == LOW && slack > self.list[LOW - 1].slack {
+            self.truncated = true;
+            return false;
+        }
+        true
+    }
+
     pub(super) fn insert(&mut self, c: Cand) {
         if self.list.len() == LOW && c.slack > self.list[LOW - 1].slack {
             self.truncated = true;
@@ -175,13 +186,15 @@ impl State {
                     continue;
                 }
                 self.fails += 1;
-                let class = (q != Inequality::Normal) as usize;
-                self.worst[i][class].insert(Cand {
-                    slack: s,
-                    v: *v,
-                    q: qi as u8,
-                    force: [ft, fnn],
-                });
+                let low = &mut self.worst[i][(q != Inequality::Normal) as usize];
+                if low.admits(s) {
+                    low.insert(Cand {
+                        slack: s,
+                        v: *v,
+                        q: qi as u8,
+                        force: [ft, fnn],
+                    });
+                }
             }
             // preload scale
             for (qi, q) in Inequality::ALL.into_iter().enumerate() {
