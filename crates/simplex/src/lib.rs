@@ -238,22 +238,23 @@ impl<F: OrderedField> Tableau<F> {
         }
     }
 
-    fn positive(&self, row: &[F], j: usize) -> bool {
+    /// The sign of entry j (a standard-form column) of a row.
+    fn sign(&self, row: &[F], j: usize) -> std::cmp::Ordering {
         let c = self.cols[j];
+        let s = row[c.at].sign();
         if c.neg {
-            row[c.at].is_negative()
+            s.reverse()
         } else {
-            row[c.at].is_positive()
+            s
         }
     }
 
+    fn positive(&self, row: &[F], j: usize) -> bool {
+        self.sign(row, j).is_gt()
+    }
+
     fn negative(&self, row: &[F], j: usize) -> bool {
-        let c = self.cols[j];
-        if c.neg {
-            row[c.at].is_positive()
-        } else {
-            row[c.at].is_negative()
-        }
+        self.sign(row, j).is_lt()
     }
 
     /// Pivots column `s` into the basis in row `r` (T_rs must be nonzero).

@@ -136,6 +136,68 @@ fn relation(r: u8) -> Relation {
     [Relation::Le, Relation::Eq, Relation::Ge][r as usize]
 }
 
+/// The general problem as a [`Problem`].
+fn problem(g: &General) -> Problem<Rational> {
+    let (free, rows, obj, maximize) = g;
+    let mut p = Problem::new(free.len());
+    for (i, &f) in free.iter().enumerate() {
+        if f {
+            p.set_free(i);
+        }
+    }
+    for (coeffs, rel, rhs) in rows {
+        let row = coeffs.iter().enumerate().map(|(i, &v)| (i, r(v))).collect();
+        p.add_constraint(row, relation(*rel), r(*rhs));
+    }
+    let sense = if *maximize {
+        Sense::Maximize
+    } else {
+        Sense::Minimize
+    };
+    p.set_objective(
+        sense,
+        obj.iter().enumerate().map(|(i, &v)| (i, r(v))).collect(),
+    );
+    p
+}
+
+/// The rows, right-hand sides and minimisation costs of the general problem in n columns:
+/// xᵢ⁺ at `cols[i].0`, xᵢ⁻ (if free) at `cols[i].1`, the slacks from `first_slack` on.
+#[allow(clippy::type_complexity)]
+fn fill(
+    g: &General,
+    cols: &[(usize, Option<usize>)],
+    first_slack: usize,
+    n: usize,
+) -> (Vec<Vec<Rational>>, Vec<Rational>, Vec<Rational>) {
+    let (_, rows, obj, maximize) = g;
+    let put = |row: &mut Vec<Rational>, i: usize, v: i64| {
+        row[cols[i].0] = r(v);
+        if let Some(k) = cols[i].1 {
+            row[k] = r(-v);
+        }
+    };
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let mut s = first_slack;
+    for (coeffs, rel, rhs) in rows {
+        let mut row = vec![r(0); n];
+        for (i, &v) in coeffs.iter().enumerate() {
+            put(&mut row, i, v);
+        }
+        if *rel != 1 {
+            row[s] = r(if *rel == 0 { 1 } else { -1 });
+            s += 1;
+        }
+        a.push(row);
+        b.push(r(*rhs));
+    }
+    let mut c = vec![r(0); n];
+    for (i, &v) in obj.iter().enumerate() {
+        put(&mut c, i, if *maximize { -v } else { v });
+    }
+    (a, b, c)
+}
+
 /// The general problem converted to standard form by hand, in a layout different from the
 /// crate's: slacks first, then each variable followed directly by its negative part when
 /// free. Returns (A, b, c of the minimization, column of xᵢ⁺ and of xᵢ⁻).
@@ -148,7 +210,7 @@ fn convert(
     Vec<Rational>,
     Vec<(usize, Option<usize>)>,
 ) {
-    let (free, rows, obj, maximize) = g;
+    let (free, rows, _, _) = g;
     let slacks = rows.iter().filter(|(_, rel, _)| *rel != 1).count();
     let mut cols = Vec::new();
     let mut next = slacks;
@@ -157,32 +219,7 @@ fn convert(
         next += if f { 2 } else { 1 };
     }
     let n = next;
-    let mut a = Vec::new();
-    let mut b = Vec::new();
-    let mut s = 0;
-    for (coeffs, rel, rhs) in rows {
-        let mut row = vec![r(0); n];
-        for (i, &v) in coeffs.iter().enumerate() {
-            row[cols[i].0] = r(v);
-            if let Some(k) = cols[i].1 {
-                row[k] = r(-v);
-            }
-        }
-        if *rel != 1 {
-            row[s] = r(if *rel == 0 { 1 } else { -1 });
-            s += 1;
-        }
-        a.push(row);
-        b.push(r(*rhs));
-    }
-    let mut c = vec![r(0); n];
-    for (i, &v) in obj.iter().enumerate() {
-        let v = if *maximize { -v } else { v };
-        c[cols[i].0] = r(v);
-        if let Some(k) = cols[i].1 {
-            c[k] = r(-v);
-        }
-    }
+    let (a, b, c) = fill(g, &cols, 0, n);
     (a, b, c, cols)
 }
 
@@ -198,7 +235,7 @@ fn crate_layout(
     Vec<Rational>,
     Vec<Option<usize>>,
 ) {
-    let (free, rows, obj, maximize) = g;
+    let (free, rows, _, _) = g;
     let nv = free.len();
     let mut neg = vec![None; nv];
     let mut n = nv;
@@ -208,31 +245,10 @@ fn crate_layout(
             n += 1;
         }
     }
+    let first_slack = n;
     n += rows.iter().filter(|(_, rel, _)| *rel != 1).count();
-    let put = |row: &mut Vec<Rational>, i: usize, v: i64| {
-        row[i] = r(v);
-        if let Some(k) = neg[i] {
-            row[k] = r(-v);
-        }
-    };
-    let (mut a, mut b) = (Vec::new(), Vec::new());
-    let mut slack = n - rows.iter().filter(|(_, rel, _)| *rel != 1).count();
-    for (coeffs, rel, rhs) in rows {
-        let mut row = vec![r(0); n];
-        for (i, &v) in coeffs.iter().enumerate() {
-            put(&mut row, i, v);
-        }
-        if *rel != 1 {
-            row[slack] = r(if *rel == 0 { 1 } else { -1 });
-            slack += 1;
-        }
-        a.push(row);
-        b.push(r(*rhs));
-    }
-    let mut c = vec![r(0); n];
-    for (i, &v) in obj.iter().enumerate() {
-        put(&mut c, i, if *maximize { -v } else { v });
-    }
+    let cols: Vec<(usize, Option<usize>)> = neg.iter().enumerate().map(|(i, k)| (i, *k)).collect();
+    let (a, b, c) = fill(g, &cols, first_slack, n);
     (a, b, c, neg)
 }
 
@@ -249,16 +265,7 @@ proptest! {
     fn problem_matches_hand_conversion(g in general()) {
         let (free, rows, obj, maximize) = &g;
         let nv = free.len();
-        let mut p = Problem::new(nv);
-        for (i, &f) in free.iter().enumerate() {
-            if f { p.set_free(i); }
-        }
-        for (coeffs, rel, rhs) in rows {
-            p.add_constraint(coeffs.iter().enumerate().map(|(i, &v)| (i, r(v))).collect(), relation(*rel), r(*rhs));
-        }
-        let sense = if *maximize { Sense::Maximize } else { Sense::Minimize };
-        p.set_objective(sense, obj.iter().enumerate().map(|(i, &v)| (i, r(v))).collect());
-        let got = p.solve();
+        let got = problem(&g).solve();
 
         let (a, b, c, _) = convert(&g);
         let standard = minimize_standard(&a, &b, &c);
@@ -287,27 +294,19 @@ proptest! {
             prop_assert_eq!(dot(&ints::<Rational>(obj), &s.x), s.value.clone());
         }
     }
+
     /// Reading a free variable's x⁻ column as the negation of x⁺'s changes no choice of
     /// Bland's rule: the same basis, rows, point and value as the tableau that stores
     /// every column (the same pivots on the same values).
     #[test]
     fn negated_columns_pivot_as_stored_ones(g in general()) {
-        let (free, rows, obj, maximize) = &g;
-        let mut p = Problem::new(free.len());
-        for (i, &f) in free.iter().enumerate() {
-            if f { p.set_free(i); }
-        }
-        for (coeffs, rel, rhs) in rows {
-            p.add_constraint(coeffs.iter().enumerate().map(|(i, &v)| (i, r(v))).collect(), relation(*rel), r(*rhs));
-        }
-        let sense = if *maximize { Sense::Maximize } else { Sense::Minimize };
-        p.set_objective(sense, obj.iter().enumerate().map(|(i, &v)| (i, r(v))).collect());
+        let maximize = g.3;
         let (a, b, c, neg) = crate_layout(&g);
-        match (p.solve(), minimize_standard(&a, &b, &c)) {
+        match (problem(&g).solve(), minimize_standard(&a, &b, &c)) {
             (Outcome::Optimal(got), Outcome::Optimal(all)) => {
                 prop_assert_eq!(&got.basis, &all.basis);
                 prop_assert_eq!(&got.rows, &all.rows);
-                let value = if *maximize { -all.value.clone() } else { all.value.clone() };
+                let value = if maximize { -all.value.clone() } else { all.value.clone() };
                 prop_assert_eq!(&got.value, &value);
                 for (i, x) in got.x.iter().enumerate() {
                     let want = match neg[i] {
