@@ -160,23 +160,17 @@ fn top(v: &BigUint, shift: u64) -> u64 {
     }
 }
 
-/// gcd(|t|, g) for a gcd g of earlier operands.
+/// gcd(|t|, g) for a gcd g ≠ 0 of earlier operands (of denominators, in [`add`]).
 fn factor_with(t: &BigInt, g: &Factor) -> Factor {
     match g {
-        Factor::Word(w) if *w != 0 => Factor::Word(gcd_u64(*w, rem_u64(t.magnitude(), *w))),
-        Factor::Word(_) => factor(t, &BigInt::zero()),
+        Factor::Word(w) => Factor::Word(gcd_u64(*w, rem_u64(t.magnitude(), *w))),
         Factor::Long(g) => factor(t, g),
     }
 }
 
 /// x as one word, if it fits (without allocating).
 fn u64_of(x: &BigUint) -> Option<u64> {
-    let mut d = x.iter_u64_digits();
-    match (d.next(), d.next()) {
-        (None, _) => Some(0),
-        (Some(w), None) => Some(w),
-        _ => None,
-    }
+    u128_of(x).and_then(|v| u64::try_from(v).ok())
 }
 
 /// x as two words, if it fits (without allocating).

@@ -395,7 +395,7 @@ impl<F: OrderedField> SplitGram<F> {
                 };
                 for (b, &rb) in rows.iter().enumerate().skip(a) {
                     if !c[rb].is_zero() {
-                        m[a][b] = m[a][b].clone() + &(sa.clone() * &c[rb]);
+                        m[a][b] = std::mem::replace(&mut m[a][b], F::zero()).add_mul(&sa, &c[rb]);
                     }
                 }
             }

@@ -1,4 +1,5 @@
-//! The general form: a builder that converts to the standard form of [`minimize_standard`] (a free variable's x⁻ column read as a negation, not stored).
+//! The general form: a builder that converts to the standard form of
+//! [`minimize_standard`] (a free variable's x⁻ column read as a negation, not stored).
 
 use crate::{minimize, Col, OrderedField, Outcome, Solution};
 
