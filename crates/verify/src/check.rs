@@ -3,6 +3,7 @@
 //! certificate — `wrench_vertex`, `contact`, `…_at`, `witness.vertex` — are 1-based).
 
 use crate::linalg::{cramer2, cramer3, rank};
+use crate::shared::{complete, invalid, same_wrench_vertices, show, verdict, Problem};
 use crate::{Unreadable, Verdict};
 use polybound_exact::{parse_value, OrderedField, Quadratic, Rational};
 use polybound_model::report::Certificate;
@@ -21,15 +22,6 @@ pub struct Summary {
     pub min_preload_scale: Option<String>,
 }
 
-enum Problem {
-    Unreadable(String),
-    Invalid(String),
-}
-
-fn invalid<T>(msg: impl Into<String>) -> Result<T, Problem> {
-    Err(Problem::Invalid(msg.into()))
-}
-
 pub fn certificate(c: &Certificate) -> Result<Verdict, Unreadable> {
     let text = serde_json::to_string(&c.input).expect("a JSON value serializes");
     let grasp = match parse_grasp(&text) {
@@ -44,11 +36,7 @@ pub fn certificate(c: &Certificate) -> Result<Verdict, Unreadable> {
         None => in_field::<Rational>(c, &grasp),
         Some(_) => in_field::<Quadratic>(c, &grasp),
     };
-    match result {
-        Ok(s) => Ok(Verdict::Valid(s)),
-        Err(Problem::Invalid(m)) => Ok(Verdict::Invalid(m)),
-        Err(Problem::Unreadable(m)) => Err(Unreadable(m)),
-    }
+    verdict(result)
 }
 
 /// A value of the certificate, in the field `F`. Computed values may be longer than any
@@ -77,16 +65,6 @@ fn nums<F: OrderedField>(v: &[String], len: usize, field: &str) -> Result<Vec<F>
         .enumerate()
         .map(|(i, s)| num(s, &format!("{field}[{i}]")))
         .collect()
-}
-
-fn show<F: OrderedField>(v: &[F]) -> String {
-    format!(
-        "({})",
-        v.iter()
-            .map(|x| x.exact_string())
-            .collect::<Vec<_>>()
-            .join(", ")
-    )
 }
 
 /// Ḡ by columns: t_i = (n_y, −n_x) then n_i; column of v at p is (v_x, v_y, p_x v_y − p_y v_x).
@@ -168,27 +146,6 @@ fn basic<F: OrderedField>(cols: &[[F; 3]], b: &[usize], w: &[F; 3]) -> Option<Re
     }
     let back = apply(cols, &y);
     Some(if back == mw { Ok(y) } else { Err(()) })
-}
-
-/// Calls `f` on every r-subset of 0..n (r = 2 or 3), in lexicographic order, without
-/// materialising them; stops at the first `Err`.
-fn each_subset<E>(
-    n: usize,
-    r: usize,
-    mut f: impl FnMut(&[usize]) -> Result<(), E>,
-) -> Result<(), E> {
-    for a in 0..n {
-        for b in a + 1..n {
-            if r == 2 {
-                f(&[a, b])?;
-                continue;
-            }
-            for c in b + 1..n {
-                f(&[a, b, c])?;
-            }
-        }
-    }
-    Ok(())
 }
 
 /// The three closed-cone slacks of (f_t, f_n) with friction μ, in the order and with the
@@ -278,28 +235,14 @@ fn in_field<F: OrderedField>(c: &Certificate, g: &Grasp<Quadratic>) -> Result<Su
     }
 
     // Wrench vertices: the same set, each listed once.
-    let ws = wrench_vertices(&gf.wrench);
-    let mut listed_ws: Vec<[F; 3]> = Vec::new();
-    for (i, w) in c.wrench_vertices.iter().enumerate() {
-        let v = nums::<F>(w, 3, &format!("wrench_vertices[{i}]"))?;
-        let v: [F; 3] = [v[0].clone(), v[1].clone(), v[2].clone()];
-        if !ws.contains(&v) {
-            return invalid(format!(
-                "wrench_vertices[{i}]: {} is not a vertex of the input's wrench set",
-                show(&v)
-            ));
-        }
-        if listed_ws.contains(&v) {
-            return invalid(format!("wrench_vertices[{i}]: listed twice"));
-        }
-        listed_ws.push(v);
-    }
-    if let Some(w) = ws.iter().find(|w| !listed_ws.contains(w)) {
-        return invalid(format!(
-            "wrench_vertices: the wrench set's vertex {} is missing",
-            show(w)
-        ));
-    }
+    let listed_ws = same_wrench_vertices(
+        c.wrench_vertices.iter().enumerate().map(|(i, w)| {
+            let v = nums::<F>(w, 3, &format!("wrench_vertices[{i}]"))?;
+            Ok([v[0].clone(), v[1].clone(), v[2].clone()])
+        }),
+        &wrench_vertices(&gf.wrench),
+        "input",
+    )?;
 
     // Listed vertices re-solved from their bases.
     let mut listed: Vec<Vec<F>> = Vec::with_capacity(c.vertices.len());
@@ -364,35 +307,10 @@ fn in_field<F: OrderedField>(c: &Certificate, g: &Grasp<Quadratic>) -> Result<Su
     }
 
     // Completeness: every basis at every wrench vertex gives a listed vertex.
-    let mut bases = 0;
-    for (r, w) in listed_ws.iter().enumerate() {
-        each_subset(n, rk, |b| match basic(&cols, b, w) {
-            None => Ok(()),
-            Some(Err(())) => invalid(format!(
-                "wrench_vertices[{r}]: {} cannot be balanced by the contacts",
-                show(w)
-            )),
-            Some(Ok(y)) => {
-                bases += 1;
-                if by_wrench[r].contains_key(&y) {
-                    Ok(())
-                } else {
-                    invalid(format!(
-                        "vertices: missing the vertex {} (basis {} at wrench vertex {})",
-                        show(&y),
-                        b.iter()
-                            .map(|&j| labels[j].as_str())
-                            .collect::<Vec<_>>()
-                            .join(", "),
-                        r + 1
-                    ))
-                }
-            }
-        })?;
-        if by_wrench[r].is_empty() {
-            return invalid(format!("vertices: none listed for wrench vertex {}", r + 1));
-        }
-    }
+    let all: Vec<usize> = (0..n).collect();
+    let bases = complete(&listed_ws, &all, rk, &labels, &by_wrench, |b, w| {
+        basic(&cols, b, w)
+    })?;
 
     // Extremes.
     if c.contacts.len() != k {

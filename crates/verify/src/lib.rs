@@ -17,6 +17,7 @@
 
 mod check;
 mod linalg;
+mod shared;
 pub mod spatial;
 
 pub use check::Summary;

@@ -3,28 +3,17 @@
 //! vertex re-solved from its basis, completeness over all bases, the extremes, the verdict and
 //! the witness.
 
-use super::bases::each_subset;
 use super::cones::slacks;
 use super::linalg::{apply, basic, columns, dot, rank};
 use super::parse::{
     array, get, index, num, nums, read_directions, read_grasp, text, vec6, Cone, Grasp,
 };
-use super::{invalid, Problem};
 use crate::check::Summary;
+use crate::shared::{complete, invalid, same_wrench_vertices, show, Problem};
 use polybound_exact::OrderedField;
 use serde_json::Value;
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
-
-fn show<F: OrderedField>(v: &[F]) -> String {
-    format!(
-        "({})",
-        v.iter()
-            .map(|x| x.exact_string())
-            .collect::<Vec<_>>()
-            .join(", ")
-    )
-}
 
 pub(super) fn in_field<F: OrderedField>(c: &Value, d: Option<u64>) -> Result<Summary, Problem> {
     let g: Grasp<F> = read_grasp(get(c, "grasp", "")?, d)?;
@@ -111,29 +100,14 @@ pub(super) fn in_field<F: OrderedField>(c: &Value, d: Option<u64>) -> Result<Sum
     }
 
     // Wrench vertices: the same set, each once.
-    let mut ws: Vec<[F; 6]> = Vec::new();
-    for (i, w) in array(get(c, "wrench_vertices", "")?, "wrench_vertices")?
-        .iter()
-        .enumerate()
-    {
-        let v: [F; 6] = vec6(w, d, &format!("wrench_vertices[{i}]"))?;
-        if !g.wrench_vertices.contains(&v) {
-            return invalid(format!(
-                "wrench_vertices[{i}]: {} is not a vertex of the grasp's wrench set",
-                show(&v)
-            ));
-        }
-        if ws.contains(&v) {
-            return invalid(format!("wrench_vertices[{i}]: listed twice"));
-        }
-        ws.push(v);
-    }
-    if let Some(w) = g.wrench_vertices.iter().find(|w| !ws.contains(w)) {
-        return invalid(format!(
-            "wrench_vertices: the wrench set's vertex {} is missing",
-            show(w)
-        ));
-    }
+    let ws = same_wrench_vertices(
+        array(get(c, "wrench_vertices", "")?, "wrench_vertices")?
+            .iter()
+            .enumerate()
+            .map(|(i, w)| vec6(w, d, &format!("wrench_vertices[{i}]"))),
+        &g.wrench_vertices,
+        "grasp",
+    )?;
 
     // Listed vertices, re-solved from their bases.
     let mut listed: Vec<Vec<F>> = Vec::new();
@@ -202,35 +176,9 @@ pub(super) fn in_field<F: OrderedField>(c: &Value, d: Option<u64>) -> Result<Sum
 
     // Completeness: every basis at every wrench vertex gives a listed vertex.
     let usable: Vec<usize> = (0..n).filter(|&j| active[j]).collect();
-    let mut bases = 0usize;
-    for (r, w) in ws.iter().enumerate() {
-        each_subset(&usable, rk, |b| match basic(&cols, b, w) {
-            None => Ok(()),
-            Some(Err(())) => invalid(format!(
-                "wrench_vertices[{r}]: {} cannot be balanced by the contacts",
-                show(w)
-            )),
-            Some(Ok(y)) => {
-                bases += 1;
-                if by_wrench[r].contains_key(&y) {
-                    Ok(())
-                } else {
-                    invalid(format!(
-                        "vertices: missing the vertex {} (basis {} at wrench vertex {})",
-                        show(&y),
-                        b.iter()
-                            .map(|&j| labels[j].as_str())
-                            .collect::<Vec<_>>()
-                            .join(", "),
-                        r + 1
-                    ))
-                }
-            }
-        })?;
-        if by_wrench[r].is_empty() {
-            return invalid(format!("vertices: none listed for wrench vertex {}", r + 1));
-        }
-    }
+    let bases = complete(&ws, &usable, rk, &labels, &by_wrench, |b, w| {
+        basic(&cols, b, w)
+    })?;
 
     // Extremes: min Δα_n and max |Δf_t|² per contact, attained at the stated vertices.
     let ext = array(get(c, "contacts", "")?, "contacts")?;

@@ -23,11 +23,10 @@
 //!
 //! Files: `parse` (the certificate reader: header, embedded grasp, pyramid directions),
 //! `linalg` (the exact linear algebra: columns, Bareiss elimination, rank, basic solutions),
-//! `bases` (the enumeration of r-subsets), `cones` (the cone signs and slacks) and `check`
-//! (the re-check itself, steps 1–6 above); here: the entry points and the two kinds of
-//! problem.
+//! `cones` (the cone signs and slacks) and `check` (the re-check itself, steps 1–6 above);
+//! here: the entry points. The enumeration of bases, the wrench-vertex and completeness
+//! checks and the two kinds of problem are the planar verifier's (`crate::shared`).
 
-mod bases;
 mod check;
 mod cones;
 mod linalg;
@@ -43,7 +42,7 @@ use serde_json::Value;
 #[cfg(test)]
 use {
     crate::check::Summary,
-    bases::each_subset,
+    crate::shared::each_subset,
     cones::{sign_root, sign_two_roots},
     linalg::{basic, rank},
     polybound_exact::{parse_value, OrderedField},
@@ -80,24 +79,7 @@ pub fn verify3_value(c: &Value) -> Result<Verdict, Unreadable> {
         None => in_field::<Rational>(c, None),
         Some(d) => in_field::<Quadratic>(c, Some(d)),
     });
-    match result {
-        Ok(s) => Ok(Verdict::Valid(s)),
-        Err(Problem::Invalid(m)) => Ok(Verdict::Invalid(m)),
-        Err(Problem::Unreadable(m)) => Err(Unreadable(m)),
-    }
-}
-
-enum Problem {
-    Unreadable(String),
-    Invalid(String),
-}
-
-fn invalid<T>(msg: impl Into<String>) -> Result<T, Problem> {
-    Err(Problem::Invalid(msg.into()))
-}
-
-fn unreadable<T>(msg: impl Into<String>) -> Result<T, Problem> {
-    Err(Problem::Unreadable(msg.into()))
+    crate::shared::verdict(result)
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@
 //! numbers (`polybound-exact`'s grammar) the checks share.
 
 use super::linalg::{cross, dot};
-use super::{invalid, unreadable, Problem};
+use crate::shared::{invalid, unreadable, Problem};
 use polybound_exact::{parse_value, OrderedField};
 use serde_json::Value;
 
