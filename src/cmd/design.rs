@@ -6,7 +6,6 @@ use super::read_text;
 use crate::render::plot::{write_picture, Format};
 use polybound_core::design::{check_inputs, search, DesignOptions};
 use polybound_core::design_report::{certificate, report, winner};
-use polybound_core::Objective;
 use polybound_model::design::{parse_design, MAX_EXHAUSTIVE_LAYOUTS};
 use std::path::PathBuf;
 
@@ -55,10 +54,7 @@ pub fn run(a: DesignArgs) -> Result<u8, String> {
         return Err(at("--top: must be at least 1".into()));
     }
     let opts = DesignOptions {
-        objective: match a.objective {
-            ObjectiveArg::Max => Objective::Max,
-            ObjectiveArg::Sum => Objective::Sum,
-        },
+        objective: a.objective.into(),
         top: a.top,
         heuristic: a.heuristic,
     };

@@ -19,6 +19,15 @@ pub enum ObjectiveArg {
     Sum,
 }
 
+impl From<ObjectiveArg> for Objective {
+    fn from(o: ObjectiveArg) -> Self {
+        match o {
+            ObjectiveArg::Max => Objective::Max,
+            ObjectiveArg::Sum => Objective::Sum,
+        }
+    }
+}
+
 #[derive(clap::Args, Debug)]
 pub struct PreloadArgs {
     #[command(flatten)]
@@ -52,10 +61,7 @@ pub fn run(a: PreloadArgs) -> Result<u8, String> {
     };
     let opts = PreloadOptions {
         engine: a.common.engine.engine(),
-        objective: match a.objective {
-            ObjectiveArg::Max => Objective::Max,
-            ObjectiveArg::Sum => Objective::Sum,
-        },
+        objective: a.objective.into(),
         generic: a.route == RouteArg::Generic,
     };
     if opts.engine == Engine::Float {
@@ -102,13 +108,12 @@ fn run3(
     g: &polybound_model::spatial::Grasp3<polybound_exact::Quadratic>,
 ) -> Result<u8, String> {
     let file = &a.common.file;
-    let objective = match a.objective {
-        ObjectiveArg::Max => polybound_signoff::spatial::synthesis::Objective::Max,
-        ObjectiveArg::Sum => polybound_signoff::spatial::synthesis::Objective::Sum,
-    };
-    let out =
-        polybound_core::spatial_preload::preload_report3(g, a.common.engine.engine(), objective)
-            .map_err(core_err(file))?;
+    let out = polybound_core::spatial_preload::preload_report3(
+        g,
+        a.common.engine.engine(),
+        a.objective.into(),
+    )
+    .map_err(core_err(file))?;
     if out.optimal_passes == Some(false) {
         return Err(format!(
             "{}: internal: the synthesised preload fails the sign-off; please report this file",

@@ -259,11 +259,8 @@ fn spatial<F: OrderedField + Send + Sync>(
         .collect::<Result<_, _>>()?;
     let eval = |l: &Layout3<F>| objective_of3(l, opts.objective);
     let reason = |l: &[usize]| -> Result<String, CoreError> {
-        let r = crate::spatial_preload::preload_report3(
-            &g.select(l),
-            Engine::Exact,
-            opts.objective.into(),
-        )?;
+        let r =
+            crate::spatial_preload::preload_report3(&g.select(l), Engine::Exact, opts.objective)?;
         Ok(r.report.optimal.reason.unwrap_or_default())
     };
     two_pass(layouts, &bounded, opts, eval, reason)

@@ -74,11 +74,8 @@ pub fn winner(d: &Design, l: &[usize], objective: Objective) -> Result<Winner, C
                 .unzip()
         }
         AnyGrasp::Spatial(g) => {
-            let r = crate::spatial_preload::preload_report3(
-                &g.select(l),
-                Engine::Exact,
-                objective.into(),
-            )?;
+            let r =
+                crate::spatial_preload::preload_report3(&g.select(l), Engine::Exact, objective)?;
             let p = r.report.optimal.preload.unwrap_or_default();
             p.into_iter()
                 .zip(l)

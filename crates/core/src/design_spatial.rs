@@ -143,5 +143,5 @@ pub fn objective_of3<F: OrderedField>(l: &Layout3<F>, objective: Objective) -> O
         Ok(None) => requirements(&p, &set_vertices(&l.grasp, &l.wrenches).ok()?),
         Err(_) => return None, // pass 1 found the wrenches balanced
     };
-    crate::lp::optimal_value(&optimum_problem(&p, &req, objective.into())).0
+    crate::lp::optimal_value(&optimum_problem(&p, &req, objective)).0
 }

@@ -11,6 +11,10 @@
 //! When the LP is infeasible no equilibrium preload lies strictly inside every cone (else a
 //! large multiple of it would do), so the hypothesis of Lemma 5.1 fails; a deletion filter
 //! then names a minimal set of contacts whose cone constraints conflict.
+//!
+//! The LP, its margin LP and the deletion filter are written once for both dimensions
+//! (`PreloadLp`); the three-dimensional synthesis (`spatial::synthesis`) builds the same
+//! LP with three variables per contact and a linear cone's rows.
 
 use crate::cones::Inequality;
 use crate::vertices::Vertex;
@@ -88,81 +92,154 @@ fn slack_row<F: OrderedField>(q: Inequality, i: usize, mu: &F) -> Vec<(usize, F)
     }
 }
 
-fn equilibrium<F: OrderedField>(lp: &mut Problem<F>, g: &GraspMatrix<F>) {
-    for r in 0..3 {
-        let row = g
-            .columns
+/// The synthesis LP of either dimension. The variables are f0 (`per` per contact, the
+/// normal component last), then the bound m of the max objective; all free. The rows, in
+/// this order: `equilibrium` (each = 0), the cone rows of each active contact (each ≥ its
+/// requirement), then the objective's (m ≥ f0_n per contact for `Max`, m = 0 for `Sum`).
+pub(crate) struct PreloadLp<F> {
+    /// Variables per contact.
+    pub(crate) per: usize,
+    /// Sparse rows whose value must be 0.
+    pub(crate) equilibrium: Vec<Vec<(usize, F)>>,
+    /// Per contact, its cone rows (sparse over f0), in the order of its requirements.
+    pub(crate) cones: Vec<Vec<Vec<(usize, F)>>>,
+}
+
+impl<F: OrderedField> PreloadLp<F> {
+    /// The planar LP: Ḡ's three rows and each contact's three [`Inequality`] rows.
+    fn planar(g: &GraspMatrix<F>, friction: &[F]) -> Self {
+        let equilibrium = (0..3)
+            .map(|r| {
+                g.columns
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, c)| !c[r].is_zero())
+                    .map(|(j, c)| (j, c[r].clone()))
+                    .collect()
+            })
+            .collect();
+        let cones = friction
             .iter()
             .enumerate()
-            .filter(|(_, c)| !c[r].is_zero())
-            .map(|(j, c)| (j, c[r].clone()))
+            .map(|(i, mu)| Inequality::ALL.map(|q| slack_row(q, i, mu)).to_vec())
             .collect();
-        lp.add_constraint(row, Relation::Eq, F::zero());
-    }
-}
-
-/// The LP over f0 (and t) with the cone rows of the contacts in `active`; without an
-/// objective, a feasibility problem.
-fn preload_lp<F: OrderedField>(
-    g: &GraspMatrix<F>,
-    friction: &[F],
-    req: &[[F; 3]],
-    active: &[usize],
-    objective: Option<Objective>,
-) -> Problem<F> {
-    let n = g.dim();
-    let mut lp = Problem::new(n + 1);
-    for v in 0..=n {
-        lp.set_free(v);
-    }
-    equilibrium(&mut lp, g);
-    for &i in active {
-        for (q, rhs) in Inequality::ALL.iter().zip(&req[i]) {
-            lp.add_constraint(slack_row(*q, i, &friction[i]), Relation::Ge, rhs.clone());
+        PreloadLp {
+            per: 2,
+            equilibrium,
+            cones,
         }
     }
-    match objective {
-        None => {}
-        Some(Objective::Max) => {
-            for i in 0..friction.len() {
-                lp.add_constraint(
-                    vec![(n, F::one()), (2 * i + 1, -F::one())],
-                    Relation::Ge,
-                    F::zero(),
-                );
+
+    fn dim(&self) -> usize {
+        self.per * self.cones.len()
+    }
+
+    /// The normal component of contact i's preload.
+    fn normal(&self, i: usize) -> usize {
+        self.per * i + self.per - 1
+    }
+
+    fn free_with_equilibrium(&self) -> Problem<F> {
+        let n = self.dim();
+        let mut lp = Problem::new(n + 1);
+        for v in 0..=n {
+            lp.set_free(v);
+        }
+        for row in &self.equilibrium {
+            lp.add_constraint(row.clone(), Relation::Eq, F::zero());
+        }
+        lp
+    }
+
+    /// The LP with the cone rows of the contacts in `active`; without an objective, a
+    /// feasibility problem.
+    pub(crate) fn problem<R: AsRef<[F]>>(
+        &self,
+        req: &[R],
+        active: &[usize],
+        objective: Option<Objective>,
+    ) -> Problem<F> {
+        let n = self.dim();
+        let k = self.cones.len();
+        let mut lp = self.free_with_equilibrium();
+        for &i in active {
+            for (row, rhs) in self.cones[i].iter().zip(req[i].as_ref()) {
+                lp.add_constraint(row.clone(), Relation::Ge, rhs.clone());
             }
-            lp.set_objective(Sense::Minimize, vec![(n, F::one())]);
         }
-        Some(Objective::Sum) => {
-            lp.add_constraint(vec![(n, F::one())], Relation::Eq, F::zero());
-            let c = (0..friction.len()).map(|i| (2 * i + 1, F::one())).collect();
-            lp.set_objective(Sense::Minimize, c);
+        match objective {
+            None => {}
+            Some(Objective::Max) => {
+                for i in 0..k {
+                    lp.add_constraint(
+                        vec![(n, F::one()), (self.normal(i), -F::one())],
+                        Relation::Ge,
+                        F::zero(),
+                    );
+                }
+                lp.set_objective(Sense::Minimize, vec![(n, F::one())]);
+            }
+            Some(Objective::Sum) => {
+                lp.add_constraint(vec![(n, F::one())], Relation::Eq, F::zero());
+                let c = (0..k).map(|i| (self.normal(i), F::one())).collect();
+                lp.set_objective(Sense::Minimize, c);
+            }
         }
+        lp
     }
-    lp
-}
 
-/// The largest s ≤ 1 with some f0 ∈ ker Ḡ whose every cone slack is ≥ s.
-fn interior_margin<F: OrderedField>(g: &GraspMatrix<F>, friction: &[F]) -> F {
-    let n = g.dim();
-    let mut lp = Problem::new(n + 1);
-    for v in 0..=n {
-        lp.set_free(v);
-    }
-    equilibrium(&mut lp, g);
-    for (i, mu) in friction.iter().enumerate() {
-        for q in Inequality::ALL {
-            let mut row = slack_row(q, i, mu);
-            row.push((n, -F::one()));
-            lp.add_constraint(row, Relation::Ge, F::zero());
+    /// The largest s ≤ 1 with some equilibrium f0 whose every cone slack is ≥ s.
+    fn interior_margin(&self) -> F {
+        let n = self.dim();
+        let mut lp = self.free_with_equilibrium();
+        for rows in &self.cones {
+            for row in rows {
+                let mut r = row.clone();
+                r.push((n, -F::one()));
+                lp.add_constraint(r, Relation::Ge, F::zero());
+            }
+        }
+        lp.add_constraint(vec![(n, F::one())], Relation::Le, F::one());
+        lp.set_objective(Sense::Maximize, vec![(n, F::one())]);
+        match lp.solve() {
+            Outcome::Optimal(s) => s.value,
+            // f0 = 0, s = 0 is always feasible and s ≤ 1 bounds it; unreachable in exact
+            // arithmetic.
+            _ => F::zero(),
         }
     }
-    lp.add_constraint(vec![(n, F::one())], Relation::Le, F::one());
-    lp.set_objective(Sense::Maximize, vec![(n, F::one())]);
-    match lp.solve() {
-        Outcome::Optimal(s) => s.value,
-        // f0 = 0, s = 0 is always feasible and s ≤ 1 bounds it; unreachable in exact arithmetic.
-        _ => F::zero(),
+
+    /// An optimal f0 (`per` values per contact) with the objective's value; or, when none
+    /// exists, the interior margin and a minimal set of contacts whose cone rows conflict
+    /// (a deletion filter: each contact's rows are dropped if the rest stay infeasible).
+    pub(crate) fn solve<R: AsRef<[F]>>(
+        &self,
+        req: &[R],
+        objective: Objective,
+    ) -> Result<(Vec<F>, F), (F, Vec<usize>)> {
+        let all: Vec<usize> = (0..self.cones.len()).collect();
+        match self.problem(req, &all, Some(objective)).solve() {
+            Outcome::Optimal(mut s) => {
+                s.x.truncate(self.dim());
+                Ok((s.x, s.value))
+            }
+            _ => {
+                let mut keep = all;
+                let mut i = 0;
+                while i < keep.len() {
+                    let mut trial = keep.clone();
+                    trial.remove(i);
+                    let feasible =
+                        matches!(self.problem(req, &trial, None).solve(), Outcome::Optimal(_));
+                    if feasible {
+                        i += 1;
+                    } else {
+                        keep = trial;
+                    }
+                }
+                Err((self.interior_margin(), keep))
+            }
+        }
     }
 }
 
@@ -184,38 +261,16 @@ pub fn synthesize_for<F: OrderedField>(
     friction: &[F],
     objective: Objective,
 ) -> Result<Synthesis<F>, SynthesisFailure<F>> {
-    let k = friction.len();
-    let all: Vec<usize> = (0..k).collect();
-    match preload_lp(g, friction, &req, &all, Some(objective)).solve() {
-        Outcome::Optimal(s) => Ok(Synthesis {
-            preload: (0..k)
-                .map(|i| [s.x[2 * i].clone(), s.x[2 * i + 1].clone()])
-                .collect(),
-            value: s.value,
+    match PreloadLp::planar(g, friction).solve(&req, objective) {
+        Ok((x, value)) => Ok(Synthesis {
+            preload: x.chunks(2).map(|c| [c[0].clone(), c[1].clone()]).collect(),
+            value,
             requirements: req,
         }),
-        _ => {
-            // Deletion filter: drop each contact's rows if the rest stay infeasible.
-            let mut keep = all;
-            let mut i = 0;
-            while i < keep.len() {
-                let mut trial = keep.clone();
-                trial.remove(i);
-                let feasible = matches!(
-                    preload_lp(g, friction, &req, &trial, None).solve(),
-                    Outcome::Optimal(_)
-                );
-                if feasible {
-                    i += 1;
-                } else {
-                    keep = trial;
-                }
-            }
-            Err(SynthesisFailure {
-                interior_margin: interior_margin(g, friction),
-                conflicting_contacts: keep,
-                requirements: req,
-            })
-        }
+        Err((interior_margin, conflicting_contacts)) => Err(SynthesisFailure {
+            interior_margin,
+            conflicting_contacts,
+            requirements: req,
+        }),
     }
 }

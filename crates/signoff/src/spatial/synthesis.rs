@@ -1,7 +1,7 @@
 //! Preload synthesis in three dimensions: an equilibrium preload f0 ∈ ker Ḡ with f0 + y in
 //! every contact's cone for every set vertex y of P̄(W), minimising max_i f0_{n_i} or
-//! Σ_i f0_{n_i}, by the exact simplex (the planar `polybound-signoff::synthesis` with
-//! 3 coordinates per contact and 6 equilibrium rows).
+//! Σ_i f0_{n_i}, by the exact simplex: the planar synthesis's LP (`crate::synthesis`,
+//! `PreloadLp`) with 3 coordinates per contact and 6 equilibrium rows.
 //!
 //! The LP needs linear cones ([`linear_cone`]): a circular cone is replaced by its
 //! inscribed pyramid ([`Cone::Pyramid`], N sides from `friction_pyramid`,
@@ -26,42 +26,16 @@
 
 use crate::spatial::cones::{pyramid_directions, violation, Cone, Frame, Prepared};
 use crate::spatial::vertices::SetVertex;
+use crate::synthesis::PreloadLp;
 use polybound_exact::OrderedField;
 use polybound_geometry::GraspMatrix;
-use polybound_simplex::{Outcome, Problem, Relation, Sense};
+use polybound_simplex::Problem;
 
 /// Sides of the inscribed pyramid that replaces a circular cone when the file gives no
 /// `friction_pyramid`.
 pub const DEFAULT_SIDES: u32 = 8;
 
-/// What the synthesis minimises.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Objective {
-    /// max_i f0_{n_i}: the strongest clamp or locator load.
-    #[default]
-    Max,
-    /// Σ_i f0_{n_i}: the total normal preload.
-    Sum,
-}
-
-impl From<crate::synthesis::Objective> for Objective {
-    /// The planar synthesis's objective of the same name.
-    fn from(o: crate::synthesis::Objective) -> Self {
-        match o {
-            crate::synthesis::Objective::Max => Objective::Max,
-            crate::synthesis::Objective::Sum => Objective::Sum,
-        }
-    }
-}
-
-impl Objective {
-    pub fn name(self) -> &'static str {
-        match self {
-            Objective::Max => "max",
-            Objective::Sum => "sum",
-        }
-    }
-}
+pub use crate::synthesis::Objective;
 
 /// A linear cone the LP can use: every `form` · α ≥ 0 (α = (α_u, α_v, α_n)); the first
 /// form is the normal row (0, 0, 1).
@@ -285,89 +259,36 @@ fn row<F: OrderedField>(form: &[F; 3], i: usize) -> Vec<(usize, F)> {
         .collect()
 }
 
-/// The equilibrium rows Ḡ f0 = 0 and, for frictionless contacts, f0_u = f0_v = 0.
-fn equilibrium<F: OrderedField>(lp: &mut Problem<F>, p: &PreloadProblem<'_, F>) {
+/// The LP ([`PreloadLp`]): the rows of Ḡ f0 = 0 that are not all zero and, for frictionless
+/// contacts, f0_u = f0_v = 0; per contact, one row per form of its linear cone.
+fn lp<F: OrderedField>(p: &PreloadProblem<'_, F>) -> PreloadLp<F> {
     let g = p.grasp;
-    for r in 0..6 {
-        let coeffs: Vec<(usize, F)> = g
-            .columns
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| !c[r].is_zero())
-            .map(|(j, c)| (j, c[r].clone()))
-            .collect();
-        if !coeffs.is_empty() {
-            lp.add_constraint(coeffs, Relation::Eq, F::zero());
-        }
-    }
+    let mut equilibrium: Vec<Vec<(usize, F)>> = (0..6)
+        .map(|r| {
+            g.columns
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| !c[r].is_zero())
+                .map(|(j, c)| (j, c[r].clone()))
+                .collect::<Vec<_>>()
+        })
+        .filter(|coeffs| !coeffs.is_empty())
+        .collect();
     for (j, on) in g.active.iter().enumerate() {
         if !on {
-            lp.add_constraint(vec![(j, F::one())], Relation::Eq, F::zero());
+            equilibrium.push(vec![(j, F::one())]);
         }
     }
-}
-
-fn preload_lp<F: OrderedField>(
-    p: &PreloadProblem<'_, F>,
-    forms: &[Vec<[F; 3]>],
-    req: &[Vec<F>],
-    active: &[usize],
-    objective: Option<Objective>,
-) -> Problem<F> {
-    let n = p.grasp.dim();
-    let k = p.cones.len();
-    let mut lp = Problem::new(n + 1);
-    for v in 0..=n {
-        lp.set_free(v);
-    }
-    equilibrium(&mut lp, p);
-    for &i in active {
-        for (form, rhs) in forms[i].iter().zip(&req[i]) {
-            lp.add_constraint(row(form, i), Relation::Ge, rhs.clone());
-        }
-    }
-    match objective {
-        None => {}
-        Some(Objective::Max) => {
-            for i in 0..k {
-                lp.add_constraint(
-                    vec![(n, F::one()), (3 * i + 2, -F::one())],
-                    Relation::Ge,
-                    F::zero(),
-                );
-            }
-            lp.set_objective(Sense::Minimize, vec![(n, F::one())]);
-        }
-        Some(Objective::Sum) => {
-            lp.add_constraint(vec![(n, F::one())], Relation::Eq, F::zero());
-            let c = (0..k).map(|i| (3 * i + 2, F::one())).collect();
-            lp.set_objective(Sense::Minimize, c);
-        }
-    }
-    lp
-}
-
-/// The largest s ≤ 1 with some equilibrium f0 whose every cone slack is ≥ s.
-fn interior_margin<F: OrderedField>(p: &PreloadProblem<'_, F>, forms: &[Vec<[F; 3]>]) -> F {
-    let n = p.grasp.dim();
-    let mut lp = Problem::new(n + 1);
-    for v in 0..=n {
-        lp.set_free(v);
-    }
-    equilibrium(&mut lp, p);
-    for (i, fs) in forms.iter().enumerate() {
-        for form in fs {
-            let mut r = row(form, i);
-            r.push((n, -F::one()));
-            lp.add_constraint(r, Relation::Ge, F::zero());
-        }
-    }
-    lp.add_constraint(vec![(n, F::one())], Relation::Le, F::one());
-    lp.set_objective(Sense::Maximize, vec![(n, F::one())]);
-    match lp.solve() {
-        Outcome::Optimal(s) => s.value,
-        // f0 = 0, s = 0 is always feasible and s ≤ 1 bounds it; unreachable in exact arithmetic.
-        _ => F::zero(),
+    let cones = p
+        .cones
+        .iter()
+        .enumerate()
+        .map(|(i, c)| c.forms.iter().map(|form| row(form, i)).collect())
+        .collect();
+    PreloadLp {
+        per: 3,
+        equilibrium,
+        cones,
     }
 }
 
@@ -388,7 +309,7 @@ pub fn optimum_problem<F: OrderedField>(
     objective: Objective,
 ) -> Problem<F> {
     let all: Vec<usize> = (0..p.cones.len()).collect();
-    preload_lp(p, &p.forms(), req, &all, Some(objective))
+    lp(p).problem(req, &all, Some(objective))
 }
 
 /// [`synthesize`] from the requirements (listed or streamed: `stream_requirements3`).
@@ -397,40 +318,20 @@ pub fn synthesize_for<F: OrderedField>(
     req: Vec<Vec<F>>,
     objective: Objective,
 ) -> Result<Synthesis<F>, SynthesisFailure<F>> {
-    let k = p.cones.len();
-    let forms = p.forms();
-    let all: Vec<usize> = (0..k).collect();
-    match preload_lp(p, &forms, &req, &all, Some(objective)).solve() {
-        Outcome::Optimal(s) => Ok(Synthesis {
-            preload: (0..k)
-                .map(|i| std::array::from_fn(|a| s.x[3 * i + a].clone()))
+    match lp(p).solve(&req, objective) {
+        Ok((x, value)) => Ok(Synthesis {
+            preload: x
+                .chunks(3)
+                .map(|c| [c[0].clone(), c[1].clone(), c[2].clone()])
                 .collect(),
-            value: s.value,
+            value,
             requirements: req,
         }),
-        _ => {
-            // Deletion filter: drop each contact's rows if the rest stay infeasible.
-            let mut keep = all;
-            let mut i = 0;
-            while i < keep.len() {
-                let mut trial = keep.clone();
-                trial.remove(i);
-                let feasible = matches!(
-                    preload_lp(p, &forms, &req, &trial, None).solve(),
-                    Outcome::Optimal(_)
-                );
-                if feasible {
-                    i += 1;
-                } else {
-                    keep = trial;
-                }
-            }
-            Err(SynthesisFailure {
-                interior_margin: interior_margin(p, &forms),
-                conflicting_contacts: keep,
-                requirements: req,
-            })
-        }
+        Err((interior_margin, conflicting_contacts)) => Err(SynthesisFailure {
+            interior_margin,
+            conflicting_contacts,
+            requirements: req,
+        }),
     }
 }
 
