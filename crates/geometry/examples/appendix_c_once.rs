@@ -5,40 +5,19 @@
 //!
 //! Run: `cargo run --release -p polybound-geometry --example appendix_c_once -- 40`.
 
-use polybound_exact::{OrderedField, Rational};
-use polybound_geometry::{appendix_c::touching_lists, lean::lean_bound, GraspMatrix, PointContact};
+use polybound_geometry::{appendix_c::touching_lists, lean::lean_bound};
 use std::time::Instant;
 
-fn grasp(k: usize) -> GraspMatrix<Rational> {
-    let r = |v: i64| Rational::from_i64(v);
-    let contacts: Vec<PointContact<Rational>> = (0..k as i64)
-        .map(|i| {
-            let (x, y) = ((i * 7) % 11 - 5, (i * 3) % 13 - 6);
-            let (nx, ny) = (
-                -x.signum() * (1 + i % 3),
-                -y.signum() * (1 + i % 2) + i64::from(x == 0 && y == 0),
-            );
-            let (nx, ny) = if nx == 0 && ny == 0 { (1, 1) } else { (nx, ny) };
-            PointContact {
-                position: [r(x), r(y)],
-                normal: [r(nx), r(ny)],
-            }
-        })
-        .collect();
-    GraspMatrix::new(&contacts)
-}
+#[path = "../benches/lattice/mod.rs"]
+mod lattice;
 
 fn main() {
     let k: usize = std::env::args()
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(40);
-    let g = grasp(k);
-    let w = [
-        Rational::from_i64(1),
-        Rational::from_i64(-2),
-        Rational::from_i64(3),
-    ];
+    let g = lattice::grasp(k);
+    let w = lattice::wrench();
     let t = Instant::now();
     let lean = lean_bound(&g, &w).expect("balanced");
     // Milliseconds as integers: this crate holds no floating point, even in examples.
