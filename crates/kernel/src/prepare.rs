@@ -258,10 +258,10 @@ fn independent_rows<F: OrderedField, const W: usize>(columns: &[[F; W]]) -> Vec<
         let mut v: Vec<F> = columns.iter().map(|c| c[row].clone()).collect();
         for (_, k, p) in &kept {
             if !v[*p].is_zero() {
-                let f = v[*p].clone() / &k[*p];
+                let f = v[*p].clone().div_by(&k[*p]);
                 for (x, y) in v.iter_mut().zip(k) {
                     if !y.is_zero() {
-                        *x = x.clone() - f.clone() * y;
+                        *x = std::mem::replace(x, F::zero()).sub_mul(&f, y);
                     }
                 }
             }

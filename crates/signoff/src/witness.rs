@@ -122,18 +122,7 @@ pub fn stiffness_witness<F: OrderedField, const W: usize>(
         return out;
     };
     let gp: Vec<F> = g.columns.iter().map(|c| dot(c, &p)).collect();
-    // σ on the support of y (positive: sign y_j = X_j = −sign ḡ_j·p).
-    let support: Vec<Option<Rational>> = y
-        .iter()
-        .zip(&gp)
-        .map(|(yj, gj)| (!yj.is_zero()).then(|| to_rational(&(-yj.clone() / gj))))
-        .collect();
-    let smallest = support
-        .iter()
-        .flatten()
-        .min()
-        .cloned()
-        .unwrap_or_else(|| Rational::from_i64(1));
+    let (support, smallest) = support_stiffness(y, &gp);
     let ten = Rational::from_i64(10);
     let sigma_support: Vec<Option<F>> = support
         .iter()
@@ -233,6 +222,23 @@ fn cell_of<F: OrderedField, const W: usize>(
     Some((SignVector(x), Some(p)))
 }
 
+/// σ on the support of y (positive: sign y_j = X_j = −sign ḡ_j·p, so σ_j = −y_j / ḡ_j·p),
+/// `None` off it, and the least of them (1 when y = 0): the ε search starts below it.
+fn support_stiffness<F: OrderedField>(y: &[F], gp: &[F]) -> (Vec<Option<Rational>>, Rational) {
+    let support: Vec<Option<Rational>> = y
+        .iter()
+        .zip(gp)
+        .map(|(yj, gj)| (!yj.is_zero()).then(|| to_rational(&(-yj.clone() / gj))))
+        .collect();
+    let smallest = support
+        .iter()
+        .flatten()
+        .min()
+        .cloned()
+        .unwrap_or_else(|| Rational::from_i64(1));
+    (support, smallest)
+}
+
 /// [`stiffness_witness`] the direct way (all topes written out, the primal LP for the
 /// interior point, eq. (25) from scratch per ε): the reference it is tested against.
 pub fn stiffness_witness_reference<F: OrderedField>(
@@ -254,18 +260,7 @@ pub fn stiffness_witness_reference<F: OrderedField>(
         .iter()
         .map(|c| c[0].clone() * &p[0] + c[1].clone() * &p[1] + c[2].clone() * &p[2])
         .collect();
-    // σ on the support of y (positive: sign y_j = X_j = −sign ḡ_j·p).
-    let support: Vec<Option<Rational>> = y
-        .iter()
-        .zip(&gp)
-        .map(|(yj, gj)| (!yj.is_zero()).then(|| to_rational(&(-yj.clone() / gj))))
-        .collect();
-    let smallest = support
-        .iter()
-        .flatten()
-        .min()
-        .cloned()
-        .unwrap_or_else(|| Rational::from_i64(1));
+    let (support, smallest) = support_stiffness(y, &gp);
     let ten = Rational::from_i64(10);
     let mut eps = smallest;
     for e in 1..=MAX_EPSILON_EXPONENT {
