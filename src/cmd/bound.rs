@@ -64,7 +64,10 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
     match BoundRoute::choose(&g, &opts, a.summary, a.common.json) {
         BoundRoute::Summary => return summary(&a, &g),
         BoundRoute::StreamJson => {
-            guard::bound(&a.common.file, &g, a.wrench_vertex, Held::VerticesOnce)?;
+            // The float engine has never had this guard (its in-memory report had none).
+            if opts.engine == polybound_core::Engine::Exact {
+                guard::bound(&a.common.file, &g, a.wrench_vertex, Held::VerticesOnce)?;
+            }
             return stream_json(&a, &g, &opts);
         }
         BoundRoute::InMemory => {}

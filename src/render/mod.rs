@@ -20,9 +20,7 @@ use std::fmt::Write;
 /// grammar, and scripts read float and exact reports alike. Exact reports hold no `f64`, so
 /// this changes nothing for them.
 pub fn report_json<T: serde::Serialize>(report: &T) -> String {
-    let mut v = serde_json::to_value(report).expect("reports serialize");
-    polybound_core::floats::float_values_as_text(&mut v);
-    let mut s = serde_json::to_string_pretty(&v).expect("reports serialize");
+    let mut s = polybound_core::floats::float_json(report);
     s.push('\n');
     s
 }

@@ -234,10 +234,19 @@ fn float_report(
     w: &Wrench<Quadratic>,
     choice: &str,
 ) -> Result<BoundReport<f64>, CoreError> {
+    let (b, mns, wf) = float_lean(g, w)?;
+    Ok(float_skeleton(&b, mns, wf, choice, true))
+}
+
+/// The float engine's P̄ for `w` (pieces by vertex index), −Ḡ†w, and `w` in f64. Values
+/// beyond f64 are refused naming their field (as `check --engine float` does), rather than
+/// reaching the float engine as infinities.
+pub(crate) fn float_lean(
+    g: &Grasp<Quadratic>,
+    w: &Wrench<Quadratic>,
+) -> Result<(polybound_float::FloatLeanBound, Vec<f64>, [f64; 3]), CoreError> {
     use crate::float_signoff::{convert, convert2, wrench_field};
     use polybound_float as pf;
-    // Values beyond f64 are refused naming their field (as `check --engine float` does),
-    // rather than reaching the float engine as infinities.
     let mut positions = Vec::new();
     let mut normals = Vec::new();
     for (i, c) in g.contacts.iter().enumerate() {
@@ -252,31 +261,59 @@ fn float_report(
         convert(&w[2], field)?,
     ];
     let tol = pf::Tolerances::default();
-    let b = pf::bound(&fg, wf, &tol).map_err(|e| CoreError::at("wrench", e.to_string()))?;
+    let b = pf::lean_bound(&fg, wf, &tol).map_err(|e| CoreError::at("wrench", e.to_string()))?;
     let mns = pf::min_norm_solution(&fg, wf).map_err(|e| CoreError::at("wrench", e.to_string()))?;
+    Ok((b, mns, wf))
+}
+
+/// The float report of `b`; with `listed` false its pieces and vertices are left empty (the
+/// skeleton a streamed report is written around).
+pub(crate) fn float_skeleton(
+    b: &polybound_float::FloatLeanBound,
+    min_norm_solution: Vec<f64>,
+    wf: [f64; 3],
+    choice: &str,
+    listed: bool,
+) -> BoundReport<f64> {
     let labels = coordinate_labels(b.contacts);
-    Ok(BoundReport {
+    BoundReport {
         contacts: b.contacts,
         field: "f64".into(),
         coordinates: labels.clone(),
         kernel_dimension: b.kernel_dimension,
         topes: b.topes.len(),
         interior_quadrants: b.interior_quadrants,
-        pieces: b
-            .pieces
-            .iter()
-            .map(|p| PieceReport {
-                signs: p.signs.clone(),
-                dimension: p.dimension,
-                facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
-                vertices: p.vertices.clone(),
-            })
-            .collect(),
-        vertices: b.vertices.clone(),
+        pieces: if listed {
+            b.pieces
+                .iter()
+                .map(|p| float_piece(b, p, &labels))
+                .collect()
+        } else {
+            Vec::new()
+        },
+        vertices: if listed {
+            b.vertices.clone()
+        } else {
+            Vec::new()
+        },
         engine: "float".into(),
         rank: b.rank,
-        min_norm_solution: mns,
+        min_norm_solution,
         wrenches: vec![wf.to_vec()],
         wrench_choice: choice.to_string(),
-    })
+    }
+}
+
+/// One piece of the float report, its vertices listed.
+fn float_piece(
+    b: &polybound_float::FloatLeanBound,
+    p: &polybound_float::FloatLeanPiece,
+    labels: &[String],
+) -> PieceReport<f64> {
+    PieceReport {
+        signs: p.signs.clone(),
+        dimension: p.dimension,
+        facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
+        vertices: b.piece_vertices(p).cloned().collect(),
+    }
 }

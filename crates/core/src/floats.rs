@@ -46,6 +46,13 @@ pub fn float_text(x: f64) -> String {
         e += 1;
     }
     let sign = if negative { "-" } else { "" };
+    // m < 2⁵³: m · 2^e below 2¹²⁸ when e < 75, and 2^−e when −e < 128, need no big integer.
+    if (0..75).contains(&e) {
+        return format!("{sign}{}", u128::from(m) << e);
+    }
+    if (-127..0).contains(&e) {
+        return format!("{sign}{m}/{}", 1u128 << -e);
+    }
     let m = BigInt::from(m);
     if e >= 0 {
         format!("{sign}{}", m << (e as usize))
@@ -72,6 +79,14 @@ pub fn float_values_as_text(v: &mut serde_json::Value) {
     }
 }
 
+/// A float-engine report as JSON text: serde_json's pretty printer after
+/// [`float_values_as_text`] (no trailing newline).
+pub fn float_json<T: serde::Serialize>(report: &T) -> String {
+    let mut v = serde_json::to_value(report).expect("reports serialize");
+    float_values_as_text(&mut v);
+    serde_json::to_string_pretty(&v).expect("reports serialize")
+}
+
 #[cfg(test)]
 mod float_text_tests {
     use super::*;
@@ -87,6 +102,34 @@ mod float_text_tests {
         assert_eq!(float_text(2f64.powi(60)), "1152921504606846976");
         // the least subnormal is 2⁻¹⁰⁷⁴
         assert!(float_text(5e-324).starts_with("1/2024022533073106183524953467"));
+        // the edges of the word paths: 2^74·m and 2^75·m, 2^−127 and 2^−128
+        // x = m · 2^e read from the bits of a normal double.
+        let big = |x: f64| {
+            let bits = x.to_bits();
+            let m = (bits & ((1u64 << 52) - 1)) | (1u64 << 52);
+            (BigInt::from(m), ((bits >> 52) & 0x7ff) as i64 - 1075)
+        };
+        for x in [
+            (2f64.powi(53) - 1.0) * 2f64.powi(74),
+            (2f64.powi(53) - 1.0) * 2f64.powi(75),
+            3.0 * 2f64.powi(75),
+        ] {
+            let (m, e) = big(x);
+            assert_eq!(float_text(x), (m << (e as usize)).to_string(), "{x:e}");
+            assert_eq!(float_text(-x), format!("-{}", float_text(x)));
+        }
+        assert_eq!(
+            float_text(2f64.powi(-127)),
+            format!("1/{}", BigInt::from(1) << 127usize)
+        );
+        assert_eq!(
+            float_text(2f64.powi(-128)),
+            format!("1/{}", BigInt::from(1) << 128usize)
+        );
+        assert_eq!(
+            float_text(-3.0 * 2f64.powi(-127)),
+            format!("-3/{}", BigInt::from(1) << 127usize)
+        );
     }
 
     #[test]

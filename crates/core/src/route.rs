@@ -25,7 +25,7 @@
 //! | request | route |
 //! |---|---|
 //! | `--summary` | [`BoundRoute::Summary`] (exact only: the float engine is refused there) |
-//! | `--json`, exact, `--algorithm basis`, one wrench, no stiffness knowledge | [`BoundRoute::StreamJson`] |
+//! | `--json`, exact with `--algorithm basis` or float, one wrench, no stiffness knowledge | [`BoundRoute::StreamJson`] |
 //! | otherwise | [`BoundRoute::InMemory`] (the report built, then rendered) |
 
 use crate::{BoundOptions, CoreError, Engine};
@@ -39,10 +39,11 @@ use polybound_model::Grasp;
 pub enum BoundRoute {
     /// Counts and extremes in O(k) memory (`core::bound_summary`).
     Summary,
-    /// The JSON report written piece by piece, the vertices held once (`core::bound_stream`).
+    /// The JSON report written piece by piece, the vertices held once (`core::bound_stream`;
+    /// either engine).
     StreamJson,
-    /// The whole report in memory (`core::bound_report`): text, `--algorithm simplex`,
-    /// `--whole-set`, stiffness knowledge, the float engine.
+    /// The whole report in memory (`core::bound_report`): text, the exact engine's
+    /// `--algorithm simplex`, `--whole-set`, stiffness knowledge.
     InMemory,
 }
 
@@ -51,8 +52,7 @@ impl BoundRoute {
         if summary {
             BoundRoute::Summary
         } else if json
-            && opts.engine == Engine::Exact
-            && opts.algorithm == Algorithm::Basis
+            && (opts.engine == Engine::Float || opts.algorithm == Algorithm::Basis)
             && !opts.whole_set
             && !crate::stiffness::is_known(g)
         {
@@ -163,23 +163,31 @@ mod tests {
     }
 
     #[test]
-    fn bound_json_streams_only_exact_basis_single_wrench_unrestricted() {
+    fn bound_json_streams_exact_basis_or_float_single_wrench_unrestricted() {
         let g = planar(PLANAR);
-        let basis = bound_opts(Engine::Exact, Algorithm::Basis, false);
-        assert_eq!(
-            BoundRoute::choose(&g, &basis, false, true),
-            BoundRoute::StreamJson
-        );
-        // Text, the float engine, the simplex route, the whole set, stiffness knowledge:
-        // each keeps the report in memory.
-        assert_eq!(
-            BoundRoute::choose(&g, &basis, false, false),
-            BoundRoute::InMemory
-        );
-        for o in [
+        let streamed = [
+            bound_opts(Engine::Exact, Algorithm::Basis, false),
+            // The float engine has one route (it ignores --algorithm).
             bound_opts(Engine::Float, Algorithm::Basis, false),
+            bound_opts(Engine::Float, Algorithm::Simplex, false),
+        ];
+        for o in &streamed {
+            assert_eq!(
+                BoundRoute::choose(&g, o, false, true),
+                BoundRoute::StreamJson
+            );
+            // Text keeps the report in memory.
+            assert_eq!(
+                BoundRoute::choose(&g, o, false, false),
+                BoundRoute::InMemory
+            );
+        }
+        // The exact simplex route, the whole set (either engine), stiffness knowledge:
+        // each keeps the report in memory.
+        for o in [
             bound_opts(Engine::Exact, Algorithm::Simplex, false),
             bound_opts(Engine::Exact, Algorithm::Basis, true),
+            bound_opts(Engine::Float, Algorithm::Basis, true),
         ] {
             assert_eq!(
                 BoundRoute::choose(&g, &o, false, true),
@@ -187,10 +195,12 @@ mod tests {
             );
         }
         let stiff = planar(STIFF);
-        assert_eq!(
-            BoundRoute::choose(&stiff, &basis, false, true),
-            BoundRoute::InMemory
-        );
+        for o in &streamed {
+            assert_eq!(
+                BoundRoute::choose(&stiff, o, false, true),
+                BoundRoute::InMemory
+            );
+        }
     }
 
     const PLANAR: &str = r#"{"contacts": [

@@ -1,9 +1,12 @@
 //! The streamed `bound --json` report is byte for byte the in-memory one, on every planar
 //! fixture and on random grasps (rational and in Q(√2)), including wrench sets (nominal
-//! wrench and chosen vertices) and unbalanced wrenches (the same error).
+//! wrench and chosen vertices) and unbalanced wrenches (the same error), for the exact engine
+//! and for the float engine (whose in-memory text is the CLI's: `float_json` and a newline).
 
 use polybound_core::bound_stream::{streams, write_json, StreamError};
-use polybound_core::{bound_report, BoundOptions, BoundOutput};
+use polybound_core::floats::float_json;
+use polybound_core::stiffness::with_knowledge;
+use polybound_core::{bound_report, BoundOptions, BoundOutput, Engine};
 use polybound_exact::Quadratic;
 use polybound_model::{parse_grasp, Grasp};
 use proptest::prelude::*;
@@ -16,7 +19,11 @@ fn in_memory(g: &Grasp<Quadratic>, opts: &BoundOptions) -> Result<String, String
             s.push('\n');
             Ok(s)
         }
-        BoundOutput::Float(_) => unreachable!("exact engine"),
+        BoundOutput::Float(r) => {
+            let mut s = float_json(&with_knowledge(&r, g));
+            s.push('\n');
+            Ok(s)
+        }
     }
 }
 
@@ -53,19 +60,27 @@ fn streamed_report_equals_the_in_memory_one_on_every_fixture() {
         let n = g.wrench.vertices().len();
         let vertices = (1..=n.min(3)).map(Some).filter(|_| n > 1);
         for wrench_vertex in std::iter::once(None).chain(vertices) {
-            let opts = BoundOptions {
-                wrench_vertex,
-                ..BoundOptions::default()
-            };
-            if !streams(&g, &opts) {
-                continue;
+            for engine in [Engine::Exact, Engine::Float] {
+                let opts = BoundOptions {
+                    engine,
+                    wrench_vertex,
+                    ..BoundOptions::default()
+                };
+                if !streams(&g, &opts) {
+                    continue;
+                }
+                assert_eq!(
+                    streamed(&g, &opts),
+                    in_memory(&g, &opts),
+                    "{} {engine:?}",
+                    f.display()
+                );
+                compared += 1;
             }
-            assert_eq!(streamed(&g, &opts), in_memory(&g, &opts), "{}", f.display());
-            compared += 1;
         }
     }
-    // every fixture without stiffness knowledge takes the streamed path
-    assert!(compared >= 12, "only {compared} reports compared");
+    // every fixture without stiffness knowledge takes the streamed path, on both engines
+    assert!(compared >= 24, "only {compared} reports compared");
 }
 
 #[allow(clippy::type_complexity)] // (position, normal) pairs
@@ -104,8 +119,10 @@ proptest! {
         sqrt2 in any::<bool>(),
     ) {
         let g = parse_grasp(&grasp_text(&cs, w, sqrt2)).unwrap();
-        let opts = BoundOptions::default();
-        prop_assert!(streams(&g, &opts));
-        prop_assert_eq!(streamed(&g, &opts), in_memory(&g, &opts));
+        for engine in [Engine::Exact, Engine::Float] {
+            let opts = BoundOptions { engine, ..BoundOptions::default() };
+            prop_assert!(streams(&g, &opts));
+            prop_assert_eq!(streamed(&g, &opts), in_memory(&g, &opts), "{:?}", engine);
+        }
     }
 }

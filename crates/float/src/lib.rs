@@ -229,13 +229,76 @@ pub fn topes(g: &FloatGrasp, tol: &Tolerances) -> Result<Vec<String>, FloatError
     Ok(topes::enumerate_topes(&prep.cols, eps))
 }
 
-/// The polyhedral bound P̄ for the wrench (see the crate doc for the method).
-/// O(k³) for topes and bases, O(s · (log s + w · k)) to merge the s basic solutions into
-/// V vertices (`basis::distinct_points`), O(topes × V × ⌈2k/64⌉) plus the facet tests for
-/// the pieces (`pieces::build`, which refers to vertices by index), and O(Σ_X V_X · k) to
-/// write out the per-piece vertex lists the report holds (Σ_X V_X = 916 002 for
+/// A maximal piece with its vertices given by index into [`FloatLeanBound::vertices`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct FloatLeanPiece {
+    pub signs: String,
+    pub dimension: usize,
+    pub facets: Vec<usize>,
+    /// Indices into the sorted vertex list, ascending: the piece's vertices in
+    /// [`FloatPiece::vertices`]' order.
+    pub members: Vec<usize>,
+}
+
+/// [`FloatBound`] with each piece's vertices as indices, the distinct vertices held once:
+/// what a report too large to hold is written from, one piece at a time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FloatLeanBound {
+    pub contacts: usize,
+    pub rank: usize,
+    pub kernel_dimension: usize,
+    pub topes: Vec<String>,
+    pub interior_quadrants: usize,
+    pub pieces: Vec<FloatLeanPiece>,
+    /// The distinct vertices of P̄, sorted lexicographically by value.
+    pub vertices: Vec<Vec<f64>>,
+}
+
+impl FloatLeanBound {
+    /// The vertices of a piece, in order.
+    pub fn piece_vertices<'a>(
+        &'a self,
+        p: &'a FloatLeanPiece,
+    ) -> impl Iterator<Item = &'a Vec<f64>> {
+        p.members.iter().map(|&r| &self.vertices[r])
+    }
+}
+
+/// The polyhedral bound P̄ for the wrench (see the crate doc for the method): [`lean_bound`]
+/// with every piece's vertex list written out, O(Σ_X V_X · k) more (Σ_X V_X = 916 002 for
 /// V = 9 880 at k = 20).
 pub fn bound(g: &FloatGrasp, wrench: [f64; 3], tol: &Tolerances) -> Result<FloatBound, FloatError> {
+    let lean = lean_bound(g, wrench, tol)?;
+    let pieces = lean
+        .pieces
+        .iter()
+        .map(|p| FloatPiece {
+            signs: p.signs.clone(),
+            dimension: p.dimension,
+            facets: p.facets.clone(),
+            vertices: lean.piece_vertices(p).cloned().collect(),
+        })
+        .collect();
+    Ok(FloatBound {
+        contacts: lean.contacts,
+        rank: lean.rank,
+        kernel_dimension: lean.kernel_dimension,
+        topes: lean.topes,
+        interior_quadrants: lean.interior_quadrants,
+        pieces,
+        vertices: lean.vertices,
+    })
+}
+
+/// P̄ with the pieces' vertices by index. O(k³) for topes and bases, O(s · (log s + w · k))
+/// to merge the s basic solutions into V vertices (`basis::distinct_points`),
+/// O(topes × V × ⌈2k/64⌉) plus the facet tests for the pieces (`pieces::build`, which
+/// refers to vertices by index), O(V log V · 2k) to sort the vertices.
+pub fn lean_bound(
+    g: &FloatGrasp,
+    wrench: [f64; 3],
+    tol: &Tolerances,
+) -> Result<FloatLeanBound, FloatError> {
     let eps = prepare::check_tolerances(tol)?;
     let (prep, rank) = prepare_balanced(g, wrench, eps)?;
     let topes = topes::enumerate_topes(&prep.cols, eps);
@@ -248,11 +311,10 @@ pub fn bound(g: &FloatGrasp, wrench: [f64; 3], tol: &Tolerances) -> Result<Float
         .map(|v| prep.to_user_units(v))
         .collect();
     ensure_finite(user_vertices.iter().flatten())?;
-    // Pieces hold vertex indices; the report's per-piece lists are materialised only
-    // here. One lexicographic sort of the V distinct vertices, O(V log V · 2k), gives each
-    // its rank; a piece's list is then its indices sorted by rank, O(V_X log V_X), and
-    // one copy per entry, O(V_X · 2k) — the same order as sorting the copies by value
-    // (ties are bit-identical vectors).
+    // Pieces hold vertex indices. One lexicographic sort of the V distinct vertices,
+    // O(V log V · 2k), gives each its rank; a piece's list is then its ranks sorted,
+    // O(V_X log V_X) — the same order as sorting copies of its vertices by value (ties are
+    // bit-identical vectors).
     let mut order: Vec<usize> = (0..user_vertices.len()).collect();
     order.sort_by(|&a, &b| basis::lexicographic(&user_vertices[a], &user_vertices[b]));
     let mut rank_of = vec![0usize; order.len()];
@@ -263,18 +325,22 @@ pub fn bound(g: &FloatGrasp, wrench: [f64; 3], tol: &Tolerances) -> Result<Float
         .pieces
         .into_iter()
         .map(|p| {
-            let mut ids = p.vertex_ids;
-            ids.sort_unstable_by_key(|&i| rank_of[i]);
-            FloatPiece {
+            let mut members: Vec<usize> = p.vertex_ids.iter().map(|&i| rank_of[i]).collect();
+            members.sort_unstable();
+            FloatLeanPiece {
                 signs: p.signs,
                 dimension: p.dimension,
                 facets: p.facets,
-                vertices: ids.iter().map(|&i| user_vertices[i].clone()).collect(),
+                members,
             }
         })
         .collect();
-    let vertices = order.iter().map(|&i| user_vertices[i].clone()).collect();
-    Ok(FloatBound {
+    let mut user_vertices: Vec<Option<Vec<f64>>> = user_vertices.into_iter().map(Some).collect();
+    let vertices = order
+        .iter()
+        .map(|&i| user_vertices[i].take().expect("each index once"))
+        .collect();
+    Ok(FloatLeanBound {
         contacts: prep.k,
         rank,
         kernel_dimension: 2 * prep.k - rank,

@@ -47,10 +47,14 @@ pub struct LeanBound<F> {
 }
 
 impl<F: OrderedField> LeanBound<F> {
+    /// The indices into `vertices` of a piece's vertices, increasing.
+    pub fn piece_members(&self, p: &LeanPiece) -> Vec<usize> {
+        self.index.members(&p.tope)
+    }
+
     /// The vertices of a piece, sorted (they are a subsequence of the sorted `vertices`).
     pub fn piece_vertices<'a>(&'a self, p: &LeanPiece) -> impl Iterator<Item = &'a Vec<F>> + 'a {
-        self.index
-            .members(&p.tope)
+        self.piece_members(p)
             .into_iter()
             .map(move |i| &self.vertices[i])
     }
