@@ -37,61 +37,98 @@ pub(crate) fn conforms(y: &[f64], signs: &[u8]) -> bool {
     })
 }
 
-/// Sign masks of a vector over `+ - 0` or of a point: bit j of `plus` (`minus`) is set
-/// iff entry j is positive (negative). ⌈2k/64⌉ words each, so the conformity and support
-/// tests below cost O(2k/64) instead of O(2k) per point (one word for k ≤ 32).
-#[derive(Clone)]
+/// The sign masks of an orthant given over `+ - 0`: bit j of `plus` (`minus`) is set iff
+/// entry j is `+` (`-`). ⌈2k/64⌉ words each, so the conformity test below costs O(2k/64)
+/// instead of O(2k) per point (one word for k ≤ 32).
 struct SignMask {
     plus: Vec<u64>,
     minus: Vec<u64>,
 }
 
 impl SignMask {
-    fn empty(n: usize) -> Self {
-        let words = n.div_ceil(64);
-        SignMask {
-            plus: vec![0; words],
-            minus: vec![0; words],
-        }
-    }
-
-    /// O(2k).
-    fn of_point(y: &[f64]) -> Self {
-        let mut m = SignMask::empty(y.len());
-        for (j, &v) in y.iter().enumerate() {
-            if v > 0.0 {
-                m.plus[j / 64] |= 1 << (j % 64);
-            } else if v < 0.0 {
-                m.minus[j / 64] |= 1 << (j % 64);
-            }
-        }
-        m
-    }
-
     /// O(2k).
     fn of_signs(signs: &[u8]) -> Self {
-        let mut m = SignMask::empty(signs.len());
+        let words = signs.len().div_ceil(64);
+        let (mut plus, mut minus) = (vec![0; words], vec![0; words]);
         for (j, &c) in signs.iter().enumerate() {
             match c {
-                b'+' => m.plus[j / 64] |= 1 << (j % 64),
-                b'-' => m.minus[j / 64] |= 1 << (j % 64),
+                b'+' => plus[j / 64] |= 1 << (j % 64),
+                b'-' => minus[j / 64] |= 1 << (j % 64),
                 _ => {}
             }
         }
-        m
+        SignMask { plus, minus }
+    }
+}
+
+/// The vertices' sign masks in two flat arrays (`words` words per vertex: no pointer per
+/// vertex in the scans), and each vertex's nonzero coordinates (its support: at most
+/// rank(Ĝ) ≤ 3 of them for a basic solution).
+struct PointMasks {
+    words: usize,
+    plus: Vec<u64>,
+    minus: Vec<u64>,
+    supports: Vec<Vec<usize>>,
+}
+
+impl PointMasks {
+    /// O(V · 2k).
+    fn of(vertices: &[Vec<f64>], n: usize) -> Self {
+        let words = n.div_ceil(64);
+        let mut plus = vec![0u64; vertices.len() * words];
+        let mut minus = vec![0u64; vertices.len() * words];
+        let mut supports = Vec::with_capacity(vertices.len());
+        for (i, y) in vertices.iter().enumerate() {
+            let mut support = Vec::new();
+            for (j, &v) in y.iter().enumerate() {
+                if v > 0.0 {
+                    plus[i * words + j / 64] |= 1 << (j % 64);
+                } else if v < 0.0 {
+                    minus[i * words + j / 64] |= 1 << (j % 64);
+                } else {
+                    continue;
+                }
+                support.push(j);
+            }
+            supports.push(support);
+        }
+        PointMasks {
+            words,
+            plus,
+            minus,
+            supports,
+        }
     }
 
-    /// The point lies in the closed face of the orthant `self` (same test as
-    /// [`conforms`]): its positive entries are `+` there, its negative ones `-`. O(2k/64).
-    fn admits(&self, point: &SignMask) -> bool {
-        (0..self.plus.len())
-            .all(|w| point.plus[w] & !self.plus[w] == 0 && point.minus[w] & !self.minus[w] == 0)
+    /// The vertices in the closed face of the orthant `o` (same test as [`conforms`]: each
+    /// one's positive entries are `+` there, its negative ones `-`), increasing, into `out`
+    /// (cleared first). O(V · 2k/64); one word per vertex (k ≤ 32) is a loop of its own.
+    fn admitted(&self, o: &SignMask, out: &mut Vec<usize>) {
+        out.clear();
+        let w = self.words;
+        if w == 1 {
+            let (op, om) = (!o.plus[0], !o.minus[0]);
+            for (i, (&p, &m)) in self.plus.iter().zip(&self.minus).enumerate() {
+                if (p & op) | (m & om) == 0 {
+                    out.push(i);
+                }
+            }
+            return;
+        }
+        for i in 0..self.plus.len() / w {
+            let (p, m) = (&self.plus[i * w..][..w], &self.minus[i * w..][..w]);
+            if (0..w).all(|x| (p[x] & !o.plus[x]) | (m[x] & !o.minus[x]) == 0) {
+                out.push(i);
+            }
+        }
     }
 
-    /// Bits of the nonzero entries. O(2k/64).
-    fn or_support_into(&self, support: &mut [u64]) {
-        for (s, (p, m)) in support.iter_mut().zip(self.plus.iter().zip(&self.minus)) {
-            *s |= p | m;
+    /// Bits of vertex `i`'s nonzero entries. O(2k/64).
+    #[inline]
+    fn or_support_into(&self, i: usize, support: &mut [u64]) {
+        let at = i * self.words;
+        for (w, s) in support.iter_mut().enumerate() {
+            *s |= self.plus[at + w] | self.minus[at + w];
         }
     }
 }
@@ -136,22 +173,25 @@ fn is_face_of(s: &[u8], t: &[u8]) -> bool {
 /// - sign masks of the vertices, O(V · n), once;
 /// - relative interiors, O(t · (n + V · W)): one mask test per (tope, vertex);
 /// - maximality, O(c² · n) for c distinct candidate sign vectors (c ≤ t);
-/// - per piece, O(n + V · W) for its vertex indices, O(n · (V_X · W + n³)) for its facets
-///   (V_X its vertices, n³ the worst case of one rank test).
+/// - per piece, O(n + V · W) for its vertex indices, O(V_X · r² + n² + n · n³) for its
+///   facets (V_X its vertices, r ≤ 3 the nonzeros of one, n³ the worst case of one rank
+///   test): [`describe_piece`]. Memory O(V · (W + r)) for the masks, O(n²) per piece.
 pub(crate) fn build(cols: &[V3], vertices: &[Vec<f64>], topes: &[String], eps: f64) -> PieceSet {
     let n = cols.len();
-    let masks: Vec<SignMask> = vertices.iter().map(|v| SignMask::of_point(v)).collect();
+    let masks = PointMasks::of(vertices, n);
     let mut interior_quadrants = 0;
     let mut candidates = BTreeSet::new();
     let mut support = vec![0u64; n.div_ceil(64)];
+    let mut admitted = Vec::new();
     for tope in topes {
         let x = tope.as_bytes();
         let orthant = SignMask::of_signs(x);
         support.iter_mut().for_each(|w| *w = 0);
         let mut any = false;
-        for m in masks.iter().filter(|m| orthant.admits(m)) {
+        masks.admitted(&orthant, &mut admitted);
+        for &i in &admitted {
             any = true;
-            m.or_support_into(&mut support);
+            masks.or_support_into(i, &mut support);
         }
         if !any {
             continue; // U misses this closed orthant.
@@ -181,32 +221,45 @@ pub(crate) fn build(cols: &[V3], vertices: &[Vec<f64>], topes: &[String], eps: f
 }
 
 /// Vertex indices, dimension and facets of the piece U ∩ K̄_s, from the vertices' sign
-/// masks. O(n + V · W) for the indices, O(n · (V_X · W + n³)) for the facets.
-fn describe_piece(cols: &[V3], masks: &[SignMask], signs: &str, eps: f64) -> Piece {
+/// masks. O(n + V · W) for the indices; for the facets, O(V_X · r²  + n²) to count how often
+/// coordinates occur together in the members' supports (r ≤ 3 nonzeros each) and
+/// O(n · (n + n³)) for the faces' support signs and rank tests.
+fn describe_piece(cols: &[V3], masks: &PointMasks, signs: &str, eps: f64) -> Piece {
     let s = signs.as_bytes();
+    let n = s.len();
     let orthant = SignMask::of_signs(s);
-    let vertex_ids: Vec<usize> = (0..masks.len())
-        .filter(|&i| orthant.admits(&masks[i]))
-        .collect();
+    let mut vertex_ids = Vec::new();
+    masks.admitted(&orthant, &mut vertex_ids);
     let dimension = flat_dimension(cols, s, eps);
-    let words = s.len().div_ceil(64);
-    let facets = (0..s.len())
+    // count[c]: members with y_c ≠ 0; co[c·n + j]: members with y_c ≠ 0 and y_j ≠ 0. The
+    // face on y_j = 0 is the hull of the members with y_j = 0 (there are
+    // |members| − count[j]), and its support is {c : count[c] > co[c·n + j]}, the
+    // coordinates nonzero at one of them.
+    let mut count = vec![0u32; n];
+    let mut co = vec![0u32; n * n];
+    for &i in &vertex_ids {
+        let l = &masks.supports[i];
+        for &c in l {
+            count[c] += 1;
+            for &j in l {
+                co[c * n + j] += 1;
+            }
+        }
+    }
+    let members = vertex_ids.len() as u32;
+    let mut face_support = vec![0u64; masks.words];
+    let facets = (0..n)
         .filter(|&j| s[j] != b'0')
         .filter(|&j| {
-            // The face on y_j = 0 is the hull of the piece's vertices with y_j = 0.
-            let mut face_support = vec![0u64; words];
-            let mut nonempty = false;
-            for &i in &vertex_ids {
-                let m = &masks[i];
-                if !bit(&m.plus, j) && !bit(&m.minus, j) {
-                    nonempty = true;
-                    m.or_support_into(&mut face_support);
-                }
-            }
             // An empty face (dimension −1) is not counted, even for a point piece.
-            nonempty
-                && flat_dimension(cols, support_signs(s, &face_support).as_bytes(), eps) + 1
-                    == dimension
+            if count[j] == members {
+                return false;
+            }
+            face_support.iter_mut().for_each(|w| *w = 0);
+            for c in (0..n).filter(|&c| count[c] > co[c * n + j]) {
+                face_support[c / 64] |= 1 << (c % 64);
+            }
+            flat_dimension(cols, support_signs(s, &face_support).as_bytes(), eps) + 1 == dimension
         })
         .collect();
     Piece {
@@ -214,5 +267,93 @@ fn describe_piece(cols: &[V3], masks: &[SignMask], signs: &str, eps: f64) -> Pie
         dimension,
         facets,
         vertex_ids,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A point's entries from small integers (−1, 0, 1 scaled), `support` of them nonzero.
+    fn points(n: usize, supports: &[Vec<(usize, i8)>]) -> Vec<Vec<f64>> {
+        supports
+            .iter()
+            .map(|s| {
+                let mut y = vec![0.0; n];
+                for &(j, v) in s {
+                    y[j % n] = f64::from(v) * 0.5;
+                }
+                y
+            })
+            .collect()
+    }
+
+    fn signs(n: usize, seed: &[u8]) -> Vec<u8> {
+        (0..n)
+            .map(|j| b"+-0+-"[seed[j % seed.len()] as usize % 5])
+            .collect()
+    }
+
+    /// The facets of U ∩ K̄_s by their definition: for each nonzero coordinate j, the face
+    /// on y_j = 0 is the hull of the members with y_j = 0; a facet when it is nonempty and
+    /// one dimension down.
+    fn facets_by_scan(cols: &[V3], vertices: &[Vec<f64>], s: &[u8], eps: f64) -> Vec<usize> {
+        let members: Vec<&Vec<f64>> = vertices.iter().filter(|v| conforms(v, s)).collect();
+        let dimension = flat_dimension(cols, s, eps);
+        (0..s.len())
+            .filter(|&j| s[j] != b'0')
+            .filter(|&j| {
+                let face: Vec<&&Vec<f64>> = members.iter().filter(|v| v[j] == 0.0).collect();
+                let support: Vec<u8> = (0..s.len())
+                    .map(|c| {
+                        if face.iter().any(|v| v[c] != 0.0) {
+                            s[c]
+                        } else {
+                            b'0'
+                        }
+                    })
+                    .collect();
+                !face.is_empty() && flat_dimension(cols, &support, eps) + 1 == dimension
+            })
+            .collect()
+    }
+
+    proptest! {
+        /// The mask scan admits exactly the points `conforms` accepts, with one word per
+        /// point (n ≤ 64) and with several (n up to 150).
+        #[test]
+        fn admitted_is_the_closed_orthant_test(
+            n in 1usize..150,
+            supports in prop::collection::vec(
+                prop::collection::vec((0usize..150, -1i8..=1), 0..5), 0..40),
+            seed in prop::collection::vec(any::<u8>(), 1..20),
+        ) {
+            let ys = points(n, &supports);
+            let s = signs(n, &seed);
+            let mut got = Vec::new();
+            PointMasks::of(&ys, n).admitted(&SignMask::of_signs(&s), &mut got);
+            let want: Vec<usize> = (0..ys.len()).filter(|&i| conforms(&ys[i], &s)).collect();
+            prop_assert_eq!(got, want);
+        }
+
+        /// The facets from co-occurrence counts are those of the face-by-face scan.
+        #[test]
+        fn facets_from_counts_are_the_scanned_ones(
+            n in 3usize..12,
+            cols in prop::collection::vec(prop::array::uniform3(-3i8..=3), 12),
+            supports in prop::collection::vec(
+                prop::collection::vec((0usize..12, -1i8..=1), 1..4), 1..30),
+            seed in prop::collection::vec(any::<u8>(), 1..12),
+        ) {
+            let cols: Vec<V3> = cols[..n].iter().map(|c| c.map(f64::from)).collect();
+            let ys = points(n, &supports);
+            let s = signs(n, &seed);
+            // describe_piece is called on a nonempty piece
+            prop_assume!(ys.iter().any(|y| conforms(y, &s)));
+            let masks = PointMasks::of(&ys, n);
+            let p = describe_piece(&cols, &masks, std::str::from_utf8(&s).unwrap(), 1e-9);
+            prop_assert_eq!(p.facets, facets_by_scan(&cols, &ys, &s, 1e-9));
+        }
     }
 }
