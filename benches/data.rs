@@ -10,7 +10,9 @@
 //!   k = 6 (it lists topes and takes minutes at k = 8);
 //! - `bound3/summary/FAMILY/K`: `bound --summary` in 3-D;
 //! - `preload2/FAMILY/K`: `preload --json` in 2-D (`polybound_core::preload_report`: the
-//!   streamed requirements, the exact LP, the streamed re-check).
+//!   streamed requirements, the exact LP, the streamed re-check);
+//! - `bound2/json/ENGINE/FAMILY/20`: `bound --json` on either engine, streamed
+//!   (`polybound_core::bound_stream::write_json`) into a writer that counts the bytes.
 //!
 //! After criterion, single timed runs over a range of K per family, printed as markdown
 //! tables with the growth exponent p of t ∝ k^p (least squares on log–log), the bases per
@@ -24,6 +26,7 @@
 mod support;
 
 use criterion::Criterion;
+use polybound_core::Engine;
 use polybound_crosscheck::families::family;
 use polybound_model::spatial::{parse_any, AnyGrasp};
 use std::hint::black_box;
@@ -102,6 +105,31 @@ fn preload2(g: &polybound_model::Grasp<polybound_exact::Quadratic>, generic: boo
 /// two minutes at k = 8: it enumerates the topes instead of streaming the bases).
 const FLOAT3_MAX_K: usize = 6;
 
+/// Counts what is written to it (the report's bytes), keeps nothing.
+struct Count(u64);
+
+impl std::io::Write for Count {
+    fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+        self.0 += b.len() as u64;
+        Ok(b.len())
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// `bound --json` streamed on `engine`: the report's length in bytes.
+fn bound_json(g: &polybound_model::Grasp<polybound_exact::Quadratic>, engine: Engine) -> u64 {
+    let opts = polybound_core::BoundOptions {
+        engine,
+        ..Default::default()
+    };
+    let mut out = Count(0);
+    polybound_core::bound_stream::write_json(g, &opts, &mut out)
+        .unwrap_or_else(|_| panic!("generated files stream their bound"));
+    out.0
+}
+
 fn once<T>(f: impl FnOnce() -> T) -> (f64, T) {
     let t = Instant::now();
     let out = black_box(f());
@@ -146,6 +174,38 @@ fn main() {
         c.bench_function(&format!("preload2/{name}/20"), |b| {
             b.iter(|| preload2(black_box(&g), false))
         });
+    }
+    for name in ["ring-int", "ring-cad", "ring-sqrt3"] {
+        let g = planar(name, 20);
+        for (engine, label) in [(Engine::Exact, "exact"), (Engine::Float, "float")] {
+            c.bench_function(&format!("bound2/json/{label}/{name}/20"), |b| {
+                b.iter(|| bound_json(black_box(&g), engine))
+            });
+        }
+    }
+    if wanted("bound2") {
+        println!(
+            "\n| family | k | exact (s) | float (s) | exact/float | report (bytes) |\n|---|---|---|---|---|---|"
+        );
+        for name in ["ring-int", "ring-cad", "ring-sqrt3"] {
+            let (mut pe, mut pf) = (Vec::new(), Vec::new());
+            for k in [8usize, 12, 16, 20] {
+                let g = planar(name, k);
+                let (te, bytes) = once(|| bound_json(&g, Engine::Exact));
+                let (tf, _) = once(|| bound_json(&g, Engine::Float));
+                println!(
+                    "| {name} | {k} | {te:.3} | {tf:.3} | {:.1} | {bytes} |",
+                    te / tf
+                );
+                pe.push((k, te));
+                pf.push((k, tf));
+            }
+            println!(
+                "| {name} | growth exponent | {:.2} | {:.2} | | |",
+                fit(&pe),
+                fit(&pf)
+            );
+        }
     }
     if wanted("preload2") {
         println!(
