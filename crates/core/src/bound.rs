@@ -172,10 +172,7 @@ fn finish<F: OrderedField>(
     };
     ExactBound {
         report: BoundReport {
-            wrenches: ws
-                .iter()
-                .map(|w| w.iter().map(|x| x.exact_string()).collect())
-                .collect(),
+            wrenches: ws.iter().map(|w| crate::strings(w)).collect(),
             wrench_choice: choice.to_string(),
             ..exact_report(&b, gf.contacts.len(), &g.field_name())
         },
@@ -196,7 +193,7 @@ pub(crate) fn piece_reports<F: OrderedField>(
     b: &Bound<F>,
     labels: &[String],
 ) -> Vec<PieceReport<String>> {
-    let s = |v: &Vec<F>| v.iter().map(|x| x.exact_string()).collect::<Vec<String>>();
+    let s = |v: &Vec<F>| crate::strings(v);
     b.pieces
         .iter()
         .map(|p| PieceReport {
@@ -211,7 +208,7 @@ pub(crate) fn piece_reports<F: OrderedField>(
 /// The report of an exact bound (docs/format.md, "bound report").
 pub fn exact_report<F: OrderedField>(b: &Bound<F>, k: usize, field: &str) -> BoundReport<String> {
     let labels = coordinate_labels(k);
-    let s = |v: &Vec<F>| v.iter().map(|x| x.exact_string()).collect::<Vec<String>>();
+    let s = |v: &Vec<F>| crate::strings(v);
     BoundReport {
         contacts: k,
         field: field.to_string(),

@@ -94,7 +94,7 @@ fn write_in<F: OrderedField>(
         min_norm_solution: lean.min_norm_solution.clone(),
     };
     let mut report = exact_report(&skeleton, k, &g.field_name());
-    report.wrenches = vec![w.iter().map(|x| x.exact_string()).collect()];
+    report.wrenches = vec![crate::strings(w)];
     report.wrench_choice = choice.to_string();
     let labels = coordinate_labels(k);
     let pieces = lean.pieces.iter().map(|p| {

@@ -138,7 +138,7 @@ fn build<F: OrderedField>(
         engine: "exact".into(),
         rank: gm.rank(),
         min_norm_solution: s(&mn),
-        wrenches: vec![w.iter().map(|x| x.exact_string()).collect()],
+        wrenches: vec![crate::strings(w)],
         wrench_choice: choice,
     })
 }

@@ -3,6 +3,7 @@
 //! `polybound-signoff`; here the field is chosen and the results are written out as exact
 //! strings.
 
+use crate::strings;
 use crate::{grasp_matrix, CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::report::{
@@ -85,10 +86,6 @@ pub fn unbalanced_error(g: &Grasp<Quadratic>, e: &Unbalanced) -> CoreError {
             format!("corner {} of the box: {why}", e.wrench_vertex + 1),
         ),
     }
-}
-
-fn strings<F: OrderedField>(v: &[F]) -> Vec<String> {
-    v.iter().map(|x| x.exact_string()).collect()
 }
 
 fn check_in<F: OrderedField>(g: &Grasp<Quadratic>) -> Result<CheckOutput, CoreError> {

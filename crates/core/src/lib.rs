@@ -60,3 +60,9 @@ pub fn point_contacts<F: OrderedField>(g: &Grasp<F>) -> Vec<PointContact<F>> {
 pub fn grasp_matrix<F: OrderedField>(g: &Grasp<F>) -> GraspMatrix<F> {
     GraspMatrix::new(&point_contacts(g))
 }
+
+/// Exact values as the reports write them: each in the input's number grammar
+/// (docs/format.md, "Numbers").
+pub(crate) fn strings<F: OrderedField>(v: &[F]) -> Vec<String> {
+    v.iter().map(|x| x.exact_string()).collect()
+}

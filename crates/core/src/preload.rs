@@ -2,6 +2,7 @@
 //! optimal equilibrium preload (`polybound-signoff::synthesis`), as a report.
 
 use crate::check::{setup, unbalanced_error};
+use crate::strings;
 use crate::{CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::report::{OptimalPreload, PreloadEntry, PreloadReport, PreloadRequirement};
@@ -43,10 +44,6 @@ pub fn preload_report(
         None => preload_in::<Rational>(g, opts.objective, opts.generic),
         Some(_) => preload_in::<Quadratic>(g, opts.objective, opts.generic),
     }
-}
-
-fn strings<F: OrderedField>(v: &[F]) -> Vec<String> {
-    v.iter().map(|x| x.exact_string()).collect()
 }
 
 /// (α_t, α_n) as the world force α_t t + α_n n.

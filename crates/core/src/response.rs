@@ -3,6 +3,7 @@
 //! not by eq. 25 itself (docs/stiffness.md).
 
 use crate::bound::chosen_wrenches;
+use crate::strings;
 use crate::{grasp_matrix, CoreError};
 use polybound_exact::{approx_decimal, OrderedField, Quadratic, Rational};
 use polybound_geometry::stiffness::{response_with_motion, Intervals, LiftedPieces};
@@ -35,10 +36,6 @@ pub fn file_sigma(g: &Grasp<Quadratic>) -> Result<Vec<Quadratic>, CoreError> {
         }
     }
     Ok(out)
-}
-
-fn strings<F: OrderedField>(v: &[F]) -> Vec<String> {
-    v.iter().map(|x| x.exact_string()).collect()
 }
 
 /// The eq.-(25) response to the physical stiffness `sigma_phys` (2k values, coordinate

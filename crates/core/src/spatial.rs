@@ -172,7 +172,7 @@ pub fn exact_report3<F: OrderedField>(
         engine: "exact".into(),
         rank: b.rank,
         min_norm_solution: s(&b.min_norm_solution),
-        wrenches: vec![w.iter().map(|x| x.exact_string()).collect()],
+        wrenches: vec![crate::strings(w)],
         wrench_choice: choice.to_string(),
         tangent_frames: g
             .contacts
@@ -256,7 +256,7 @@ pub fn bound_summary3(
         vertex_count,
         engine: "exact".into(),
         rank,
-        wrenches: vec![w.iter().map(|x| x.exact_string()).collect()],
+        wrenches: vec![crate::strings(&w)],
         wrench_choice: choice,
     })
 }

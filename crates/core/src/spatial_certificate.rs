@@ -18,10 +18,7 @@ use polybound_signoff::spatial::vertices::{set_vertices, Unbalanced};
 use serde::Serialize;
 use serde_json::Value;
 
-/// Exact values as strings in the input grammar.
-fn texts<F: OrderedField>(v: &[F]) -> Vec<String> {
-    v.iter().map(|x| x.exact_string()).collect()
-}
+use crate::strings;
 
 /// Per contact: the cone and the frame (u, v, n).
 pub(crate) type ConesAndFrames<F> = (Vec<Cone<F>>, Vec<Frame<F>>);
@@ -174,9 +171,9 @@ fn canonical_grasp(g: &Grasp3<Quadratic>) -> Value {
         .iter()
         .enumerate()
         .map(|(i, c)| CanonicalContact3 {
-            position: texts(&c.position),
-            normal: texts(&c.normal),
-            tangents: [texts(&c.tangents[0]), texts(&c.tangents[1])],
+            position: strings(&c.position),
+            normal: strings(&c.normal),
+            tangents: [strings(&c.tangents[0]), strings(&c.tangents[1])],
             frictionless: c.frictionless,
             friction: if c.frictionless {
                 None
@@ -186,11 +183,11 @@ fn canonical_grasp(g: &Grasp3<Quadratic>) -> Value {
         })
         .collect();
     let wrench = match &g.wrench {
-        WrenchSet6::Single(w) => CanonicalWrench6::Single(texts(w)),
-        WrenchSet6::Hull(ws) => CanonicalWrench6::Hull(ws.iter().map(|w| texts(w)).collect()),
+        WrenchSet6::Single(w) => CanonicalWrench6::Single(strings(w)),
+        WrenchSet6::Hull(ws) => CanonicalWrench6::Hull(ws.iter().map(|w| strings(w)).collect()),
         WrenchSet6::Box { center, half_width } => CanonicalWrench6::Box {
-            center: texts(center),
-            half_width: texts(half_width),
+            center: strings(center),
+            half_width: strings(half_width),
         },
     };
     let preload = g.preload.as_ref().map(|p| {
@@ -307,7 +304,7 @@ fn certificate_in<F: OrderedField>(g3: &Grasp3<Quadratic>) -> Result<Certificate
         field: g.field_name(),
         coordinates: labels.clone(),
         rank: gm.rank(),
-        wrench_vertices: ws.iter().map(|w| texts(w)).collect(),
+        wrench_vertices: ws.iter().map(|w| strings(w)).collect(),
         friction: cones
             .iter()
             .map(|c| match c {
@@ -320,14 +317,14 @@ fn certificate_in<F: OrderedField>(g3: &Grasp3<Quadratic>) -> Result<Certificate
         // construction of its own: it checks they are an inscribed convex polygon.
         pyramid_directions: g
             .friction_pyramid
-            .map(|n| pyramid_directions(n).iter().map(|d| texts(d)).collect()),
-        preload: f0.iter().map(|p| texts(p)).collect(),
+            .map(|n| pyramid_directions(n).iter().map(|d| strings(d)).collect()),
+        preload: f0.iter().map(|p| strings(p)).collect(),
         vertices: vs
             .iter()
             .map(|v| CertificateVertex {
                 wrench_vertex: v.wrench + 1,
                 basis: v.basis.iter().map(|&j| labels[j].clone()).collect(),
-                force_change: texts(&v.y),
+                force_change: strings(&v.y),
             })
             .collect(),
         contacts,

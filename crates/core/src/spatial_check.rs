@@ -9,6 +9,7 @@
 
 use crate::spatial_certificate::{cone_name, cones_and_frames, unbalanced_error3};
 use crate::spatial_common::{grasp_matrix3, labels3};
+use crate::strings;
 use crate::CoreError;
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_model::report::{AttainedAt, Statistics, StiffnessReport};
@@ -189,10 +190,6 @@ pub fn setup3<F: OrderedField>(g: &Grasp3<F>) -> Result<Setup3<F>, CoreError> {
     })
 }
 
-fn strings<F: OrderedField>(v: &[F]) -> Vec<String> {
-    v.iter().map(|x| x.exact_string()).collect()
-}
-
 fn verdict(pass: bool) -> String {
     if pass { "pass" } else { "fail" }.to_string()
 }
@@ -356,10 +353,7 @@ pub fn report3_at<F: OrderedField>(
                 StiffnessReport {
                     found: sw.found(),
                     tope: sw.tope.as_ref().map(|t| t.to_string()),
-                    sigma: sw
-                        .stiffness
-                        .as_ref()
-                        .map(|v| v.iter().map(|x| x.exact_string()).collect()),
+                    sigma: sw.stiffness.as_ref().map(|v| strings(v)),
                     epsilon: sw.epsilon_exponent.map(|e| format!("1e-{e}")),
                     response: sw.response.as_ref().map(|v| strings(v)),
                     distance: sw.distance.as_ref().map(|x| x.exact_string()),

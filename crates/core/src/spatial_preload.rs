@@ -20,6 +20,7 @@
 
 use crate::spatial_certificate::{cone_name, cones_and_frames, unbalanced_error3};
 use crate::spatial_common::{grasp_matrix3, labels3};
+use crate::strings;
 use crate::{CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_geometry::GraspMatrix;
@@ -143,10 +144,6 @@ pub fn preload_report3(
         None => preload_in::<Rational>(g, objective),
         Some(_) => preload_in::<Quadratic>(g, objective),
     }
-}
-
-fn strings<F: OrderedField>(v: &[F]) -> Vec<String> {
-    v.iter().map(|x| x.exact_string()).collect()
 }
 
 fn preload_in<F: OrderedField>(
