@@ -38,6 +38,13 @@ pub enum Family {
     Parallel,
     /// A generic grasp with coordinates scaled or translated by 10^±m.
     Scaled,
+    /// The benchmarks' ring of small-integer contacts ([`crate::families`], `ring-int`).
+    RingInt,
+    /// The ring as CAD exports it: millimetres with 4 decimals, unit normals with 6
+    /// ([`crate::families`], `ring-cad`).
+    RingCad,
+    /// The ring in Q(√3), normals at 30° and 60° ([`crate::families`], `ring-sqrt3`).
+    RingSqrt3,
 }
 
 impl Family {
@@ -51,6 +58,9 @@ impl Family {
             Family::Concurrent => "concurrent",
             Family::Parallel => "parallel",
             Family::Scaled => "scaled",
+            Family::RingInt => "ring-int",
+            Family::RingCad => "ring-cad",
+            Family::RingSqrt3 => "ring-sqrt3",
         }
     }
 
@@ -441,6 +451,29 @@ pub fn scaled(s: Scaling) -> Case {
     rational_case(format!("scaled {label}"), Family::Scaled, None, contacts, w)
 }
 
+/// A generated file of the benchmarks' families (`ring-int`, `ring-cad`, `ring-sqrt3`)
+/// with k contacts, read exactly as the CLI reads it (`parse_grasp`).
+pub fn ring(family: Family, k: usize) -> Case {
+    let name = family.name();
+    let file = crate::families::family(name, k, 0)
+        .filter(|_| name.starts_with("ring-"))
+        .unwrap_or_else(|| panic!("{name} is not a planar generated family"));
+    let grasp = polybound_model::parse_grasp(&file.to_string())
+        .unwrap_or_else(|e| panic!("{name} k = {k}: {e}"));
+    let [w] = &grasp.wrench.vertices()[..] else {
+        panic!("{name}: one wrench");
+    };
+    Case {
+        id: format!("{name} k={k}"),
+        family,
+        param_exp: None,
+        limit: false,
+        contacts: polybound_core::point_contacts(&grasp),
+        wrench: w.clone(),
+        radicand: grasp.radicand,
+    }
+}
+
 /// The fixture files under `dir` (recursively, sorted), one case per wrench vertex.
 /// Read exactly as the CLI reads them (`parse_grasp`); the field is the file's.
 pub fn fixtures(dir: &Path) -> Result<Vec<Case>, String> {
@@ -541,6 +574,15 @@ pub fn generated(sweep: Sweep) -> Vec<Case> {
         for i in 0..grids {
             out.push(grid(k, i));
         }
+    }
+    // The data a designer has (the benchmarks' families), up to where the exact report
+    // still takes well under a second.
+    let ring_ks: &[usize] = match sweep {
+        Sweep::Reduced => &[4, 6, 8],
+        Sweep::Full => &[4, 6, 8, 10, 12, 16],
+    };
+    for family in [Family::RingInt, Family::RingCad, Family::RingSqrt3] {
+        out.extend(ring_ks.iter().map(|&k| ring(family, k)));
     }
     out
 }

@@ -34,6 +34,98 @@ pub struct SweepSummary {
     /// Well-conditioned cases that disagree: each is a bug in one of the engines.
     pub well_conditioned_disagreements: Vec<String>,
     pub thresholds: Vec<Threshold>,
+    /// Per family: counts, the largest relative vertex error, each engine's total time.
+    pub families: Vec<FamilyTotals>,
+}
+
+/// One family's line of the summary.
+#[derive(Clone, Debug, Serialize)]
+pub struct FamilyTotals {
+    pub family: String,
+    pub cases: usize,
+    pub agree: usize,
+    pub disagree: usize,
+    pub well_conditioned_disagreements: usize,
+    /// The largest worst relative vertex error over the family's matched cases.
+    pub largest_error: Option<f64>,
+    pub exact_seconds: f64,
+    pub float_seconds: f64,
+}
+
+/// What the totals read of one case: its family, whether the engines agree, whether a
+/// disagreement is a bug (well-conditioned, or expected to agree in 3-D), its worst
+/// relative vertex error and both engines' times.
+pub struct TotalsRow<'a> {
+    pub family: &'a str,
+    pub agree: bool,
+    pub bug: bool,
+    pub worst_error: Option<f64>,
+    pub exact_seconds: f64,
+    pub float_seconds: f64,
+}
+
+/// The families in order of first appearance, each totalled (the planar and 3-D sweeps).
+pub fn family_totals<'a>(rows: impl Iterator<Item = TotalsRow<'a>>) -> Vec<FamilyTotals> {
+    let mut out: Vec<FamilyTotals> = Vec::new();
+    for r in rows {
+        let i = match out.iter().position(|t| t.family == r.family) {
+            Some(i) => i,
+            None => {
+                out.push(FamilyTotals {
+                    family: r.family.to_string(),
+                    cases: 0,
+                    agree: 0,
+                    disagree: 0,
+                    well_conditioned_disagreements: 0,
+                    largest_error: None,
+                    exact_seconds: 0.0,
+                    float_seconds: 0.0,
+                });
+                out.len() - 1
+            }
+        };
+        let t = &mut out[i];
+        t.cases += 1;
+        if r.agree {
+            t.agree += 1;
+        } else {
+            t.disagree += 1;
+            t.well_conditioned_disagreements += usize::from(r.bug);
+        }
+        if let Some(e) = r.worst_error {
+            t.largest_error = Some(t.largest_error.map_or(e, |m: f64| m.max(e)));
+        }
+        t.exact_seconds += r.exact_seconds;
+        t.float_seconds += r.float_seconds;
+    }
+    out
+}
+
+/// The totals as a markdown table (`bugs` names the disagreements that are bugs).
+pub fn totals_markdown(totals: &[FamilyTotals], bugs: &str) -> String {
+    let mut out = format!(
+        "| family | cases | agree | disagree ({bugs}) | largest relative vertex error | exact (s) | float (s) | exact / float |\n"
+    );
+    out += "|---|---|---|---|---|---|---|---|\n";
+    for t in totals {
+        out += &format!(
+            "| {} | {} | {} | {} ({}) | {} | {:.3} | {:.3} | {} |\n",
+            t.family,
+            t.cases,
+            t.agree,
+            t.disagree,
+            t.well_conditioned_disagreements,
+            t.largest_error.map_or("—".into(), sci),
+            t.exact_seconds,
+            t.float_seconds,
+            if t.float_seconds > 0.0 {
+                format!("{:.1}", t.exact_seconds / t.float_seconds)
+            } else {
+                "—".into()
+            },
+        );
+    }
+    out + "\n"
 }
 
 pub fn summarise(reports: &[CaseReport]) -> SweepSummary {
@@ -72,6 +164,14 @@ pub fn summarise(reports: &[CaseReport]) -> SweepSummary {
             .map(|r| r.id.clone())
             .collect(),
         thresholds,
+        families: family_totals(reports.iter().map(|r| TotalsRow {
+            family: r.family,
+            agree: r.verdict == Verdict::Agree,
+            bug: r.well_conditioned,
+            worst_error: r.worst_error,
+            exact_seconds: r.exact_seconds,
+            float_seconds: r.float_seconds,
+        })),
     }
 }
 
@@ -156,6 +256,7 @@ pub fn markdown(reports: &[CaseReport]) -> String {
             s.well_conditioned_disagreements.join(", ")
         }
     );
+    out += &totals_markdown(&s.families, "well-conditioned");
     if !s.thresholds.is_empty() {
         out += "| family | float agrees down to | first disagreement | agrees again below | float = exact answer of the limit (0) from | limit (0) itself |\n";
         out += "|---|---|---|---|---|---|\n";

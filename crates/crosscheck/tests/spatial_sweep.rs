@@ -35,7 +35,15 @@ fn agree_on_every_case_expected_to_agree() {
     for f in &fixtures {
         assert_eq!(f.verdict, Verdict::Agree, "{f:?}");
     }
-    for family in ["tripod", "generic", "frictionless", "grid", "near-parallel"] {
+    for family in [
+        "tripod",
+        "generic",
+        "frictionless",
+        "grid",
+        "near-parallel",
+        "sphere-int",
+        "sphere-cad",
+    ] {
         let n = reports
             .iter()
             .filter(|r| r.family == family && r.verdict == Verdict::Agree && r.topes.is_some())
@@ -52,6 +60,25 @@ fn agree_on_every_case_expected_to_agree() {
         checks.iter().any(|c| c.0) && checks.iter().any(|c| !c.0),
         "{checks:?}"
     );
+}
+
+/// The benchmarks' spheres (integer and 4-decimal coordinates) agree to 1e-12 in the
+/// vertices, topes and verdicts, and the sweep's markdown totals them per family.
+#[test]
+fn real_data_spheres_agree_and_are_totalled() {
+    let reports = reduced();
+    for family in ["sphere-int", "sphere-cad"] {
+        let rs: Vec<&CaseReport3> = reports.iter().filter(|r| r.family == family).collect();
+        assert!(!rs.is_empty(), "no {family} case");
+        for r in rs {
+            assert!(r.expected_to_agree, "{r:?}");
+            assert_eq!(r.verdict, Verdict::Agree, "{r:?}");
+            assert!(r.worst_error.is_some_and(|e| e < 1e-12), "{r:?}");
+            assert!(r.check.is_some_and(|(a, b)| a == b), "{r:?}");
+        }
+    }
+    let md = markdown3(reports);
+    assert!(md.contains("| sphere-cad | 1 | 1 | 0 (0) |"), "{md}");
 }
 
 /// The tripod (built in code) has rank 6 (the normals carry f_z, τ_x, τ_y, the tangents

@@ -289,6 +289,39 @@ fn concurrent_and_parallel_families() {
     }
 }
 
+/// The benchmarks' real-data families (small integers, 4-decimal CAD, Q(√3)) are in the
+/// sweep, well-conditioned, and agree to 1e-12; the per-family totals add up to the sweep
+/// and carry each family's largest error and both engines' times.
+#[test]
+fn real_data_families_agree_and_are_totalled() {
+    let reports = reduced();
+    let summary = summarise(reports);
+    for family in ["ring-int", "ring-cad", "ring-sqrt3"] {
+        let rs: Vec<&CaseReport> = reports.iter().filter(|r| r.family == family).collect();
+        assert!(rs.len() >= 3, "{family}: {} cases", rs.len());
+        for r in &rs {
+            assert!(r.well_conditioned, "{}", describe(r));
+            assert_eq!(r.verdict, Verdict::Agree, "{}", describe(r));
+            assert!(r.worst_error.is_some_and(|e| e < 1e-12), "{}", describe(r));
+        }
+        let t = summary
+            .families
+            .iter()
+            .find(|t| t.family == family)
+            .unwrap();
+        assert_eq!((t.cases, t.agree, t.disagree), (rs.len(), rs.len(), 0));
+        let largest = rs.iter().filter_map(|r| r.worst_error).fold(0.0, f64::max);
+        assert_eq!(t.largest_error, Some(largest));
+        let exact: f64 = rs.iter().map(|r| r.exact_seconds).sum();
+        assert!((t.exact_seconds - exact).abs() <= 1e-12 * exact.max(1.0));
+    }
+    let total: usize = summary.families.iter().map(|t| t.cases).sum();
+    assert_eq!(total, reports.len());
+    let disagree: usize = summary.families.iter().map(|t| t.disagree).sum();
+    assert_eq!(disagree, summary.disagree);
+    assert!(markdown(reports).contains("| ring-cad | 3 | 3 | 0 (0) |"));
+}
+
 /// The JSON report has the summary and one entry per case with the compared fields.
 #[test]
 fn json_report_shape() {
@@ -310,6 +343,7 @@ fn json_report_shape() {
         assert!(c.get(key).is_some(), "missing {key}");
     }
     assert!(v["summary"]["thresholds"].as_array().unwrap().len() >= 3);
+    assert!(v["summary"]["families"].as_array().unwrap().len() >= 11);
 }
 
 /// The full sweep (every power of ten from 10⁻¹ to 10⁻¹⁶, k ≤ 12, more seeds). Minutes

@@ -27,6 +27,11 @@ pub enum Family3 {
     /// Three contacts on opposite faces of a box, normals tilted by δ = 10⁻ᵐ (δ = 0: exactly
     /// parallel and antiparallel).
     NearParallel,
+    /// The benchmarks' contacts spread over a sphere, integer coordinates, μ = 1/2
+    /// ([`crate::families`], `sphere-int`).
+    SphereInt,
+    /// The same with 4-decimal coordinates and μ = 0.3 (`sphere-cad`).
+    SphereCad,
 }
 
 impl Family3 {
@@ -38,6 +43,8 @@ impl Family3 {
             Family3::Frictionless => "frictionless",
             Family3::Grid => "grid",
             Family3::NearParallel => "near-parallel",
+            Family3::SphereInt => "sphere-int",
+            Family3::SphereCad => "sphere-cad",
         }
     }
 }
@@ -304,6 +311,23 @@ fn collect_json(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), String> {
     Ok(())
 }
 
+/// A generated file of the benchmarks' 3-D families (`sphere-int`, `sphere-cad`) with k
+/// contacts, read exactly as the CLI reads it (`parse_grasp3`).
+pub fn sphere(family: Family3, k: usize) -> Case3 {
+    let name = family.name();
+    let file = crate::families::family(name, k, 0)
+        .filter(|_| name.starts_with("sphere-"))
+        .unwrap_or_else(|| panic!("{name} is not a 3-D generated family"));
+    let grasp = parse_grasp3(&file.to_string()).unwrap_or_else(|e| panic!("{name} k = {k}: {e}"));
+    Case3 {
+        id: format!("{name} k={k}"),
+        family,
+        param_exp: None,
+        grasp,
+        compare_topes: true,
+    }
+}
+
 /// The generated 3-D cases of a sweep: reduced (CI) k ≤ 5, full k ≤ 6 with more seeds.
 pub fn generated3(full: bool) -> Vec<Case3> {
     let mut out = vec![tripod()];
@@ -334,6 +358,11 @@ pub fn generated3(full: bool) -> Vec<Case3> {
     };
     for m in exps {
         out.push(near_parallel3(Some(m)));
+    }
+    // The data a designer has (the benchmarks' spheres).
+    let sphere_ks: &[usize] = if full { &[4, 5, 6] } else { &[4] };
+    for family in [Family3::SphereInt, Family3::SphereCad] {
+        out.extend(sphere_ks.iter().map(|&k| sphere(family, k)));
     }
     out
 }

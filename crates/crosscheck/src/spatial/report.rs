@@ -45,6 +45,17 @@ pub fn markdown3(reports: &[CaseReport3]) -> String {
             bad.len().to_string()
         }
     );
+    out += &crate::report::totals_markdown(
+        &crate::report::family_totals(reports.iter().map(|r| crate::report::TotalsRow {
+            family: r.family,
+            agree: r.verdict == Verdict::Agree,
+            bug: r.expected_to_agree,
+            worst_error: r.worst_error,
+            exact_seconds: r.exact_seconds,
+            float_seconds: r.float_seconds,
+        })),
+        "expected to agree",
+    );
     out += "Counts exact vs float (one number when equal). Check: exact/float verdict.\n\n";
     out += "| case | k | field | rank | topes | pieces | vertices | bases | check | margin | verdict | worst error | exact s | float s | what differs |\n";
     out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
