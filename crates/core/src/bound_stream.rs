@@ -98,16 +98,21 @@ fn write_in<F: OrderedField>(
     report.wrench_choice = choice.to_string();
     let labels = coordinate_labels(k);
     let pieces = lean.pieces.iter().map(|p| {
-        let header = PieceReport::<String> {
-            signs: p.signs.to_string(),
-            dimension: p.dimension,
-            facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
-            vertices: Vec::new(),
-        };
-        (pretty(&header), lean.piece_members(p))
+        let header = piece_header(p.signs.to_string(), p.dimension, &p.facets, &labels);
+        (header, lean.piece_members(p))
     });
     let vertices = vertex_blocks(&lean.vertices, |x| x.exact_string());
     write_around(&pretty(&report), pieces, &vertices, out)
+}
+
+/// A piece's pretty text with an empty vertex list, where [`write_around`] puts them.
+fn piece_header(signs: String, dimension: usize, facets: &[usize], labels: &[String]) -> String {
+    pretty(&PieceReport::<String> {
+        signs,
+        dimension,
+        facets: facets.iter().map(|&j| labels[j].clone()).collect(),
+        vertices: Vec::new(),
+    })
 }
 
 fn pretty<T: serde::Serialize>(x: &T) -> String {
@@ -127,13 +132,8 @@ fn write_float(
     let skeleton = float_skeleton(&lean, mns, wf, choice, false);
     let labels = coordinate_labels(lean.contacts);
     let pieces = lean.pieces.iter().map(|p| {
-        let header = PieceReport::<String> {
-            signs: p.signs.clone(),
-            dimension: p.dimension,
-            facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
-            vertices: Vec::new(),
-        };
-        (pretty(&header), p.members.clone())
+        let header = piece_header(p.signs.clone(), p.dimension, &p.facets, &labels);
+        (header, p.members.clone())
     });
     let vertices = vertex_blocks(&lean.vertices, |&x| float_text(x));
     write_around(&float_json(&skeleton), pieces, &vertices, out)

@@ -106,9 +106,10 @@ pub(crate) struct PreloadLp<F> {
 }
 
 impl<F: OrderedField> PreloadLp<F> {
-    /// The planar LP: Ḡ's three rows and each contact's three [`Inequality`] rows.
-    fn planar(g: &GraspMatrix<F>, friction: &[F]) -> Self {
-        let equilibrium = (0..3)
+    /// Row r of Ḡ f0 = 0 for each r < W, sparse: (column, coefficient) for the nonzero
+    /// coefficients.
+    pub(crate) fn equilibrium_rows<const W: usize>(g: &GraspMatrix<F, W>) -> Vec<Vec<(usize, F)>> {
+        (0..W)
             .map(|r| {
                 g.columns
                     .iter()
@@ -117,7 +118,12 @@ impl<F: OrderedField> PreloadLp<F> {
                     .map(|(j, c)| (j, c[r].clone()))
                     .collect()
             })
-            .collect();
+            .collect()
+    }
+
+    /// The planar LP: Ḡ's three rows and each contact's three [`Inequality`] rows.
+    fn planar(g: &GraspMatrix<F>, friction: &[F]) -> Self {
+        let equilibrium = Self::equilibrium_rows(g);
         let cones = friction
             .iter()
             .enumerate()

@@ -263,15 +263,8 @@ fn row<F: OrderedField>(form: &[F; 3], i: usize) -> Vec<(usize, F)> {
 /// contacts, f0_u = f0_v = 0; per contact, one row per form of its linear cone.
 fn lp<F: OrderedField>(p: &PreloadProblem<'_, F>) -> PreloadLp<F> {
     let g = p.grasp;
-    let mut equilibrium: Vec<Vec<(usize, F)>> = (0..6)
-        .map(|r| {
-            g.columns
-                .iter()
-                .enumerate()
-                .filter(|(_, c)| !c[r].is_zero())
-                .map(|(j, c)| (j, c[r].clone()))
-                .collect::<Vec<_>>()
-        })
+    let mut equilibrium: Vec<Vec<(usize, F)>> = PreloadLp::equilibrium_rows(g)
+        .into_iter()
         .filter(|coeffs| !coeffs.is_empty())
         .collect();
     for (j, on) in g.active.iter().enumerate() {
