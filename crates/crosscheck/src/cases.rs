@@ -6,6 +6,7 @@
 //! conversion the CLI uses ([`polybound_core::floats::to_f64`]). Perturbations such as
 //! 10⁻¹⁴ are exact rationals on the exact side.
 
+pub use crate::files::{default_fixtures_dir, fixtures, ring};
 use crate::rng::{seed_of, SplitMix64};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -15,7 +16,7 @@ use polybound_exact::{parse_number, OrderedField, Quadratic};
 use polybound_float::FloatGrasp;
 use polybound_geometry::{GraspMatrix, PointContact};
 use serde::Serialize;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Which population a case belongs to; the report groups and summarises by family.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
@@ -449,87 +450,6 @@ pub fn scaled(s: Scaling) -> Case {
         }
     };
     rational_case(format!("scaled {label}"), Family::Scaled, None, contacts, w)
-}
-
-/// A generated file of the benchmarks' families (`ring-int`, `ring-cad`, `ring-sqrt3`)
-/// with k contacts, read exactly as the CLI reads it (`parse_grasp`).
-pub fn ring(family: Family, k: usize) -> Case {
-    let name = family.name();
-    let file = crate::families::family(name, k, 0)
-        .filter(|_| name.starts_with("ring-"))
-        .unwrap_or_else(|| panic!("{name} is not a planar generated family"));
-    let grasp = polybound_model::parse_grasp(&file.to_string())
-        .unwrap_or_else(|e| panic!("{name} k = {k}: {e}"));
-    let [w] = &grasp.wrench.vertices()[..] else {
-        panic!("{name}: one wrench");
-    };
-    Case {
-        id: format!("{name} k={k}"),
-        family,
-        param_exp: None,
-        limit: false,
-        contacts: polybound_core::point_contacts(&grasp),
-        wrench: w.clone(),
-        radicand: grasp.radicand,
-    }
-}
-
-/// The fixture files under `dir` (recursively, sorted), one case per wrench vertex.
-/// Read exactly as the CLI reads them (`parse_grasp`); the field is the file's.
-pub fn fixtures(dir: &Path) -> Result<Vec<Case>, String> {
-    let mut files = Vec::new();
-    collect_json(dir, &mut files)?;
-    files.sort();
-    let mut out = Vec::new();
-    for file in files {
-        let text =
-            std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-        let grasp =
-            polybound_model::parse_grasp(&text).map_err(|e| format!("{}: {e}", file.display()))?;
-        let name = file
-            .strip_prefix(dir)
-            .unwrap_or(&file)
-            .with_extension("")
-            .display()
-            .to_string();
-        let contacts: Vec<PointContact<Quadratic>> = polybound_core::point_contacts(&grasp);
-        let vertices = grasp.wrench.vertices();
-        for (i, w) in vertices.iter().enumerate() {
-            let id = if vertices.len() == 1 {
-                format!("fixture {name}")
-            } else {
-                format!("fixture {name} w{}/{}", i + 1, vertices.len())
-            };
-            out.push(Case {
-                id,
-                family: Family::Fixture,
-                param_exp: None,
-                limit: false,
-                contacts: contacts.clone(),
-                wrench: w.clone(),
-                radicand: grasp.radicand,
-            });
-        }
-    }
-    Ok(out)
-}
-
-fn collect_json(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), String> {
-    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    for entry in entries {
-        let path = entry.map_err(|e| format!("{}: {e}", dir.display()))?.path();
-        if path.is_dir() {
-            collect_json(&path, out)?;
-        } else if path.extension().is_some_and(|x| x == "json") {
-            out.push(path);
-        }
-    }
-    Ok(())
-}
-
-/// The fixtures directory of this repository (compile-time path).
-pub fn default_fixtures_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures")
 }
 
 /// Every generated case of a sweep (fixtures are added by the caller).

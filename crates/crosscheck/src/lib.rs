@@ -9,6 +9,8 @@
 //!   (the margin), which decides whether a disagreement is a bug or expected.
 //! - [`compare`]: runs both engines and compares topes, pieces (signs, dimensions,
 //!   facets) and vertices (one-to-one [`matching`], worst relative error).
+//! - `files`: the cases read from files (fixtures, the generated family files), re-exported
+//!   by [`cases`].
 //! - [`families`]: generated grasp files (integer, 4-decimal CAD, Q(√3), 2-D and 3-D) for
 //!   the benchmarks.
 //! - [`report`]: markdown table and JSON, with the parameter at which float stops agreeing.
@@ -23,6 +25,7 @@ pub mod cases;
 pub mod compare;
 pub mod conditioning;
 pub mod families;
+mod files;
 pub mod matching;
 pub mod report;
 pub mod rng;

@@ -1,6 +1,7 @@
 //! The 3-D cases: the tripod of docs/spatial.md, generated grasps (generic, frictionless,
 //! grid, near-parallel) and the files under `fixtures3d/`, as exact [`Case3`]s.
 
+use crate::files::collect_json;
 use crate::rng::{seed_of, SplitMix64};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -296,19 +297,6 @@ pub fn fixtures3(dir: &Path) -> Result<Vec<Case3>, String> {
         });
     }
     Ok(out)
-}
-
-fn collect_json(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), String> {
-    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    for entry in entries {
-        let path = entry.map_err(|e| format!("{}: {e}", dir.display()))?.path();
-        if path.is_dir() {
-            collect_json(&path, out)?;
-        } else if path.extension().is_some_and(|x| x == "json") {
-            out.push(path);
-        }
-    }
-    Ok(())
 }
 
 /// A generated file of the benchmarks' 3-D families (`sphere-int`, `sphere-cad`) with k
