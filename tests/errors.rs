@@ -569,6 +569,18 @@ fn report_write_failed() {
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
     insta::assert_snapshot!("report_write_failed", format!("exit: 2\nstderr:\n{err}"));
+    // The streamed JSON report (either engine) fails with the same message.
+    for engine in ["exact", "float"] {
+        let full = std::fs::File::create("/dev/full").expect("Linux has /dev/full");
+        let o = Command::new(BIN)
+            .args(["bound", "grasp.json", "--json", "--engine", engine])
+            .current_dir(&dir)
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{engine}");
+        assert_eq!(text(&o.stderr), err, "{engine}");
+    }
 }
 
 /// `--certificate` naming a directory: the certificate cannot be written.

@@ -108,7 +108,7 @@ fn stream_json(
         Err(StreamError::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {
             std::process::exit(0)
         }
-        Err(StreamError::Io(e)) => Err(format!("polybound: cannot write the report: {e}")),
+        Err(StreamError::Io(e)) => Err(format!("cannot write the report: {e}")),
     }
 }
 
