@@ -33,21 +33,8 @@ pub fn ring(family: Family, k: usize) -> Case {
 /// The fixture files under `dir` (recursively, sorted), one case per wrench vertex.
 /// Read exactly as the CLI reads them (`parse_grasp`); the field is the file's.
 pub fn fixtures(dir: &Path) -> Result<Vec<Case>, String> {
-    let mut files = Vec::new();
-    collect_json(dir, &mut files)?;
-    files.sort();
     let mut out = Vec::new();
-    for file in files {
-        let text =
-            std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-        let grasp =
-            polybound_model::parse_grasp(&text).map_err(|e| format!("{}: {e}", file.display()))?;
-        let name = file
-            .strip_prefix(dir)
-            .unwrap_or(&file)
-            .with_extension("")
-            .display()
-            .to_string();
+    for (name, grasp) in read_fixtures(dir, polybound_model::parse_grasp)? {
         let contacts: Vec<PointContact<Quadratic>> = polybound_core::point_contacts(&grasp);
         let vertices = grasp.wrench.vertices();
         for (i, w) in vertices.iter().enumerate() {
@@ -70,8 +57,35 @@ pub fn fixtures(dir: &Path) -> Result<Vec<Case>, String> {
     Ok(out)
 }
 
+/// Each `*.json` file under `dir` (recursively, sorted by path) read by `parse`: its name
+/// (the path under `dir` without the extension) and what `parse` made of it. A file that
+/// cannot be read or parsed is an error naming it.
+pub(crate) fn read_fixtures<T, E: std::fmt::Display>(
+    dir: &Path,
+    parse: impl Fn(&str) -> Result<T, E>,
+) -> Result<Vec<(String, T)>, String> {
+    let mut files = Vec::new();
+    collect_json(dir, &mut files)?;
+    files.sort();
+    files
+        .into_iter()
+        .map(|file| {
+            let at = |e: &dyn std::fmt::Display| format!("{}: {e}", file.display());
+            let text = std::fs::read_to_string(&file).map_err(|e| at(&e))?;
+            let parsed = parse(&text).map_err(|e| at(&e))?;
+            let name = file
+                .strip_prefix(dir)
+                .unwrap_or(&file)
+                .with_extension("")
+                .display()
+                .to_string();
+            Ok((name, parsed))
+        })
+        .collect()
+}
+
 /// The `*.json` files under `dir`, recursively (unsorted).
-pub(crate) fn collect_json(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), String> {
+fn collect_json(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), String> {
     let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     for entry in entries {
         let path = entry.map_err(|e| format!("{}: {e}", dir.display()))?.path();

@@ -1,7 +1,7 @@
 //! The 3-D cases: the tripod of docs/spatial.md, generated grasps (generic, frictionless,
 //! grid, near-parallel) and the files under `fixtures3d/`, as exact [`Case3`]s.
 
-use crate::files::collect_json;
+use crate::files::read_fixtures;
 use crate::rng::{seed_of, SplitMix64};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -274,20 +274,8 @@ pub fn default_fixtures3d_dir() -> PathBuf {
 /// The 3-D fixture files under `dir` (recursively, sorted), read by `parse_grasp3`. Files
 /// the parser refuses are errors (a fixture must read).
 pub fn fixtures3(dir: &Path) -> Result<Vec<Case3>, String> {
-    let mut files = Vec::new();
-    collect_json(dir, &mut files)?;
-    files.sort();
     let mut out = Vec::new();
-    for file in files {
-        let text =
-            std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-        let grasp = parse_grasp3(&text).map_err(|e| format!("{}: {e}", file.display()))?;
-        let name = file
-            .strip_prefix(dir)
-            .unwrap_or(&file)
-            .with_extension("")
-            .display()
-            .to_string();
+    for (name, grasp) in read_fixtures(dir, parse_grasp3)? {
         out.push(Case3 {
             compare_topes: !name.starts_with("signoff"),
             id: format!("fixture3d {name}"),
