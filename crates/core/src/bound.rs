@@ -232,7 +232,23 @@ fn float_report(
     choice: &str,
 ) -> Result<BoundReport<f64>, CoreError> {
     let (b, mns, wf) = float_lean(g, w)?;
-    Ok(float_skeleton(&b, mns, wf, choice, true))
+    let mut report = float_skeleton(&b, mns, wf, choice);
+    report.pieces = b
+        .pieces
+        .iter()
+        .map(|p| PieceReport {
+            signs: p.signs.clone(),
+            dimension: p.dimension,
+            facets: p
+                .facets
+                .iter()
+                .map(|&j| report.coordinates[j].clone())
+                .collect(),
+            vertices: b.piece_vertices(p).cloned().collect(),
+        })
+        .collect();
+    report.vertices = b.vertices;
+    Ok(report)
 }
 
 /// The float engine's P̄ for `w` (pieces by vertex index), −Ḡ†w, and `w` in f64. Values
@@ -263,54 +279,27 @@ pub(crate) fn float_lean(
     Ok((b, mns, wf))
 }
 
-/// The float report of `b`; with `listed` false its pieces and vertices are left empty (the
-/// skeleton a streamed report is written around).
+/// The float report of `b` with its pieces and vertices left empty: the skeleton a streamed
+/// report is written around, and which the in-memory report fills.
 pub(crate) fn float_skeleton(
     b: &polybound_float::FloatLeanBound,
     min_norm_solution: Vec<f64>,
     wf: [f64; 3],
     choice: &str,
-    listed: bool,
 ) -> BoundReport<f64> {
-    let labels = coordinate_labels(b.contacts);
     BoundReport {
         contacts: b.contacts,
         field: "f64".into(),
-        coordinates: labels.clone(),
+        coordinates: coordinate_labels(b.contacts),
         kernel_dimension: b.kernel_dimension,
         topes: b.topes.len(),
         interior_quadrants: b.interior_quadrants,
-        pieces: if listed {
-            b.pieces
-                .iter()
-                .map(|p| float_piece(b, p, &labels))
-                .collect()
-        } else {
-            Vec::new()
-        },
-        vertices: if listed {
-            b.vertices.clone()
-        } else {
-            Vec::new()
-        },
+        pieces: Vec::new(),
+        vertices: Vec::new(),
         engine: "float".into(),
         rank: b.rank,
         min_norm_solution,
         wrenches: vec![wf.to_vec()],
         wrench_choice: choice.to_string(),
-    }
-}
-
-/// One piece of the float report, its vertices listed.
-fn float_piece(
-    b: &polybound_float::FloatLeanBound,
-    p: &polybound_float::FloatLeanPiece,
-    labels: &[String],
-) -> PieceReport<f64> {
-    PieceReport {
-        signs: p.signs.clone(),
-        dimension: p.dimension,
-        facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
-        vertices: b.piece_vertices(p).cloned().collect(),
     }
 }

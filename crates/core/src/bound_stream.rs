@@ -129,11 +129,11 @@ fn write_float(
     out: &mut dyn Write,
 ) -> Result<(), StreamError> {
     let (lean, mns, wf) = float_lean(g, w).map_err(StreamError::Core)?;
-    let skeleton = float_skeleton(&lean, mns, wf, choice, false);
+    let skeleton = float_skeleton(&lean, mns, wf, choice);
     let labels = coordinate_labels(lean.contacts);
     let pieces = lean.pieces.iter().map(|p| {
         let header = piece_header(p.signs.clone(), p.dimension, &p.facets, &labels);
-        (header, p.members.clone())
+        (header, &p.members)
     });
     let vertices = vertex_blocks(&lean.vertices, |&x| float_text(x));
     write_around(&float_json(&skeleton), pieces, &vertices, out)
@@ -167,9 +167,9 @@ fn vertex_blocks<T>(vertices: &[Vec<T>], text: impl Fn(&T) -> String) -> Vec<Str
 /// vertices (`"vertices": []`) and its members' blocks, the report's `vertices` from the
 /// blocks moved four spaces left. The bytes of serde_json's pretty printer on the whole
 /// report (tested against it).
-fn write_around(
+fn write_around<M: AsRef<[usize]>>(
     text: &str,
-    pieces: impl Iterator<Item = (String, Vec<usize>)>,
+    pieces: impl Iterator<Item = (String, M)>,
     blocks: &[String],
     out: &mut dyn Write,
 ) -> Result<(), StreamError> {
@@ -180,6 +180,7 @@ fn write_around(
     out.write_all(b"\"pieces\": [")?;
     let mut first = true;
     for (header, members) in pieces {
+        let members = members.as_ref();
         out.write_all(if first { b"\n" } else { b",\n" })?;
         first = false;
         // The piece one level in: four more spaces at each line's start.

@@ -306,7 +306,7 @@ pub fn lean_bound(
     let engine_vertices = basis::distinct_points(&solutions, eps);
     let piece_set = pieces::build(&prep.cols, &engine_vertices, &topes, eps);
 
-    let user_vertices: Vec<Vec<f64>> = engine_vertices
+    let mut user_vertices: Vec<Vec<f64>> = engine_vertices
         .iter()
         .map(|v| prep.to_user_units(v))
         .collect();
@@ -335,10 +335,10 @@ pub fn lean_bound(
             }
         })
         .collect();
-    let mut user_vertices: Vec<Option<Vec<f64>>> = user_vertices.into_iter().map(Some).collect();
+    // `order` is a permutation: each vertex is moved out once.
     let vertices = order
         .iter()
-        .map(|&i| user_vertices[i].take().expect("each index once"))
+        .map(|&i| std::mem::take(&mut user_vertices[i]))
         .collect();
     Ok(FloatLeanBound {
         contacts: prep.k,

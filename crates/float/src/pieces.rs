@@ -186,15 +186,13 @@ pub(crate) fn build(cols: &[V3], vertices: &[Vec<f64>], topes: &[String], eps: f
     for tope in topes {
         let x = tope.as_bytes();
         let orthant = SignMask::of_signs(x);
-        support.iter_mut().for_each(|w| *w = 0);
-        let mut any = false;
         masks.admitted(&orthant, &mut admitted);
-        for &i in &admitted {
-            any = true;
-            masks.or_support_into(i, &mut support);
-        }
-        if !any {
+        if admitted.is_empty() {
             continue; // U misses this closed orthant.
+        }
+        support.iter_mut().for_each(|w| *w = 0);
+        for &i in &admitted {
+            masks.or_support_into(i, &mut support);
         }
         let s = support_signs(x, &support);
         if !s.contains('0') {
