@@ -5,6 +5,7 @@
 mod support;
 
 mod architecture;
+mod bound_text_stream;
 mod cli_bound;
 mod degenerate;
 mod design;

@@ -188,42 +188,56 @@ fn size_guard_refuses_a_report_that_cannot_fit() {
     assert_eq!(v["min"].as_array().unwrap().len(), 400);
 }
 
-/// The readable report holds every piece's vertex list; with little memory available
+/// `--algorithm simplex` holds every piece's vertex list; with little memory available
 /// (`POLYBOUND_AVAILABLE_MEMORY`) it is refused from the exact count of those entries,
-/// while `--json`, written piece by piece, still answers — byte for byte what the readable
-/// route's data would print, as tested in crates/core/tests/bound_stream.rs.
+/// while the basis route, written piece by piece (readable or `--json`), still answers —
+/// with the very bytes the simplex route prints when memory allows (the two routes give the
+/// same pieces; the streamed text is compared with the in-memory one in
+/// tests/bound_text_stream.rs).
 #[test]
-fn readable_report_is_refused_from_its_entry_count_and_json_streams() {
+fn in_memory_report_is_refused_from_its_entry_count_and_the_stream_answers() {
     let p = "fixtures/paper/example3.json";
-    let out = Command::new(BIN)
-        .args(["bound", p])
-        .env("POLYBOUND_AVAILABLE_MEMORY", "40000")
-        .output()
-        .unwrap();
+    let run_with = |memory: &str, args: &[&str]| {
+        Command::new(BIN)
+            .args(["bound", p])
+            .args(args)
+            .env("POLYBOUND_AVAILABLE_MEMORY", memory)
+            .output()
+            .unwrap()
+    };
+    let out = run_with("40000", &["--algorithm", "simplex"]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     // Example 3 (k = 3, in Q(√3)), half of 40 000 bytes = 20 000 allowed, 139 bytes per
-    // held value in the readable report: the C(6, 3) = 20 bases × 6 values fit (16 680), the
-    // bound #topes × #bases ≤ 32 × 20 entries does not, so the entries are counted: the 6
-    // pieces list 36 vertices in all (tests/snapshots' Example 3 report), 36 × 6 × 139 =
+    // held value in the in-memory report: the C(6, 3) = 20 bases × 6 values fit (16 680),
+    // the bound #topes × #bases ≤ 32 × 20 entries does not, so the entries are counted: the
+    // 6 pieces list 36 vertices in all (tests/snapshots' Example 3 report), 36 × 6 × 139 =
     // 30 024 bytes > 20 000.
     assert!(
-        err.contains("example3.json: contacts: the readable report would hold 36 vertex entries"),
+        err.contains("example3.json: contacts: the in-memory report (--algorithm simplex) would hold 36 vertex entries"),
         "{err}"
     );
-    assert!(
-        err.contains("pass --json (written piece by piece)"),
-        "{err}"
-    );
-    let out = Command::new(BIN)
-        .args(["bound", p, "--json"])
-        .env("POLYBOUND_AVAILABLE_MEMORY", "2000000")
-        .output()
-        .unwrap();
+    assert!(err.contains("drop --algorithm simplex"), "{err}");
+    // The streamed readable report holds at most 20 vertices × 6 values × 114 bytes =
+    // 13 680 bytes < 20 000: it answers.
+    let streamed = run_with("40000", &[]);
     assert_eq!(
-        out.status.code(),
+        streamed.status.code(),
         Some(0),
         "{}",
-        String::from_utf8_lossy(&out.stderr)
+        String::from_utf8_lossy(&streamed.stderr)
+    );
+    let in_memory = run_with("2000000", &["--algorithm", "simplex"]);
+    assert_eq!(in_memory.status.code(), Some(0));
+    assert_eq!(
+        String::from_utf8_lossy(&streamed.stdout),
+        String::from_utf8_lossy(&in_memory.stdout)
+    );
+    let json = run_with("40000", &["--json"]);
+    assert_eq!(
+        json.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&json.stderr)
     );
 }

@@ -38,9 +38,10 @@ pub struct BoundArgs {
     pub whole_set: bool,
     /// Counts and extremes only (topes, vertices, least and greatest value of every
     /// coordinate over P̄): no pieces or vertex list, so it runs in O(k) memory. Without
-    /// it, `--json` is written piece by piece (the vertices held once), and a report that
-    /// would not fit in half of the available memory exits 2 before any work
-    /// (POLYBOUND_AVAILABLE_MEMORY=BYTES overrides /proc/meminfo's MemAvailable).
+    /// it, the report (readable or `--json`) is written piece by piece (the vertices held
+    /// once), and a report that would not fit in half of the available memory exits 2
+    /// before any work (POLYBOUND_AVAILABLE_MEMORY=BYTES overrides /proc/meminfo's
+    /// MemAvailable).
     #[arg(long, conflicts_with = "whole_set")]
     pub summary: bool,
 }
@@ -61,14 +62,18 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
         wrench_vertex: a.wrench_vertex,
         whole_set: a.whole_set,
     };
-    match BoundRoute::choose(&g, &opts, a.summary, a.common.json) {
+    match BoundRoute::choose(&g, &opts, a.summary) {
         BoundRoute::Summary => return summary(&a, &g),
-        BoundRoute::StreamJson => {
+        BoundRoute::Stream => {
             // The float engine has never had this guard (its in-memory report had none).
             if opts.engine == polybound_core::Engine::Exact {
-                guard::bound(&a.common.file, &g, a.wrench_vertex, Held::VerticesOnce)?;
+                let held = match a.common.json {
+                    true => Held::VerticesOnce,
+                    false => Held::VerticesWithDecimals,
+                };
+                guard::bound(&a.common.file, &g, a.wrench_vertex, held)?;
             }
-            return stream_json(&a, &g, &opts);
+            return stream(&a, &g, &opts);
         }
         BoundRoute::InMemory => {}
     }
@@ -90,19 +95,21 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
     Ok(0)
 }
 
-/// The exact JSON report written piece by piece (`polybound_core::bound_stream`): memory
-/// holds P̄'s distinct vertices once, not every piece's list. Same bytes as the in-memory
-/// report. A closed pipe ends the output quietly, as [`crate::cmd::emit`] does.
-fn stream_json(
-    a: &BoundArgs,
-    g: &polybound_model::Grasp<polybound_exact::Quadratic>,
-    opts: &BoundOptions,
-) -> Result<u8, String> {
-    use polybound_core::bound_stream::{write_json, StreamError};
+/// The report written piece by piece (`polybound_core::bound_stream`, JSON or readable):
+/// memory holds P̄'s distinct vertices once, not every piece's list. Same bytes as the
+/// in-memory report. A closed pipe ends the output quietly, as [`crate::cmd::emit`] does.
+fn stream(a: &BoundArgs, g: &Grasp<Quadratic>, opts: &BoundOptions) -> Result<u8, String> {
+    use polybound_core::bound_stream::{lean_report, write_json, StreamError};
     use std::io::Write;
     let mut out = std::io::BufWriter::with_capacity(1 << 16, crate::io::stdout());
-    let written = write_json(g, opts, &mut out).and_then(|()| out.flush().map_err(StreamError::Io));
-    match written {
+    let written = if a.common.json {
+        write_json(g, opts, &mut out)
+    } else {
+        // Input errors before the first byte, as write_json does.
+        let lean = lean_report(g, opts, true).map_err(core_err(&a.common.file))?;
+        render::write_bound_text(g, &lean, &mut out).map_err(StreamError::Io)
+    };
+    match written.and_then(|()| out.flush().map_err(StreamError::Io)) {
         Ok(()) => Ok(0),
         Err(StreamError::Core(e)) => Err(core_err(&a.common.file)(e)),
         Err(StreamError::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {

@@ -22,18 +22,24 @@ pub const BYTES_PER_COORDINATE: u64 =
     (std::mem::size_of::<Rational>() + 3 * (std::mem::size_of::<String>() + 1)) as u64;
 /// The streamed JSON report holds each distinct vertex once, as exact values only.
 pub const BYTES_PER_COORDINATE_STREAMED: u64 = std::mem::size_of::<Rational>() as u64;
+/// The streamed readable report holds each distinct vertex once, as exact values and as two
+/// `String`s (its exact text and its decimals), each with at least one byte on the heap.
+pub const BYTES_PER_COORDINATE_STREAMED_TEXT: u64 =
+    (std::mem::size_of::<Rational>() + 2 * (std::mem::size_of::<String>() + 1)) as u64;
 
 /// What a report keeps in memory while it is written.
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub enum Held {
     /// The streamed JSON report: the distinct vertices, once.
     VerticesOnce,
-    /// The in-memory report (readable text, `--algorithm simplex`): every piece with
-    /// its vertex list — counted here, at the least, as the vertices once.
+    /// The streamed readable report: the distinct vertices once, with their texts.
+    VerticesWithDecimals,
+    /// The in-memory report (`--algorithm simplex`): every piece with its vertex list —
+    /// counted here, at the least, as the vertices once.
     EveryPiece,
 }
 
-/// The in-memory report (readable text, `--algorithm simplex`) holds every piece's
+/// The in-memory report (`--algorithm simplex`) holds every piece's
 /// vertex list: Σ_pieces |vertices| entries of 2k values. Bounded by #topes × #bases
 /// (2 + 2k(2k − 1) topes, C(2k, 3) bases); where that bound does not fit, the entries
 /// are counted exactly by the lean route (`geometry::lean`, which holds the vertices
@@ -69,7 +75,7 @@ fn every_piece_guard(
     let mib = |b: u64| b >> 20;
     crate::io::note_limit();
     Err(format!(
-        "{}: contacts: the readable report would hold {count} vertex entries (every piece lists its vertices) with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {BYTES_PER_COORDINATE} bytes), more than half of the {} MiB available; pass --json (written piece by piece) or --summary for counts and extremes",
+        "{}: contacts: the in-memory report (--algorithm simplex) would hold {count} vertex entries (every piece lists its vertices) with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {BYTES_PER_COORDINATE} bytes), more than half of the {} MiB available; drop --algorithm simplex (the basis route writes the report piece by piece, the same pieces) or pass --summary for counts and extremes",
         file.display(),
         mib(need(count)),
         mib(available()),
@@ -106,6 +112,7 @@ fn vertices_guard(
     let limit = available() / 2;
     let per = match held {
         Held::VerticesOnce => BYTES_PER_COORDINATE_STREAMED,
+        Held::VerticesWithDecimals => BYTES_PER_COORDINATE_STREAMED_TEXT,
         Held::EveryPiece => BYTES_PER_COORDINATE,
     };
     let need = |v: u64| v.saturating_mul(n).saturating_mul(per);

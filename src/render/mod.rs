@@ -1,5 +1,6 @@
 //! Rendering of reports: JSON for scripts, text for people.
 
+pub mod bound;
 pub mod bound3;
 pub mod check;
 pub mod check3;
@@ -12,7 +13,8 @@ pub mod response;
 use polybound_core::BoundOutput;
 use polybound_exact::Quadratic;
 use polybound_model::Grasp;
-use std::fmt::Write;
+
+pub use bound::{bound_text, pieces_and_vertices, write_bound_text};
 
 /// A report as pretty JSON with a final newline. A float-engine report's values (its
 /// `f64`s) become strings, each double's exact value as an integer or `p/q`
@@ -56,74 +58,6 @@ pub fn bound_json(out: &BoundOutput, g: &Grasp<Quadratic>) -> String {
     s
 }
 
-pub fn bound_text(g: &Grasp<Quadratic>, out: &BoundOutput) -> String {
-    let mut s = String::new();
-    if let Some(n) = &g.name {
-        let _ = writeln!(s, "{n}");
-    }
-    match out {
-        BoundOutput::Exact(e) => {
-            let r = &e.report;
-            let _ = writeln!(
-                s,
-                "polyhedral bound P̄ (exact, in {}), {}",
-                r.field, e.wrench
-            );
-            if r.wrench_choice != "the file's wrench" {
-                let _ = writeln!(s, "  computed for {}", r.wrench_choice);
-            }
-            let _ = writeln!(
-                s,
-                "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
-                r.contacts, r.rank, r.kernel_dimension
-            );
-            let _ = writeln!(
-                s,
-                "  topes (orthants occupied by V): {}; met in their interior by U: {}",
-                r.topes, r.interior_quadrants
-            );
-            let _ = writeln!(s, "  coordinates: {}", r.coordinates.join(" "));
-            let _ = writeln!(s, "  -Ḡ†w = ({})", r.min_norm_solution.join(", "));
-            pieces_and_vertices(&mut s, &r.pieces, &r.vertices, &e.vertex_decimals);
-        }
-        BoundOutput::Float(r) => {
-            let _ = writeln!(s, "polyhedral bound P̄ (float engine, f64: not certified)");
-            let _ = writeln!(
-                s,
-                "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
-                r.contacts, r.rank, r.kernel_dimension
-            );
-            let _ = writeln!(
-                s,
-                "  topes: {}; met in their interior by U: {}",
-                r.topes, r.interior_quadrants
-            );
-            let _ = writeln!(s, "\n{} pieces:", r.pieces.len());
-            for p in &r.pieces {
-                let _ = writeln!(
-                    s,
-                    "  {}  dimension {}, facets: {}",
-                    p.signs,
-                    p.dimension,
-                    p.facets.join(" ")
-                );
-            }
-            let _ = writeln!(s, "\n{} vertices:", r.vertices.len());
-            for v in &r.vertices {
-                let _ = writeln!(
-                    s,
-                    "  ({})",
-                    v.iter()
-                        .map(|x| format!("{x:.6}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                );
-            }
-        }
-    }
-    s
-}
-
 /// The readable `bound --summary`.
 pub fn bound_summary_text(
     g: &Grasp<Quadratic>,
@@ -153,34 +87,4 @@ pub fn bound_summary_text(
         t += &format!("  {l}  {lo}  {hi}\n");
     }
     t
-}
-
-/// The pieces (sign vector, dimension, facets, vertices) and the vertices of P̄ with their
-/// decimals, as the readable `bound` report lists them in both dimensions.
-pub fn pieces_and_vertices(
-    s: &mut String,
-    pieces: &[polybound_model::report::PieceReport<String>],
-    vertices: &[Vec<String>],
-    decimals: &[Vec<String>],
-) {
-    let _ = writeln!(s, "\n{} pieces:", pieces.len());
-    for p in pieces {
-        let facets = if p.facets.is_empty() {
-            "none".to_string()
-        } else {
-            p.facets.join(" ")
-        };
-        let _ = writeln!(
-            s,
-            "  {}  dimension {}, facets on y = 0 for: {}",
-            p.signs, p.dimension, facets
-        );
-        for v in &p.vertices {
-            let _ = writeln!(s, "      ({})", v.join(", "));
-        }
-    }
-    let _ = writeln!(s, "\n{} vertices of P̄ (exact  ≈ decimal):", vertices.len());
-    for (v, d) in vertices.iter().zip(decimals) {
-        let _ = writeln!(s, "  ({})  ≈ ({})", v.join(", "), d.join(", "));
-    }
 }

@@ -156,11 +156,27 @@ fn finish<F: OrderedField>(
     choice: &str,
     b: Bound<F>,
 ) -> ExactBound {
-    let vertex_decimals = b
-        .vertices
+    ExactBound {
+        report: BoundReport {
+            wrenches: ws.iter().map(|w| crate::strings(w)).collect(),
+            wrench_choice: choice.to_string(),
+            ..exact_report(&b, gf.contacts.len(), &g.field_name())
+        },
+        vertex_decimals: vertex_decimals(&b.vertices),
+        wrench: wrench_for_people(ws),
+    }
+}
+
+/// Each vertex to six decimals, for people.
+pub(crate) fn vertex_decimals<F: OrderedField>(vertices: &[Vec<F>]) -> Vec<Vec<String>> {
+    vertices
         .iter()
         .map(|v| v.iter().map(|x| approx_decimal(x, 6)).collect())
-        .collect();
+        .collect()
+}
+
+/// `wrench (a, b, c)`, or `wrench set conv{(…), …}` for several.
+pub(crate) fn wrench_for_people(ws: &[Wrench<Quadratic>]) -> String {
     let show = |w: &Wrench<Quadratic>| {
         format!(
             "({})",
@@ -170,20 +186,12 @@ fn finish<F: OrderedField>(
                 .join(", ")
         )
     };
-    ExactBound {
-        report: BoundReport {
-            wrenches: ws.iter().map(|w| crate::strings(w)).collect(),
-            wrench_choice: choice.to_string(),
-            ..exact_report(&b, gf.contacts.len(), &g.field_name())
-        },
-        vertex_decimals,
-        wrench: match ws {
-            [w] => format!("wrench {}", show(w)),
-            _ => format!(
-                "wrench set conv{{{}}}",
-                ws.iter().map(show).collect::<Vec<_>>().join(", ")
-            ),
-        },
+    match ws {
+        [w] => format!("wrench {}", show(w)),
+        _ => format!(
+            "wrench set conv{{{}}}",
+            ws.iter().map(show).collect::<Vec<_>>().join(", ")
+        ),
     }
 }
 

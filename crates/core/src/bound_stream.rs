@@ -1,4 +1,5 @@
-//! `bound --json` written piece by piece (large reports stream).
+//! `bound` written piece by piece (large reports stream): the JSON report here, and the
+//! data ([`LeanReport`]) the readable report is written from (the binary's `render::bound`).
 //!
 //! The report of [`crate::bound_report`] holds every piece with its own vertex list: at
 //! k = 40 some 3·10⁷ vertex entries of 80 values, more than this machine's memory. Here the
@@ -11,14 +12,21 @@
 //! The float engine's report is written the same way from `polybound_float::lean_bound`
 //! (pieces by vertex index, the distinct vertices once), its values as the in-memory float
 //! report prints them ([`crate::floats::float_json`]); tested the same way.
+//!
+//! The readable report is written from the same [`LeanReport`], each distinct vertex's text
+//! made once; its streamed bytes are compared with the in-memory report's the same way
+//! (the binary's `tests/bound_text_stream.rs`).
 
-use crate::bound::{chosen_wrenches, exact_report, float_lean, float_skeleton, BoundOptions};
+use crate::bound::{
+    chosen_wrenches, exact_report, float_lean, float_skeleton, vertex_decimals, wrench_for_people,
+    BoundOptions,
+};
 use crate::floats::{float_json, float_text};
 use crate::{grasp_matrix, CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
 use polybound_geometry::lean::lean_bound;
 use polybound_geometry::Bound;
-use polybound_model::report::PieceReport;
+use polybound_model::report::{BoundReport, PieceReport};
 use polybound_model::{coordinate_labels, Grasp};
 use std::io::{self, Write};
 
@@ -37,11 +45,87 @@ impl From<io::Error> for StreamError {
     }
 }
 
-/// Whether [`write_json`] takes this request: one wrench (the file's, a chosen vertex or
+/// Whether [`lean_report`] (and so [`write_json`]) takes this request: one wrench (the file's, a chosen vertex or
 /// the nominal wrench of a set), no stiffness knowledge, and the float engine or the exact
 /// engine's basis route. Everything else goes through the in-memory report.
 pub fn streams(g: &Grasp<Quadratic>, opts: &BoundOptions) -> bool {
-    crate::route::BoundRoute::choose(g, opts, false, true) == crate::route::BoundRoute::StreamJson
+    crate::route::BoundRoute::choose(g, opts, false) == crate::route::BoundRoute::Stream
+}
+
+/// A streamed report's data: the report without its pieces and vertices (the skeleton both
+/// writers fill in), each piece by the indices of its vertices, and P̄'s distinct vertices
+/// once. O(V · 2k) values and Σ_pieces |vertices| indices: a few times the vertices' own
+/// size, never a vertex list per piece.
+#[derive(Clone, Debug)]
+pub struct LeanReport {
+    pub body: LeanBody,
+    /// Sorted as the in-memory report's pieces.
+    pub pieces: Vec<LeanPieceReport>,
+    /// The wrench, for people (`wrench (a, b, c)`), as the exact in-memory report gives it.
+    pub wrench: String,
+}
+
+/// One piece of a [`LeanReport`]: facets by coordinate index, vertices by index into the
+/// report's vertex list (increasing).
+#[derive(Clone, Debug)]
+pub struct LeanPieceReport {
+    pub signs: String,
+    pub dimension: usize,
+    pub facets: Vec<usize>,
+    pub members: Vec<usize>,
+}
+
+/// The engine's part of a [`LeanReport`].
+#[derive(Clone, Debug)]
+pub enum LeanBody {
+    Exact {
+        skeleton: BoundReport<String>,
+        /// Each distinct vertex as exact strings, sorted as the in-memory report's.
+        vertices: Vec<Vec<String>>,
+        /// The same vertices to six decimals, when asked for (the readable report prints
+        /// them; JSON does not); else empty.
+        decimals: Vec<Vec<String>>,
+    },
+    Float {
+        skeleton: BoundReport<f64>,
+        vertices: Vec<Vec<f64>>,
+    },
+}
+
+impl LeanBody {
+    /// The number of contacts k (the vertices have 2k coordinates).
+    pub fn contacts(&self) -> usize {
+        match self {
+            LeanBody::Exact { skeleton, .. } => skeleton.contacts,
+            LeanBody::Float { skeleton, .. } => skeleton.contacts,
+        }
+    }
+}
+
+/// The data of the streamed report for `g` (call only when [`streams`] holds); `decimals`
+/// adds the exact vertices' decimal renderings. Input errors name their field.
+pub fn lean_report(
+    g: &Grasp<Quadratic>,
+    opts: &BoundOptions,
+    decimals: bool,
+) -> Result<LeanReport, CoreError> {
+    let (ws, choice) = chosen_wrenches(g, opts.wrench_vertex, false)?;
+    let [w] = ws.as_slice() else {
+        return Err(CoreError::at(
+            "wrench",
+            "internal: a streamed report is for one wrench",
+        ));
+    };
+    let (body, pieces) = match (opts.engine, g.radicand) {
+        (Engine::Float, _) => float_body(g, w, &choice)?,
+        (Engine::Exact, None) => exact_body::<Rational>(g, w, &choice, decimals)?,
+        (Engine::Exact, Some(_)) => exact_body::<Quadratic>(g, w, &choice, decimals)?,
+    };
+    Ok(LeanReport {
+        body,
+        pieces,
+        wrench: wrench_for_people(&ws),
+    })
 }
 
 /// Writes the `bound --json` report to `out`, one piece at a time. Call only when
@@ -51,58 +135,96 @@ pub fn write_json(
     opts: &BoundOptions,
     out: &mut dyn Write,
 ) -> Result<(), StreamError> {
-    let (ws, choice) = chosen_wrenches(g, opts.wrench_vertex, false).map_err(StreamError::Core)?;
-    let [w] = ws.as_slice() else {
-        return Err(StreamError::Core(CoreError::at(
-            "wrench",
-            "internal: a streamed report is for one wrench",
-        )));
-    };
-    match (opts.engine, g.radicand) {
-        (Engine::Float, _) => write_float(g, w, &choice, out),
-        (Engine::Exact, None) => write_in::<Rational>(g, w, &choice, out),
-        (Engine::Exact, Some(_)) => write_in::<Quadratic>(g, w, &choice, out),
+    let lean = lean_report(g, opts, false).map_err(StreamError::Core)?;
+    let labels = coordinate_labels(lean.body.contacts());
+    let pieces = lean.pieces.iter().map(|p| {
+        let header = piece_header(p.signs.clone(), p.dimension, &p.facets, &labels);
+        (header, &p.members)
+    });
+    match &lean.body {
+        LeanBody::Exact {
+            skeleton, vertices, ..
+        } => {
+            let blocks = vertex_blocks(vertices, |x| x.clone());
+            write_around(&pretty(skeleton), pieces, &blocks, out)
+        }
+        // Each value written as [`float_json`] writes it ([`crate::floats::float_text`]: the
+        // rewrite changes each number where it stands, so writing the values' texts directly
+        // gives the whole report's bytes).
+        LeanBody::Float { skeleton, vertices } => {
+            let blocks = vertex_blocks(vertices, |&x| float_text(x));
+            write_around(&float_json(skeleton), pieces, &blocks, out)
+        }
     }
 }
 
-fn write_in<F: OrderedField>(
+fn exact_body<F: OrderedField>(
     g: &Grasp<Quadratic>,
     w: &[Quadratic; 3],
     choice: &str,
-    out: &mut dyn Write,
-) -> Result<(), StreamError> {
-    let internal = || {
-        StreamError::Core(CoreError::at(
-            "",
-            "internal: value outside the file's field",
-        ))
-    };
+    decimals: bool,
+) -> Result<(LeanBody, Vec<LeanPieceReport>), CoreError> {
+    let internal = || CoreError::at("", "internal: value outside the file's field");
     let gf: Grasp<F> = g.convert().ok_or_else(internal)?;
     let wf: [F; 3] = std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field"));
     let gm = grasp_matrix(&gf);
-    let lean = lean_bound(&gm, &wf)
-        .map_err(|e| StreamError::Core(CoreError::at("wrench", e.to_string())))?;
-    let k = gf.contacts.len();
+    let mut lean = lean_bound(&gm, &wf).map_err(|e| CoreError::at("wrench", e.to_string()))?;
     // The report without pieces and vertices, from the same function as the in-memory one.
     let skeleton = Bound {
         rank: lean.rank,
         kernel_dimension: lean.kernel_dimension,
-        topes: lean.topes.clone(),
+        topes: std::mem::take(&mut lean.topes),
         interior_quadrants: lean.interior_quadrants,
         pieces: Vec::new(),
         vertices: Vec::new(),
-        min_norm_solution: lean.min_norm_solution.clone(),
+        min_norm_solution: std::mem::take(&mut lean.min_norm_solution),
     };
-    let mut report = exact_report(&skeleton, k, &g.field_name());
+    let mut report = exact_report(&skeleton, gf.contacts.len(), &g.field_name());
     report.wrenches = vec![crate::strings(w)];
     report.wrench_choice = choice.to_string();
-    let labels = coordinate_labels(k);
-    let pieces = lean.pieces.iter().map(|p| {
-        let header = piece_header(p.signs.to_string(), p.dimension, &p.facets, &labels);
-        (header, lean.piece_members(p))
-    });
-    let vertices = vertex_blocks(&lean.vertices, |x| x.exact_string());
-    write_around(&pretty(&report), pieces, &vertices, out)
+    let pieces = lean
+        .pieces
+        .iter()
+        .map(|p| LeanPieceReport {
+            signs: p.signs.to_string(),
+            dimension: p.dimension,
+            facets: p.facets.clone(),
+            members: lean.piece_members(p),
+        })
+        .collect();
+    let decimals = match decimals {
+        true => vertex_decimals(&lean.vertices),
+        false => Vec::new(),
+    };
+    let body = LeanBody::Exact {
+        skeleton: report,
+        vertices: lean.vertices.iter().map(|v| crate::strings(v)).collect(),
+        decimals,
+    };
+    Ok((body, pieces))
+}
+
+fn float_body(
+    g: &Grasp<Quadratic>,
+    w: &[Quadratic; 3],
+    choice: &str,
+) -> Result<(LeanBody, Vec<LeanPieceReport>), CoreError> {
+    let (mut lean, mns, wf) = float_lean(g, w)?;
+    let skeleton = float_skeleton(&lean, mns, wf, choice);
+    let pieces = std::mem::take(&mut lean.pieces)
+        .into_iter()
+        .map(|p| LeanPieceReport {
+            signs: p.signs,
+            dimension: p.dimension,
+            facets: p.facets,
+            members: p.members,
+        })
+        .collect();
+    let body = LeanBody::Float {
+        skeleton,
+        vertices: lean.vertices,
+    };
+    Ok((body, pieces))
 }
 
 /// A piece's pretty text with an empty vertex list, where [`write_around`] puts them.
@@ -117,26 +239,6 @@ fn piece_header(signs: String, dimension: usize, facets: &[usize], labels: &[Str
 
 fn pretty<T: serde::Serialize>(x: &T) -> String {
     serde_json::to_string_pretty(x).expect("reports serialize")
-}
-
-/// The float engine's report: the same layout, each value written as [`float_json`] writes
-/// it ([`crate::floats::float_text`]: the rewrite changes each number where it stands, so
-/// writing the values' texts directly gives the whole report's bytes).
-fn write_float(
-    g: &Grasp<Quadratic>,
-    w: &[Quadratic; 3],
-    choice: &str,
-    out: &mut dyn Write,
-) -> Result<(), StreamError> {
-    let (lean, mns, wf) = float_lean(g, w).map_err(StreamError::Core)?;
-    let skeleton = float_skeleton(&lean, mns, wf, choice);
-    let labels = coordinate_labels(lean.contacts);
-    let pieces = lean.pieces.iter().map(|p| {
-        let header = piece_header(p.signs.clone(), p.dimension, &p.facets, &labels);
-        (header, &p.members)
-    });
-    let vertices = vertex_blocks(&lean.vertices, |&x| float_text(x));
-    write_around(&float_json(&skeleton), pieces, &vertices, out)
 }
 
 /// Each distinct vertex's JSON list as it stands in a piece's `vertices` (from its `[` to

@@ -25,7 +25,7 @@
 //! | request | route |
 //! |---|---|
 //! | `--summary` | [`BoundRoute::Summary`] (exact only: the float engine is refused there) |
-//! | `--json`, exact with `--algorithm basis` or float, one wrench, no stiffness knowledge | [`BoundRoute::StreamJson`] |
+//! | exact with `--algorithm basis` or float, one wrench, no stiffness knowledge | [`BoundRoute::Stream`] (text or `--json`) |
 //! | otherwise | [`BoundRoute::InMemory`] (the report built, then rendered) |
 
 use crate::{BoundOptions, CoreError, Engine};
@@ -39,24 +39,23 @@ use polybound_model::Grasp;
 pub enum BoundRoute {
     /// Counts and extremes in O(k) memory (`core::bound_summary`).
     Summary,
-    /// The JSON report written piece by piece, the vertices held once (`core::bound_stream`;
-    /// either engine).
-    StreamJson,
-    /// The whole report in memory (`core::bound_report`): text, the exact engine's
+    /// The report (readable or JSON) written piece by piece, the vertices held once
+    /// (`core::bound_stream`; either engine).
+    Stream,
+    /// The whole report in memory (`core::bound_report`): the exact engine's
     /// `--algorithm simplex`, `--whole-set`, stiffness knowledge.
     InMemory,
 }
 
 impl BoundRoute {
-    pub fn choose(g: &Grasp<Quadratic>, opts: &BoundOptions, summary: bool, json: bool) -> Self {
+    pub fn choose(g: &Grasp<Quadratic>, opts: &BoundOptions, summary: bool) -> Self {
         if summary {
             BoundRoute::Summary
-        } else if json
-            && (opts.engine == Engine::Float || opts.algorithm == Algorithm::Basis)
+        } else if (opts.engine == Engine::Float || opts.algorithm == Algorithm::Basis)
             && !opts.whole_set
             && !crate::stiffness::is_known(g)
         {
-            BoundRoute::StreamJson
+            BoundRoute::Stream
         } else {
             BoundRoute::InMemory
         }
@@ -154,16 +153,14 @@ mod tests {
     fn bound_summary_is_its_own_route_whatever_else_is_asked() {
         for g in [planar(PLANAR), planar(STIFF)] {
             for engine in [Engine::Exact, Engine::Float] {
-                for json in [false, true] {
-                    let o = bound_opts(engine, Algorithm::Simplex, false);
-                    assert_eq!(BoundRoute::choose(&g, &o, true, json), BoundRoute::Summary);
-                }
+                let o = bound_opts(engine, Algorithm::Simplex, false);
+                assert_eq!(BoundRoute::choose(&g, &o, true), BoundRoute::Summary);
             }
         }
     }
 
     #[test]
-    fn bound_json_streams_exact_basis_or_float_single_wrench_unrestricted() {
+    fn bound_streams_exact_basis_or_float_single_wrench_unrestricted() {
         let g = planar(PLANAR);
         let streamed = [
             bound_opts(Engine::Exact, Algorithm::Basis, false),
@@ -172,15 +169,7 @@ mod tests {
             bound_opts(Engine::Float, Algorithm::Simplex, false),
         ];
         for o in &streamed {
-            assert_eq!(
-                BoundRoute::choose(&g, o, false, true),
-                BoundRoute::StreamJson
-            );
-            // Text keeps the report in memory.
-            assert_eq!(
-                BoundRoute::choose(&g, o, false, false),
-                BoundRoute::InMemory
-            );
+            assert_eq!(BoundRoute::choose(&g, o, false), BoundRoute::Stream);
         }
         // The exact simplex route, the whole set (either engine), stiffness knowledge:
         // each keeps the report in memory.
@@ -189,17 +178,11 @@ mod tests {
             bound_opts(Engine::Exact, Algorithm::Basis, true),
             bound_opts(Engine::Float, Algorithm::Basis, true),
         ] {
-            assert_eq!(
-                BoundRoute::choose(&g, &o, false, true),
-                BoundRoute::InMemory
-            );
+            assert_eq!(BoundRoute::choose(&g, &o, false), BoundRoute::InMemory);
         }
         let stiff = planar(STIFF);
         for o in &streamed {
-            assert_eq!(
-                BoundRoute::choose(&stiff, o, false, true),
-                BoundRoute::InMemory
-            );
+            assert_eq!(BoundRoute::choose(&stiff, o, false), BoundRoute::InMemory);
         }
     }
 
