@@ -6,8 +6,9 @@
 //! - `check2/summary/FAMILY/K`: `check --summary` (`polybound_core::check::stream_report`);
 //! - `check2/float/FAMILY/K`: `check --summary --engine float` (the mirror's stream);
 //! - `check3/FAMILY/K`: `check` in 3-D, the full report with its witness (positions and
-//!   stiffness) (`check_report3_with(g, true)`); the float mirror only in the table, up to
-//!   k = 6 (it lists topes and takes minutes at k = 8);
+//!   stiffness) (`check_report3_with(g, true)`);
+//! - `check3/float/FAMILY/K`: `check --engine float` in 3-D (`check_report3_float`: the
+//!   mirror lists the distinct vertices, so its memory grows with them);
 //! - `bound3/summary/FAMILY/K`: `bound --summary` in 3-D;
 //! - `preload2/FAMILY/K`: `preload --json` in 2-D (`polybound_core::preload_report`: the
 //!   streamed requirements, the exact LP, the streamed re-check);
@@ -101,9 +102,9 @@ fn preload2(g: &polybound_model::Grasp<polybound_exact::Quadratic>, generic: boo
         .feasible
 }
 
-/// The largest 3-D grasp the float mirror is timed on (it takes 4 s at k = 6 and more than
-/// two minutes at k = 8: it enumerates the topes instead of streaming the bases).
-const FLOAT3_MAX_K: usize = 6;
+/// The largest 3-D grasp the float mirror is timed on in the table (it holds every distinct
+/// vertex: ~0.8 GB at k = 12, and k = 16 would not fit).
+const FLOAT3_MAX_K: usize = 12;
 
 /// Counts what is written to it (the report's bytes), keeps nothing.
 struct Count(u64);
@@ -159,6 +160,9 @@ fn main() {
             let g = spatial(name, k);
             c.bench_function(&format!("check3/{name}/{k}"), |b| {
                 b.iter(|| check3(black_box(&g)))
+            });
+            c.bench_function(&format!("check3/float/{name}/{k}"), |b| {
+                b.iter(|| float3(black_box(&g)))
             });
         }
         let g = spatial(name, 6);
@@ -264,7 +268,7 @@ fn main() {
             for &k in ks {
                 let g = spatial(name, k);
                 let (t, _) = once(|| check3(&g));
-                // The float mirror lists the topes (not streaming): minutes beyond k = 6.
+                // The float mirror lists the distinct vertices (not streaming).
                 let float = if k <= FLOAT3_MAX_K {
                     let (tf, _) = once(|| float3(&g));
                     format!("{tf:.4} | {:.3}", t / tf)

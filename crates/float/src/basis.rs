@@ -9,6 +9,7 @@
 use crate::prepare::Prepared;
 use crate::vec3::{column_rank, cross, det3, dot, norm, scale, unit, V3};
 use crate::FloatError;
+use std::collections::BTreeMap;
 
 /// One basis B and its solution ŷ (engine units, length 2k, zero off B).
 #[derive(Clone, Debug)]
@@ -91,8 +92,14 @@ fn embed(n: usize, basis: &[usize], y_b: &[f64]) -> Vec<f64> {
 /// The zero threshold of one solution: ζ(ŷ) = ε · max(1, |ŷ|∞). Its rounding errors
 /// scale with its own size, not with that of other (possibly huge, ill-conditioned)
 /// vertices.
-fn zero_threshold(y: &[f64], eps: f64) -> f64 {
+pub(crate) fn zero_threshold(y: &[f64], eps: f64) -> f64 {
     eps * y.iter().fold(1.0_f64, |m, v| m.max(v.abs()))
+}
+
+/// Whether two solutions are one vertex: within ε · max(1, |p|∞, |q|∞) in every coordinate.
+pub(crate) fn same_point(p: &[f64], q: &[f64], eps: f64) -> bool {
+    let zeta = zero_threshold(p, eps).max(zero_threshold(q, eps));
+    q.iter().zip(p).all(|(a, b)| (a - b).abs() <= zeta)
 }
 
 /// Every basis B of size `rank` with an accepted solution, in lexicographic order of B,
@@ -147,62 +154,141 @@ pub(crate) fn basic_solutions(prep: &Prepared, rank: usize, eps: f64) -> Vec<Bas
 /// O(s log s) for the two sorts, O(s · (log s + w · 2k)) for the scan, for s solutions
 /// and w points whose keys fall in one window (O(1) for generic data).
 pub(crate) fn distinct_points(solutions: &[BasicSolution], eps: f64) -> Vec<Vec<f64>> {
-    let mut points: Vec<&Vec<f64>> = solutions.iter().map(|s| &s.y).collect();
+    let mut points: Vec<&[f64]> = solutions.iter().map(|s| s.y.as_slice()).collect();
     points.sort_by(|a, b| lexicographic(a, b));
-    let n = points.first().map_or(0, |p| p.len());
-    // Weights 1 + frac(j · golden ratio): distinct, so generic distinct points rarely
-    // share a key, and all in [1, 2), so C ≤ 2n. O(n).
-    let weights: Vec<f64> = (0..n)
-        .map(|j| 1.0 + (j as f64 * 0.618_033_988_749_895).fract())
-        .collect();
-    let weight_sum: f64 = weights.iter().sum();
-    // Rounding bound of an n-term sum: γ_n = n·u/(1 − n·u) ≤ 2n·u, doubled for margin.
-    let gamma = 4.0 * n as f64 * f64::EPSILON;
-    // Per point, O(s · n): its key and its radius C·ζ(p) + γ·Σ|c_j p_j|; two equal
-    // points p, q have |κ(p) − κ(q)| ≤ radius(p) + radius(q) (C·max(ζp, ζq) ≤ the sum).
-    let keyed: Vec<(f64, f64)> = points
-        .iter()
-        .map(|p| {
-            let key: f64 = p.iter().zip(&weights).map(|(y, c)| y * c).sum();
-            let size: f64 = p.iter().zip(&weights).map(|(y, c)| (y * c).abs()).sum();
-            (key, weight_sum * zero_threshold(p, eps) + gamma * size)
-        })
-        .collect();
-    let max_radius = keyed.iter().map(|&(_, r)| r).fold(0.0, f64::max);
-    // Positions of the points sorted by key, for range searches. O(s log s).
-    let mut by_key: Vec<usize> = (0..points.len()).collect();
-    by_key.sort_by(|&a, &b| keyed[a].0.total_cmp(&keyed[b].0));
-    let sorted_keys: Vec<f64> = by_key.iter().map(|&i| keyed[i].0).collect();
-    let mut is_kept = vec![false; points.len()];
-    let mut kept: Vec<Vec<f64>> = Vec::new();
-    for (i, p) in points.iter().enumerate() {
-        let (key, radius) = keyed[i];
-        let reach = radius + max_radius;
-        // An overflowing key (|y| near f64::MAX) prunes nothing: compare with all.
-        let (lo, hi) = if key.is_finite() && reach.is_finite() {
-            (
-                sorted_keys.partition_point(|&x| x < key - reach),
-                sorted_keys.partition_point(|&x| x <= key + reach),
-            )
-        } else {
-            (0, by_key.len())
-        };
-        let zeta_p = zero_threshold(p, eps);
-        let duplicate = by_key[lo..hi].iter().any(|&q| {
-            is_kept[q] && {
-                let zeta = zeta_p.max(zero_threshold(points[q], eps));
-                points[q]
-                    .iter()
-                    .zip(p.iter())
-                    .all(|(a, b)| (a - b).abs() <= zeta)
-            }
-        });
-        if !duplicate {
-            is_kept[i] = true;
-            kept.push((*p).clone());
+    let mut distinct = Distinct::new(points.first().map_or(0, |p| p.len()), eps);
+    for p in points {
+        distinct.offer(p);
+    }
+    distinct.into_kept()
+}
+
+/// The points kept so far when points (all of length n) are offered one by one and a point
+/// is kept iff it equals no point kept before it (equal: within ε · max(1, |a|∞, |b|∞) in
+/// every coordinate).
+///
+/// The key κ of [`distinct_points`] finds the kept points a point may equal: two equal
+/// points p, q have |κ(p) − κ(q)| ≤ r(p) + r(q), with r(p) = C·ζ(p) + γ·Σ|c_j p_j| (C·max(ζp,
+/// ζq) ≤ the sum; γ bounds the rounding of the two sums, doubled for margin). The kept
+/// points are held by the binary exponent of their radius, four exponents a class, each
+/// class in a map by key, so a point p searches, per class e (biased exponents 4e … 4e + 3,
+/// radii below 2^(4(e+1)−1023)), the keys within r(p) + 2^(4(e+1)−1023) of κ(p) (widened by
+/// 1/64 against the rounding of that bound). A global largest radius instead (as before)
+/// let one huge, ill-conditioned basic solution widen every window to nearly every point:
+/// O(s²) in 3-D. The window only prunes, the full test decides, so the result is that of
+/// comparing all pairs (tested against it). Points whose key or radius overflows are
+/// compared with every kept point, and every point with them. O(E log V + w · n) per point
+/// for V kept points, E radius classes in use and w kept points in a window (O(1) for
+/// generic data); memory O(V · n).
+pub(crate) struct Distinct {
+    eps: f64,
+    /// c_j = 1 + frac(j · golden ratio): distinct, so generic distinct points rarely share
+    /// a key, and all in [1, 2), so C ≤ 2n.
+    weights: Vec<f64>,
+    weight_sum: f64,
+    /// Rounding bound of an n-term sum: γ_n = n·u/(1 − n·u) ≤ 2n·u, doubled for margin.
+    gamma: f64,
+    /// Per radius class: the kept points (indices into `kept`) by key, in total order.
+    classes: Vec<(u64, BTreeMap<Key, Vec<usize>>)>,
+    /// Kept points whose key or radius overflows.
+    unbounded: Vec<usize>,
+    kept: Vec<Vec<f64>>,
+}
+
+impl Distinct {
+    pub(crate) fn new(n: usize, eps: f64) -> Self {
+        let weights: Vec<f64> = (0..n)
+            .map(|j| 1.0 + (j as f64 * 0.618_033_988_749_895).fract())
+            .collect();
+        Distinct {
+            eps,
+            weight_sum: weights.iter().sum(),
+            weights,
+            gamma: 4.0 * n as f64 * f64::EPSILON,
+            classes: Vec::new(),
+            unbounded: Vec::new(),
+            kept: Vec::new(),
         }
     }
-    kept
+
+    /// Keeps a copy of `p` iff it equals no point kept so far; whether it did.
+    pub(crate) fn offer(&mut self, p: &[f64]) -> bool {
+        let eps = self.eps;
+        let key: f64 = p.iter().zip(&self.weights).map(|(y, c)| y * c).sum();
+        let size: f64 = p
+            .iter()
+            .zip(&self.weights)
+            .map(|(y, c)| (y * c).abs())
+            .sum();
+        let radius = self.weight_sum * zero_threshold(p, eps) + self.gamma * size;
+        let finite = key.is_finite() && radius.is_finite();
+        let kept = &self.kept;
+        let equal = |q: usize| same_point(p, &kept[q], eps);
+        if self.unbounded.iter().any(|&q| equal(q)) {
+            return false;
+        }
+        for (e, map) in &self.classes {
+            // 2^(4(e+1)−1023), above every radius of class e (infinite past the largest).
+            let above = if 4 * (*e + 1) < 0x7ff {
+                f64::from_bits((4 * (e + 1)) << 52)
+            } else {
+                f64::INFINITY
+            };
+            let reach = (radius + above) * (1.0 + 1.0 / 64.0);
+            let duplicate = if finite && reach.is_finite() {
+                map.range(Key(key - reach)..=Key(key + reach))
+                    .any(|(_, qs)| qs.iter().any(|&q| equal(q)))
+            } else {
+                map.values().any(|qs| qs.iter().any(|&q| equal(q)))
+            };
+            if duplicate {
+                return false;
+            }
+        }
+        let at = self.kept.len();
+        self.kept.push(p.to_vec());
+        if finite {
+            // Four binary exponents a class (radius > 0: the sign bit is clear).
+            let e = (radius.to_bits() >> 52) / 4;
+            let class = match self.classes.iter().position(|(x, _)| *x == e) {
+                Some(c) => c,
+                None => {
+                    self.classes.push((e, BTreeMap::new()));
+                    self.classes.len() - 1
+                }
+            };
+            self.classes[class].1.entry(Key(key)).or_default().push(at);
+        } else {
+            self.unbounded.push(at);
+        }
+        true
+    }
+
+    /// The kept points, in the order they were offered.
+    pub(crate) fn into_kept(self) -> Vec<Vec<f64>> {
+        self.kept
+    }
+}
+
+/// An f64 ordered by `total_cmp`, as a map key.
+#[derive(Clone, Copy, Debug)]
+struct Key(f64);
+
+impl PartialEq for Key {
+    fn eq(&self, o: &Self) -> bool {
+        self.0.total_cmp(&o.0).is_eq()
+    }
+}
+impl Eq for Key {}
+impl PartialOrd for Key {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Key {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&o.0)
+    }
 }
 
 /// Lexicographic order of vectors by value (no NaN reaches here: inputs are checked).

@@ -9,27 +9,40 @@ use crate::basis::BasicSolution;
 use crate::{FloatError, Tolerances};
 
 /// Householder QR of the 6 × r matrix with columns `a`; solves min |A y + w| and returns
-/// (y, |det R|) — the r-volume of the columns — or `None` if it is ≤ ε. O(36 r).
+/// y, or `None` if the r-volume of the columns (|det R|) is ≤ ε. O(36 r). The test's form
+/// of [`solve_into`].
+#[cfg(test)]
 pub(super) fn solve_basis(a: &[&V6], w: &V6, eps: f64) -> Option<Vec<f64>> {
+    let mut y = [0.0; 6];
+    solve_into(a, w, eps, &mut y).then(|| y[..a.len()].to_vec())
+}
+
+/// [`solve_basis`] into `y[..r]`, on the stack (no allocation): whether the columns'
+/// r-volume exceeds ε.
+fn solve_into(a: &[&V6], w: &V6, eps: f64, y: &mut [f64; 6]) -> bool {
     let r = a.len();
     // Column-major copy, and the right-hand side −ŵ.
-    let mut m: Vec<V6> = a.iter().map(|c| **c).collect();
+    let mut m = [[0.0; 6]; 6];
+    for (mc, c) in m.iter_mut().zip(a) {
+        *mc = **c;
+    }
     let mut b: V6 = w.map(|x| -x);
     let mut volume = 1.0;
     for c in 0..r {
         // Reflect rows c..6 of column c onto e_c.
-        let tail: Vec<f64> = (c..6).map(|i| m[c][i]).collect();
-        let alpha = norm(&tail);
+        let mut v = [0.0; 6];
+        let v = &mut v[..6 - c];
+        v.copy_from_slice(&m[c][c..6]);
+        let alpha = norm(v);
         volume *= alpha;
         if alpha == 0.0 {
-            return None;
+            return false;
         }
         let sign = if m[c][c] >= 0.0 { 1.0 } else { -1.0 };
-        let mut v: Vec<f64> = tail;
         v[0] += sign * alpha;
         let vv: f64 = v.iter().map(|x| x * x).sum();
         if vv > 0.0 {
-            for col in m.iter_mut().skip(c) {
+            for col in m[..r].iter_mut().skip(c) {
                 let d: f64 = (c..6).map(|i| v[i - c] * col[i]).sum::<f64>() * 2.0 / vv;
                 for i in c..6 {
                     col[i] -= d * v[i - c];
@@ -42,15 +55,14 @@ pub(super) fn solve_basis(a: &[&V6], w: &V6, eps: f64) -> Option<Vec<f64>> {
         }
     }
     if volume <= eps {
-        return None;
+        return false;
     }
     // Back substitution R y = (Qᵀ(−ŵ))_{0..r}.
-    let mut y = vec![0.0; r];
     for i in (0..r).rev() {
         let s: f64 = (i + 1..r).map(|j| m[j][i] * y[j]).sum();
         y[i] = (b[i] - s) / m[i][i];
     }
-    Some(y)
+    true
 }
 
 /// |Ĝ_B ŷ_B + ŵ| ≤ ε · max(1, Σ|ŷ_j|), as in the planar mirror.
@@ -66,35 +78,67 @@ fn residual_ok(a: &[&V6], w: &V6, y: &[f64], eps: f64) -> bool {
 }
 
 /// Every accepted basis of r active columns with its snapped solution (engine units), in
-/// lexicographic order of the basis. O(C(n_a, r)) solves.
+/// lexicographic order of the basis. O(C(n_a, r)) solves; [`for_each_basic_solution`]
+/// collected.
 pub(super) fn basic_solutions_prepared(
     prep: &Prepared3,
     rank: usize,
     eps: f64,
 ) -> Vec<BasicSolution> {
+    let mut out = Vec::new();
+    for_each_basic_solution(prep, rank, eps, |basis, y| {
+        out.push(BasicSolution {
+            basis: basis.to_vec(),
+            y: y.to_vec(),
+        })
+    });
+    out
+}
+
+/// Calls `f(basis, ŷ)` for every accepted basis of r active columns, in lexicographic order
+/// of the basis, with its snapped solution (engine units, length 3k). O(C(n_a, r)) solves of
+/// O(36 r) each; no allocation per basis (one buffer of 3k values, reset at the basis's own
+/// entries).
+pub(super) fn for_each_basic_solution(
+    prep: &Prepared3,
+    rank: usize,
+    eps: f64,
+    mut f: impl FnMut(&[usize], &[f64]),
+) {
     let act = prep.active_indices();
     let n = prep.cols.len();
-    let mut out = Vec::new();
-    if rank == 0 || act.len() < rank {
-        return out;
+    if rank == 0 || act.len() < rank || rank > 6 {
+        return;
     }
     let mut pick: Vec<usize> = (0..rank).collect();
+    let mut basis = [0usize; 6];
+    let mut y = vec![0.0; n];
+    let mut y_b = [0.0; 6];
     loop {
-        let basis: Vec<usize> = pick.iter().map(|&p| act[p]).collect();
-        let a: Vec<&V6> = basis.iter().map(|&j| &prep.cols[j]).collect();
-        if let Some(y_b) = solve_basis(&a, &prep.wrench, eps) {
-            if residual_ok(&a, &prep.wrench, &y_b, eps) {
-                let mut y = vec![0.0; n];
-                for (&j, &v) in basis.iter().zip(&y_b) {
-                    y[j] = v;
+        for (b, &p) in basis.iter_mut().zip(&pick) {
+            *b = act[p];
+        }
+        let basis = &basis[..rank];
+        let mut a: [&V6; 6] = [&prep.cols[basis[0]]; 6];
+        for (slot, &j) in a.iter_mut().zip(basis) {
+            *slot = &prep.cols[j];
+        }
+        let a = &a[..rank];
+        if solve_into(a, &prep.wrench, eps, &mut y_b)
+            && residual_ok(a, &prep.wrench, &y_b[..rank], eps)
+        {
+            for (&j, &v) in basis.iter().zip(&y_b) {
+                y[j] = v;
+            }
+            let zeta = eps * y.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+            for &j in basis {
+                if y[j].abs() <= zeta {
+                    y[j] = 0.0;
                 }
-                let zeta = eps * y.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
-                for v in &mut y {
-                    if v.abs() <= zeta {
-                        *v = 0.0;
-                    }
-                }
-                out.push(BasicSolution { basis, y });
+            }
+            f(basis, &y);
+            for &j in basis {
+                y[j] = 0.0;
             }
         }
         // Next r-subset of 0..act.len() in lexicographic order.
@@ -111,7 +155,6 @@ pub(super) fn basic_solutions_prepared(
             pick[j] = pick[j - 1] + 1;
         }
     }
-    out
 }
 
 /// Every accepted basis and its solution y (caller's units, length 3k), in lexicographic

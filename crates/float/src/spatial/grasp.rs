@@ -53,11 +53,20 @@ pub(super) struct Prepared3 {
 
 impl Prepared3 {
     pub(super) fn to_user_units(&self, y_hat: &[f64]) -> Vec<f64> {
-        y_hat
-            .iter()
-            .zip(&self.col_norm)
-            .map(|(&y, &c)| y * (self.wrench_norm / c) + 0.0)
-            .collect()
+        let mut y = Vec::with_capacity(y_hat.len());
+        self.to_user_units_into(y_hat, &mut y);
+        y
+    }
+
+    /// [`Prepared3::to_user_units`] into a reused buffer.
+    pub(super) fn to_user_units_into(&self, y_hat: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(
+            y_hat
+                .iter()
+                .zip(&self.col_norm)
+                .map(|(&y, &c)| y * (self.wrench_norm / c) + 0.0),
+        );
     }
 
     pub(super) fn active_indices(&self) -> Vec<usize> {

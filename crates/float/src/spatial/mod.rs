@@ -103,7 +103,10 @@ use topes::topes_prepared;
 
 // The unit tests (`tests.rs`, `use super::*`) reach these private helpers through here.
 #[cfg(test)]
-use {basic::solve_basis, cones::roots, grasp::cross, grasp::Prepared3, topes::cell_witness};
+use {
+    basic::solve_basis, cones::roots, grasp::cross, grasp::Prepared3, topes::cell_witness,
+    vertices::vertices3_all_pairs,
+};
 
 /// A 6-vector: a wrench (f, τ) or a column of Ḡ.
 pub type V6 = [f64; 6];

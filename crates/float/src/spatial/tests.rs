@@ -151,3 +151,79 @@ fn frictionless_contacts_have_zero_signs_and_no_tangential_bases() {
         assert!(y[0] == 0.0 && y[1] == 0.0);
     }
 }
+
+/// Axis-aligned contacts at grid points (many equal and degenerate basic solutions, ties
+/// between bases and across wrench vertices) or in general position (separated solutions),
+/// with one wrench vertex, or several with one repeated, and a large ε: [`vertices3`] keeps
+/// exactly the solutions, bases and order of the plain scan that compares each solution
+/// with every kept one, bit for bit, and fails alike.
+#[test]
+fn vertices3_keeps_what_the_all_pairs_scan_keeps() {
+    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut next = move |m: u64| {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 33) % m
+    };
+    let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let (mut compared, mut kept_fewer) = (0, 0);
+    for case in 0..60 {
+        let k = 3 + (case % 3);
+        let contacts = (0..k)
+            .map(|_| {
+                let a = next(3) as usize;
+                let sign = if next(2) == 0 { 1.0 } else { -1.0 };
+                let normal = axes[a].map(|x| sign * x);
+                // (u, v, n) right-handed: u = the next axis, v = n × u.
+                let u = axes[(a + 1) % 3];
+                let v = cross(normal, u);
+                // Grid points (ties) in even cases, general position in odd ones.
+                let grid = case % 2 == 0;
+                let mut coordinate = || match grid {
+                    true => next(5) as f64 - 2.0,
+                    false => next(1 << 20) as f64 / (1 << 18) as f64 - 2.0,
+                };
+                FloatContact3 {
+                    position: std::array::from_fn(|_| coordinate()),
+                    normal,
+                    tangents: [u, v],
+                    frictionless: next(6) == 0,
+                }
+            })
+            .collect();
+        let g = FloatGrasp3 { contacts };
+        let w: V6 = std::array::from_fn(|_| next(3) as f64 - 1.0);
+        let w2: V6 = std::array::from_fn(|i| w[i] + if i == 2 { 1.0 } else { 0.0 });
+        let tol = Tolerances::default();
+        // One wrench vertex; a large ε (> 1/4: no solution counts as separated).
+        // ε = 0.2 (≤ 1/4) puts many coordinates between ζ and 2ζ: solutions merge across
+        // supports, and the separation test must tell them apart.
+        let sets = [
+            (vec![w], tol.rel),
+            (vec![w], 0.2),
+            (vec![w2, w], 0.2),
+            (vec![w2, w], 0.3),
+        ];
+        for (set, rel) in sets {
+            let t = Tolerances { rel };
+            assert_eq!(vertices3(&g, &set, &t), vertices3_all_pairs(&g, &set, &t));
+        }
+        let fast = vertices3(&g, &[w, w2, w], &tol);
+        let plain = vertices3_all_pairs(&g, &[w, w2, w], &tol);
+        assert_eq!(fast, plain, "case {case}");
+        if let Ok(v) = &fast {
+            compared += 1;
+            let all: usize = [w, w2]
+                .iter()
+                .map(|&x| basic_solutions3(&g, x, &tol).map_or(0, |s| s.len()))
+                .sum::<usize>();
+            kept_fewer += (v.len() < all) as usize;
+        }
+    }
+    // Enough cases reach a vertex list, and the dedup removes something in most of them.
+    assert!(
+        compared >= 15 && kept_fewer >= 10,
+        "{compared} {kept_fewer}"
+    );
+}
