@@ -121,21 +121,55 @@ fn name_line(g: &Grasp<Quadratic>) -> String {
 
 fn exact_head(s: &mut String, r: &BoundReport<String>, wrench: &str) {
     let _ = writeln!(s, "polyhedral bound P̄ (exact, in {}), {}", r.field, wrench);
-    if r.wrench_choice != "the file's wrench" {
-        let _ = writeln!(s, "  computed for {}", r.wrench_choice);
+    let counts = Counts {
+        contacts: r.contacts,
+        rank: r.rank,
+        kernel_dimension: r.kernel_dimension,
+        topes: r.topes,
+        interior_quadrants: r.interior_quadrants,
+    };
+    counts_lines(
+        s,
+        &r.wrench_choice,
+        &counts,
+        &r.coordinates,
+        &r.min_norm_solution,
+    );
+}
+
+/// What the readable report's head counts, in both dimensions.
+pub struct Counts {
+    pub contacts: usize,
+    pub rank: usize,
+    pub kernel_dimension: usize,
+    pub topes: usize,
+    pub interior_quadrants: usize,
+}
+
+/// The head's lines after its title, in both dimensions: how the wrench was chosen (unless
+/// it is the file's), the counts, the coordinates and −Ḡ†w.
+pub fn counts_lines(
+    s: &mut String,
+    wrench_choice: &str,
+    c: &Counts,
+    coordinates: &[String],
+    min_norm_solution: &[String],
+) {
+    if wrench_choice != "the file's wrench" {
+        let _ = writeln!(s, "  computed for {wrench_choice}");
     }
     let _ = writeln!(
         s,
         "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
-        r.contacts, r.rank, r.kernel_dimension
+        c.contacts, c.rank, c.kernel_dimension
     );
     let _ = writeln!(
         s,
         "  topes (orthants occupied by V): {}; met in their interior by U: {}",
-        r.topes, r.interior_quadrants
+        c.topes, c.interior_quadrants
     );
-    let _ = writeln!(s, "  coordinates: {}", r.coordinates.join(" "));
-    let _ = writeln!(s, "  -Ḡ†w = ({})", r.min_norm_solution.join(", "));
+    let _ = writeln!(s, "  coordinates: {}", coordinates.join(" "));
+    let _ = writeln!(s, "  -Ḡ†w = ({})", min_norm_solution.join(", "));
 }
 
 fn float_head(s: &mut String, r: &BoundReport<f64>) {

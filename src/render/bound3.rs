@@ -46,21 +46,15 @@ pub fn text_report(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
         },
         r.wrenches[0].join(", ")
     );
-    if r.wrench_choice != "the file's wrench" {
-        let _ = writeln!(s, "  computed for {}", r.wrench_choice);
-    }
-    let _ = writeln!(
-        s,
-        "  contacts {}, rank of Ḡ {}, kernel dimension m = {}",
-        r.contacts, r.rank, r.kernel_dimension
-    );
-    let _ = writeln!(
-        s,
-        "  topes (orthants occupied by V): {}; met in their interior by U: {}",
-        r.topes, r.interior_quadrants
-    );
-    let _ = writeln!(s, "  coordinates: {}", r.coordinates.join(" "));
-    let _ = writeln!(s, "  -Ḡ†w = ({})", r.min_norm_solution.join(", "));
+    let counts = super::bound::Counts {
+        contacts: r.contacts,
+        rank: r.rank,
+        kernel_dimension: r.kernel_dimension,
+        topes: r.topes,
+        interior_quadrants: r.interior_quadrants,
+    };
+    let (choice, labels) = (&r.wrench_choice, &r.coordinates);
+    super::bound::counts_lines(&mut s, choice, &counts, labels, &r.min_norm_solution);
     let _ = writeln!(
         s,
         "\ntangent frames (u_i, v_i, n_i; Σ is taken diagonal in these):"
