@@ -30,8 +30,9 @@ pub struct CheckArgs {
     pub summary: bool,
     /// FILE is a directory of grasp files (`*.json`) or a JSON Lines file (one grasp per
     /// line): check each on all cores and write one JSON line per grasp (name, verdict,
-    /// least preload scale, vertex count, seconds; `polybound schema check-batch`). Exit 0
-    /// if all pass, 1 if any fails, 2 if any cannot be read or checked.
+    /// least preload scale, vertex count, seconds; `polybound schema check-batch`), with or
+    /// without --json. Exit 0 if all pass, 1 if any fails, 2 if any cannot be read or
+    /// checked.
     #[arg(long, conflicts_with_all = ["certificate", "summary"])]
     pub batch: bool,
     /// The exact engine's route: `auto` (the stream where it applies) or `generic`
