@@ -204,6 +204,8 @@ fn vertices3_keeps_what_the_all_pairs_scan_keeps() {
             (vec![w], 0.2),
             (vec![w2, w], 0.2),
             (vec![w2, w], 0.3),
+            // A subnormal ε: no solution counts as separated either.
+            (vec![w], 1e-310),
         ];
         for (set, rel) in sets {
             let t = Tolerances { rel };

@@ -31,14 +31,16 @@ pub struct FloatVertex3 {
 ///
 /// - A solution p is **separated** when its support (nonzero coordinates, user units) has
 ///   r = rank entries, each with |p_j| > 2ζ(p) (ζ(p) = ε · max(1, |p|∞), as rounded), and
-///   ε ≤ 1/4. A separated p equals no solution q of another support. Every support has at
-///   most r entries (it lies in a basis), so some j is in p's support and not in q's: if
-///   max(1, |q|∞) ≤ 2·max(1, |p|∞), the test's threshold is at most 2ζ(p) < |p_j − q_j| =
-///   |p_j| (rounding is monotone; doubling is exact); otherwise |q|∞ > 2 and at q's largest
-///   coordinate m, |q_m − p_m| > |q|∞/2 (an exact bound, kept by the rounded difference) >
-///   ε|q|∞, the threshold. So a separated solution is compared only with the kept solutions
-///   of its own support — and with one wrench vertex there are none (a support of r entries
-///   is its basis, enumerated once): it is kept outright.
+///   ε ≤ 1/4 is 0 or a normal double. A separated p equals no solution q of another
+///   support. Every support has at most r entries (it lies in a basis), so some j is in p's
+///   support and not in q's: if max(1, |q|∞) ≤ 2·max(1, |p|∞), the test's threshold is at
+///   most 2ζ(p) < |p_j − q_j| = |p_j| (rounding is monotone; doubling commutes with it for
+///   ε·max(1, |p|∞) ≥ ε in the normal range, and an overflow to ∞ separates nothing);
+///   otherwise |q|∞ > 2 and at q's largest coordinate m, |q_m − p_m| > |q|∞/2 (an exact
+///   bound, kept by the rounded difference) > ε|q|∞, the threshold. So a separated solution
+///   is compared only with the kept solutions of its own support — and with one wrench
+///   vertex there are none (a support of r entries is its basis, enumerated once): it is
+///   kept outright.
 /// - Every other solution goes through `basis::Distinct` (the key window), which holds the
 ///   kept solutions that are not separated, and, if its support has r entries, is compared
 ///   with the kept separated solutions of that support too.
@@ -49,6 +51,8 @@ pub fn vertices3(
 ) -> Result<Vec<FloatVertex3>, FloatError> {
     let eps = check_tolerance(tol)?;
     let several = wrench_vertices.len() > 1;
+    // The lemma above needs ε ≤ 1/4, and 2ζ exact (ε zero or normal).
+    let separable = eps <= 0.25 && (eps == 0.0 || eps >= f64::MIN_POSITIVE);
     let mut distinct = Distinct::new(3 * g.contacts.len(), eps);
     let mut out: Vec<FloatVertex3> = Vec::new();
     // With several wrench vertices: the kept solutions whose support has r entries, by
@@ -65,7 +69,7 @@ pub fn vertices3(
             support.extend(basis.iter().copied().filter(|&j| user[j] != 0.0));
             let full = support.len() == rank;
             let twice = 2.0 * zero_threshold(&user, eps);
-            let separated = eps <= 0.25 && full && support.iter().all(|&j| user[j].abs() > twice);
+            let separated = separable && full && support.iter().all(|&j| user[j].abs() > twice);
             let same_support = |out: &[FloatVertex3]| {
                 by_support
                     .get(&support)
