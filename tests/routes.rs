@@ -26,21 +26,14 @@ fn run(args: &[&str]) -> (Option<i32>, String, String) {
 /// Every fixture and the generated files (written under a directory named by `tag`, one
 /// per test: the tests run in parallel).
 fn files_all(tag: &str) -> Vec<PathBuf> {
-    let mut v = Vec::new();
-    let mut stack = vec![PathBuf::from("fixtures"), PathBuf::from("fixtures3d")];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).expect("fixture directory") {
-            let p = e.expect("entry").path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "json") {
-                let name = p.to_string_lossy().to_lowercase();
-                if !name.contains("certificate") && !name.contains("expected") {
-                    v.push(p);
-                }
-            }
-        }
-    }
+    let mut v: Vec<PathBuf> = ["fixtures", "fixtures3d"]
+        .iter()
+        .flat_map(|d| support::json_files(Path::new(d)))
+        .filter(|p| {
+            let name = p.to_string_lossy().to_lowercase();
+            !name.contains("certificate") && !name.contains("expected")
+        })
+        .collect();
     let dir = std::env::temp_dir().join(format!("polybound-routes-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     for (name, k) in [

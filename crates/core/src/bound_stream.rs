@@ -28,6 +28,7 @@ use polybound_geometry::lean::lean_bound;
 use polybound_geometry::Bound;
 use polybound_model::report::{BoundReport, PieceReport};
 use polybound_model::{coordinate_labels, Grasp};
+use std::borrow::Cow;
 use std::io::{self, Write};
 
 /// What can stop a streamed report.
@@ -145,14 +146,14 @@ pub fn write_json(
         LeanBody::Exact {
             skeleton, vertices, ..
         } => {
-            let blocks = vertex_blocks(vertices, |x| x.clone());
+            let blocks = vertex_blocks(vertices, |x: &String| Cow::Borrowed(x));
             write_around(&pretty(skeleton), pieces, &blocks, out)
         }
         // Each value written as [`float_json`] writes it ([`crate::floats::float_text`]: the
         // rewrite changes each number where it stands, so writing the values' texts directly
         // gives the whole report's bytes).
         LeanBody::Float { skeleton, vertices } => {
-            let blocks = vertex_blocks(vertices, |&x| float_text(x));
+            let blocks = vertex_blocks(vertices, |&x| Cow::Owned(float_text(x)));
             write_around(&float_json(skeleton), pieces, &blocks, out)
         }
     }
@@ -245,7 +246,10 @@ fn pretty<T: serde::Serialize>(x: &T) -> String {
 /// its `]`, the entries at ten spaces), made once: a vertex belongs to many pieces (at
 /// k = 20, 9 880 vertices make 916 002 piece entries), so formatting it per piece was most of
 /// the writing time. O(V · 2k) texts held, a few times the vertices' own size.
-fn vertex_blocks<T>(vertices: &[Vec<T>], text: impl Fn(&T) -> String) -> Vec<String> {
+fn vertex_blocks<T>(
+    vertices: &[Vec<T>],
+    text: impl for<'a> Fn(&'a T) -> Cow<'a, str>,
+) -> Vec<String> {
     vertices
         .iter()
         .map(|v| {
@@ -256,7 +260,7 @@ fn vertex_blocks<T>(vertices: &[Vec<T>], text: impl Fn(&T) -> String) -> Vec<Str
             for (i, x) in v.iter().enumerate() {
                 block.push_str(if i == 0 { "\n" } else { ",\n" });
                 block.push_str("          ");
-                block.push_str(&serde_json::to_string(&text(x)).expect("strings serialize"));
+                block.push_str(&serde_json::to_string(&*text(x)).expect("strings serialize"));
             }
             block.push_str("\n        ]");
             block

@@ -9,7 +9,7 @@
 use crate::prepare::Prepared;
 use crate::vec3::{column_rank, cross, det3, dot, norm, scale, unit, V3};
 use crate::FloatError;
-use std::collections::BTreeMap;
+use std::collections::BTreeSet;
 
 /// One basis B and its solution ŷ (engine units, length 2k, zero off B).
 #[derive(Clone, Debug)]
@@ -151,8 +151,7 @@ pub(crate) fn basic_solutions(prep: &Prepared, rank: usize, eps: f64) -> Vec<Bas
 /// here: most basic solutions are 0 there, so the window held nearly every point and the
 /// step was O(s²·2k), more than half the float `bound` at k = 20.) The radius only
 /// prunes, the full test decides, so the result is the same as comparing all pairs.
-/// O(s log s) for the two sorts, O(s · (log s + w · 2k)) for the scan, for s solutions
-/// and w points whose keys fall in one window (O(1) for generic data).
+/// O(s log s) for the sort, then [`Distinct`]'s cost per point.
 pub(crate) fn distinct_points(solutions: &[BasicSolution], eps: f64) -> Vec<Vec<f64>> {
     let mut points: Vec<&[f64]> = solutions.iter().map(|s| s.y.as_slice()).collect();
     points.sort_by(|a, b| lexicographic(a, b));
@@ -188,8 +187,8 @@ pub(crate) struct Distinct {
     weight_sum: f64,
     /// Rounding bound of an n-term sum: γ_n = n·u/(1 − n·u) ≤ 2n·u, doubled for margin.
     gamma: f64,
-    /// Per radius class: the kept points (indices into `kept`) by key, in total order.
-    classes: Vec<(u64, BTreeMap<Key, Vec<usize>>)>,
+    /// Per radius class: the kept points as (key, index into `kept`), in total order.
+    classes: Vec<(u64, BTreeSet<(Key, usize)>)>,
     /// Kept points whose key or radius overflows.
     unbounded: Vec<usize>,
     kept: Vec<Vec<f64>>,
@@ -236,10 +235,10 @@ impl Distinct {
             };
             let reach = (radius + above) * (1.0 + 1.0 / 64.0);
             let duplicate = if finite && reach.is_finite() {
-                map.range(Key(key - reach)..=Key(key + reach))
-                    .any(|(_, qs)| qs.iter().any(|&q| equal(q)))
+                let window = (Key(key - reach), 0)..=(Key(key + reach), usize::MAX);
+                map.range(window).any(|&(_, q)| equal(q))
             } else {
-                map.values().any(|qs| qs.iter().any(|&q| equal(q)))
+                map.iter().any(|&(_, q)| equal(q))
             };
             if duplicate {
                 return false;
@@ -253,11 +252,11 @@ impl Distinct {
             let class = match self.classes.iter().position(|(x, _)| *x == e) {
                 Some(c) => c,
                 None => {
-                    self.classes.push((e, BTreeMap::new()));
+                    self.classes.push((e, BTreeSet::new()));
                     self.classes.len() - 1
                 }
             };
-            self.classes[class].1.entry(Key(key)).or_default().push(at);
+            self.classes[class].1.insert((Key(key), at));
         } else {
             self.unbounded.push(at);
         }
