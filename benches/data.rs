@@ -8,7 +8,7 @@
 //! - `check3/FAMILY/K`: `check` in 3-D, the full report with its witness (positions and
 //!   stiffness) (`check_report3_with(g, true)`);
 //! - `check3/float/FAMILY/K`: `check --engine float` in 3-D (`check_report3_float`: the
-//!   mirror lists the distinct vertices, so its memory grows with them);
+//!   mirror's stream, holding only the vertices its results name);
 //! - `bound3/summary/FAMILY/K`: `bound --summary` in 3-D;
 //! - `preload2/FAMILY/K`: `preload --json` in 2-D (`polybound_core::preload_report`: the
 //!   streamed requirements, the exact LP, the streamed re-check);
@@ -102,8 +102,8 @@ fn preload2(g: &polybound_model::Grasp<polybound_exact::Quadratic>, generic: boo
         .feasible
 }
 
-/// The largest 3-D grasp the float mirror is timed on in the table (it holds every distinct
-/// vertex: ~0.8 GB at k = 12, and k = 16 would not fit).
+/// The largest 3-D grasp the float mirror is timed on in the table (it streams, memory is
+/// flat; the limit is time: one pass over the C(3k, 6) bases on one core, ~1 s at k = 12).
 const FLOAT3_MAX_K: usize = 12;
 
 /// Counts what is written to it (the report's bytes), keeps nothing.
@@ -268,7 +268,6 @@ fn main() {
             for &k in ks {
                 let g = spatial(name, k);
                 let (t, _) = once(|| check3(&g));
-                // The float mirror lists the distinct vertices (not streaming).
                 let float = if k <= FLOAT3_MAX_K {
                     let (tf, _) = once(|| float3(&g));
                     format!("{tf:.4} | {:.3}", t / tf)

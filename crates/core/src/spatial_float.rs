@@ -20,7 +20,7 @@ use crate::float_signoff::convert;
 use crate::CoreError;
 use polybound_exact::{OrderedField, Quadratic};
 use polybound_float::spatial::{
-    self as fsp, FloatContact3, FloatGrasp3, FloatSetup3, FloatSignoff3, V6,
+    self as fsp, FloatContact3, FloatGrasp3, FloatSetup3, FloatSignoff3, FloatStreamSignoff3, V6,
 };
 use polybound_float::{FloatError, Tolerances};
 use polybound_model::spatial::{Grasp3, WrenchSet6};
@@ -35,12 +35,20 @@ pub struct FloatBound3 {
     pub bounds: Vec<fsp::FloatBound3>,
 }
 
-/// The float sign-off of a 3-D file and what it was computed from.
+/// The float sign-off of a 3-D file (by the stream: `signoff.vertices` holds the vertices
+/// the results name, `stream.index` their list positions) and what it was computed from.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FloatCheck3 {
     pub labels: Vec<String>,
     pub setup: FloatSetup3,
-    pub signoff: FloatSignoff3,
+    pub stream: FloatStreamSignoff3,
+}
+
+impl FloatCheck3 {
+    /// The sign-off's results.
+    pub fn signoff(&self) -> &FloatSignoff3 {
+        &self.stream.signoff
+    }
 }
 
 fn convert3(v: &[Quadratic; 3], field: &dyn Fn() -> String) -> Result<[f64; 3], CoreError> {
@@ -191,7 +199,7 @@ pub fn float_check3(g: &Grasp3<Quadratic>) -> Result<FloatCheck3, CoreError> {
         ));
     }
     let setup = float_setup3(g)?;
-    let signoff = fsp::sign_off3(&setup, &Tolerances::default()).map_err(|e| {
+    let stream = fsp::stream_sign_off3(&setup, &Tolerances::default()).map_err(|e| {
         let exact = g.wrench.vertices();
         // The first wrench vertex the float engine cannot balance names the field.
         let field = setup
@@ -204,7 +212,7 @@ pub fn float_check3(g: &Grasp3<Quadratic>) -> Result<FloatCheck3, CoreError> {
     Ok(FloatCheck3 {
         labels: crate::spatial_common::labels3(g.contacts.len()),
         setup,
-        signoff,
+        stream,
     })
 }
 
@@ -274,12 +282,14 @@ pub fn check_report3_float(
     use polybound_model::report::AttainedAt;
     use polybound_signoff::spatial::Violated;
     let c = float_check3(g)?;
-    let (s, r) = (&c.setup, &c.signoff);
+    let (s, r) = (&c.setup, c.signoff());
+    // Every vertex the results name is held by the stream.
+    let named = |at: usize| c.stream.vertex(at).expect("a named vertex");
     let k = s.grasp.contacts.len();
     let texts = |v: &[f64]| v.iter().map(|&x| float_text(x)).collect::<Vec<String>>();
     let f0 = s.preload.clone().unwrap_or_else(|| vec![[0.0; 3]; k]);
     let attained = |idx: usize| {
-        let v = &r.vertices[idx];
+        let v = named(idx);
         AttainedAt {
             vertex: idx + 1,
             wrench_vertex: v.wrench_vertex + 1,
@@ -320,7 +330,7 @@ pub fn check_report3_float(
         })
         .collect();
     let witness = r.worst.as_ref().map(|v| {
-        let vx = &r.vertices[v.vertex];
+        let vx = named(v.vertex);
         let ct = &s.grasp.contacts[v.contact];
         let a: [f64; 3] = std::array::from_fn(|j| f0[v.contact][j] + vx.y[3 * v.contact + j]);
         let world: Vec<f64> = (0..3)
@@ -364,7 +374,7 @@ pub fn check_report3_float(
             .as_ref()
             .and_then(|p| p.greatest.map(float_text)),
         wrench_vertices: s.wrench_vertices.iter().map(|w| texts(w)).collect(),
-        vertex_count: r.vertices.len(),
+        vertex_count: c.stream.vertex_count,
         violations: r.violations,
     })
 }

@@ -216,7 +216,7 @@ pub fn run_case3(case: &Case3, opts: &Options3) -> CaseReport3 {
         }
     }
     if let (Some(ec), Some(Ok(fc))) = (&e.check, &fc) {
-        let fpass = fc.signoff.pass;
+        let fpass = fc.signoff().pass;
         report.check = Some((ec.pass, fpass));
         report.exact_margin = Some(ec.margin);
         let near = ec.margin.abs() <= NEAR_BOUNDARY;
@@ -230,7 +230,7 @@ pub fn run_case3(case: &Case3, opts: &Options3) -> CaseReport3 {
             ));
         }
         let scale_n = ec.min_normal.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-        for (i, x) in fc.signoff.extremes.iter().enumerate() {
+        for (i, x) in fc.signoff().extremes.iter().enumerate() {
             if !rel_close(
                 ec.min_normal[i],
                 x.min_normal,
@@ -265,7 +265,7 @@ pub fn run_case3(case: &Case3, opts: &Options3) -> CaseReport3 {
                 ));
             }
         }
-        if let Some(s) = &fc.signoff.preload_scale {
+        if let Some(s) = &fc.signoff().preload_scale {
             if let Some(d) = check_scale(g, s.least) {
                 differences.push(d);
             }

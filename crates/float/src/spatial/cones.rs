@@ -19,10 +19,30 @@ pub(super) fn frame_sq(c: &FloatContact3) -> [f64; 3] {
     [sq(c.tangents[0]), sq(c.tangents[1]), sq(c.normal)]
 }
 
+/// A contact's frame constants, computed once per sign-off: the squared lengths
+/// ([`frame_sq`]) and the lengths (their square roots) of u, v, n.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Frame {
+    pub(super) sq: [f64; 3],
+    pub(super) len: [f64; 3],
+    pub(super) frictionless: bool,
+}
+
+impl Frame {
+    pub(super) fn of(c: &FloatContact3) -> Frame {
+        let sq = frame_sq(c);
+        Frame {
+            sq,
+            len: sq.map(f64::sqrt),
+            frictionless: c.frictionless,
+        }
+    }
+}
+
 /// The normal slack |n| α_n and the friction slack μ²α_n²|n|² − α_u²|u|² − α_v²|v|².
-pub(super) fn slacks(c: &FloatContact3, mu: f64, a: [f64; 3]) -> (f64, f64) {
-    let [uu, vv, nn] = frame_sq(c);
-    let normal = nn.sqrt() * a[2];
+pub(super) fn slacks(c: &Frame, mu: f64, a: [f64; 3]) -> (f64, f64) {
+    let [uu, vv, nn] = c.sq;
+    let normal = c.len[2] * a[2];
     if c.frictionless {
         return (normal, 0.0);
     }

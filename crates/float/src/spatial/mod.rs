@@ -47,11 +47,12 @@
 //!   (every sign decision exact on snapped values); dimensions and facets use the rank rule
 //!   above on the support's unit columns; a tope is an interior quadrant when its
 //!   conforming vertices' support covers every active coordinate.
-//! - **sign-off** ([`sign_off3`]): physical force scale F = max(F_y, F_0), the largest
-//!   |n_i| |Δα_n|, |u_i| |Δα_u|, |v_i| |Δα_v| over the vertices (F_y) and the same over the preload
-//!   (F_0). Contact i passes at force f = α_u u + α_v v + α_n n iff
-//!   |n_i| α_n ≥ −τ_n and α_u²|u|² + α_v²|v|² ≤ μ²α_n²|n|² + τ_q, with
-//!   τ_n = ε(1 + μ_i)F and τ_q = 2ε(1 + μ_i)²F² (a force computed to ≈ εF, squared, moves
+//! - **sign-off** ([`sign_off3`] on the vertex list, [`stream_sign_off3`] folding the basic
+//!   solutions as they come, with the same results): physical force scale
+//!   F = max(F_y, F_0), the largest |n_i| |Δα_n|, |u_i| |Δα_u|, |v_i| |Δα_v| over the
+//!   vertices (F_y) and the same over the preload (F_0). Contact i passes at force
+//!   f = α_u u + α_v v + α_n n iff |n_i| α_n ≥ −τ_n and
+//!   α_u²|u|² + α_v²|v|² ≤ μ²α_n²|n|² + τ_q, with τ_n = ε(1 + μ_i)F and τ_q = 2ε(1 + μ_i)²F² (a force computed to ≈ εF, squared, moves
 //!   by ≈ 2εF²). Cones are closed, so a slack within its tolerance of 0 passes: the exact
 //!   verdict of a boundary case is reproduced.
 //! - **least preload scale**: per (vertex, contact) the λ ≥ 0 with λf0 + y in the cone are
@@ -82,6 +83,7 @@ mod cones;
 mod evaluate;
 mod grasp;
 mod pieces;
+mod stream;
 mod topes;
 mod vertices;
 
@@ -91,6 +93,7 @@ pub use evaluate::{
     sign_off3, FloatExtremes3, FloatPreloadScale3, FloatSetup3, FloatSignoff3, FloatViolation3,
 };
 pub use grasp::{grasp_matrix3, rank3};
+pub use stream::{stream_sign_off3, FloatStreamSignoff3};
 pub use topes::topes3;
 pub use vertices::{vertices3, FloatVertex3};
 
@@ -104,7 +107,8 @@ use topes::topes_prepared;
 // The unit tests (`tests.rs`, `use super::*`) reach these private helpers through here.
 #[cfg(test)]
 use {
-    basic::solve_basis, cones::roots, grasp::cross, grasp::Prepared3, topes::cell_witness,
+    basic::for_each_basic_solution, basic::for_each_basic_solution_plain, basic::solve_basis,
+    cones::roots, grasp::cross, grasp::Prepared3, topes::cell_witness,
     vertices::vertices3_all_pairs,
 };
 

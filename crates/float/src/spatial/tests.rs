@@ -229,3 +229,190 @@ fn vertices3_keeps_what_the_all_pairs_scan_keeps() {
         "{compared} {kept_fewer}"
     );
 }
+
+/// The prefix-sharing sweep gives every basis and solution of the QR from scratch per
+/// basis, in the same order and bit for bit: on grid contacts with axis normals (exact
+/// zero column norms prune whole prefixes; repeated columns), in general position with
+/// tilted normals, with frictionless contacts (inactive columns), and at a huge ε (the
+/// volume test rejects).
+#[test]
+fn the_basis_sweep_equals_one_qr_per_basis_bit_for_bit() {
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = move |m: u64| {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 33) % m
+    };
+    let (mut bases, mut pruned_cases) = (0usize, 0usize);
+    for case in 0..40 {
+        let k = 2 + (case % 4);
+        let grid = case % 2 == 0;
+        let contacts = (0..k)
+            .map(|_| {
+                let mut coordinate = |scale: u64| match grid {
+                    true => next(5) as f64 - 2.0,
+                    false => next(scale) as f64 / (scale / 4) as f64 - 2.0,
+                };
+                let p = std::array::from_fn(|_| coordinate(1 << 20));
+                let mut n: [f64; 3] = std::array::from_fn(|_| coordinate(1 << 10));
+                if n == [0.0; 3] {
+                    n = [0.0, 0.0, 1.0];
+                }
+                let len = n.iter().map(|x| x * x).sum::<f64>().sqrt();
+                let n = n.map(|x| x / len);
+                let a = if n[0].abs() < 0.9 {
+                    [1.0, 0.0, 0.0]
+                } else {
+                    [0.0, 1.0, 0.0]
+                };
+                let u = cross(n, a);
+                let v = cross(n, u);
+                FloatContact3 {
+                    position: p,
+                    normal: n,
+                    tangents: [u, v],
+                    frictionless: next(5) == 0,
+                }
+            })
+            .collect();
+        let g = FloatGrasp3 { contacts };
+        let w: V6 = std::array::from_fn(|_| next(3) as f64 - 1.0);
+        for rel in [1e-9, 1e-3, 0.5] {
+            let Ok(prep) = prepare(&g, Some(w)) else {
+                continue;
+            };
+            let Ok(rank) = rank_and_balance(&prep, rel, false) else {
+                continue;
+            };
+            let collect = |sweep: bool| {
+                let mut out: Vec<(Vec<usize>, Vec<u64>)> = Vec::new();
+                let f = |b: &[usize], y: &[f64]| {
+                    out.push((b.to_vec(), y.iter().map(|x| x.to_bits()).collect()));
+                    std::ops::ControlFlow::Continue(())
+                };
+                match sweep {
+                    true => for_each_basic_solution(&prep, rank, rel, f),
+                    false => for_each_basic_solution_plain(&prep, rank, rel, f),
+                }
+                out
+            };
+            let (fast, plain) = (collect(true), collect(false));
+            assert_eq!(fast, plain, "case {case}, ε {rel}");
+            bases += fast.len();
+            let all = (1..=rank).fold(1usize, |c, i| c * (prep.active_indices().len() + 1 - i) / i);
+            pruned_cases += (fast.len() < all) as usize;
+        }
+    }
+    assert!(bases > 1000 && pruned_cases > 10, "{bases} {pruned_cases}");
+}
+
+/// The stream gives the listed route's sign-off bit for bit — extremes, verdicts, the
+/// worst violation, the preload scales, F, the vertex count — and holds exactly the
+/// vertices the results name, each equal to the listed vertex at its position: on grid and
+/// general-position contacts, with and without a preload, one or several wrench vertices
+/// (one repeated), passing and failing.
+#[test]
+fn the_streamed_sign_off_equals_the_listed_one() {
+    let mut state: u64 = 0x1234_5678_9abc_def1;
+    let mut next = move |m: u64| {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 33) % m
+    };
+    let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let tol = Tolerances::default();
+    let (mut compared, mut passed, mut second_pass, mut several) = (0, 0, 0, 0);
+    for case in 0..80 {
+        let k = 3 + (case % 4);
+        let grid = case % 2 == 0;
+        let contacts: Vec<FloatContact3> = (0..k)
+            .map(|_| {
+                let a = next(3) as usize;
+                let sign = if next(2) == 0 { 1.0 } else { -1.0 };
+                let normal = axes[a].map(|x| sign * x);
+                let u = axes[(a + 1) % 3];
+                let mut coordinate = || match grid {
+                    true => next(5) as f64 - 2.0,
+                    false => next(1 << 20) as f64 / (1 << 18) as f64 - 2.0,
+                };
+                FloatContact3 {
+                    position: std::array::from_fn(|_| coordinate()),
+                    normal,
+                    tangents: [u, cross(normal, u)],
+                    frictionless: next(6) == 0,
+                }
+            })
+            .collect();
+        let w: V6 = std::array::from_fn(|_| next(5) as f64 - 2.0);
+        let w2: V6 = std::array::from_fn(|i| w[i] + if i == 2 { 1.0 } else { 0.0 });
+        let wrench_vertices = match case % 3 {
+            0 => vec![w],
+            1 => vec![w2, w],
+            _ => vec![w, w2, w],
+        };
+        // No preload, a small one (most fail), or a large normal one (most pass).
+        let strong = case % 4 == 3;
+        let preload = (case % 4 != 0).then(|| {
+            (0..k)
+                .map(|_| match strong {
+                    true => [0.0, 0.0, 1e7 + next(4) as f64],
+                    false => [
+                        next(3) as f64 - 1.0,
+                        next(3) as f64 - 1.0,
+                        next(40) as f64 / 4.0,
+                    ],
+                })
+                .collect()
+        });
+        let s = FloatSetup3 {
+            grasp: FloatGrasp3 { contacts },
+            friction: (0..k)
+                .map(|_| next(10) as f64 / 8.0 + if strong { 0.5 } else { 0.0 })
+                .collect(),
+            preload,
+            wrench_vertices,
+        };
+        let (listed, streamed) = (sign_off3(&s, &tol), stream_sign_off3(&s, &tol));
+        let Ok(listed) = listed else {
+            assert_eq!(streamed.map(|_| ()), listed.map(|_| ()), "case {case}");
+            continue;
+        };
+        let streamed = streamed.expect("the listed route succeeded");
+        compared += 1;
+        passed += listed.pass as usize;
+        several += (s.wrench_vertices.len() > 1) as usize;
+        let expected = FloatSignoff3 {
+            vertices: Vec::new(),
+            ..listed.clone()
+        };
+        let mut got = streamed.signoff.clone();
+        got.vertices.clear();
+        assert_eq!(got, expected, "case {case}");
+        assert_eq!(streamed.vertex_count, listed.vertices.len(), "case {case}");
+        let mut names: Vec<usize> = (listed.extremes.iter())
+            .flat_map(|e| [e.min_normal_at, e.max_tangential_at])
+            .chain(listed.worst.as_ref().map(|v| v.vertex))
+            .collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(streamed.index, names, "case {case}");
+        for (v, &at) in streamed.signoff.vertices.iter().zip(&streamed.index) {
+            assert_eq!(v, &listed.vertices[at], "case {case}, vertex {at}");
+        }
+        // A second pass is needed when F_y last grew after the first vertex.
+        let frames: Vec<_> = s.grasp.contacts.iter().map(cones::Frame::of).collect();
+        let f_y = |v: &FloatVertex3| evaluate::vertex_scale(&frames, &v.y);
+        let first = f_y(&listed.vertices[0]);
+        second_pass += listed.vertices.iter().any(|v| f_y(v) > first) as usize;
+    }
+    assert!(
+        compared >= 40
+            && passed >= 5
+            && compared - passed >= 5
+            && second_pass >= 20
+            && several >= 10,
+        "{compared} {passed} {second_pass} {several}"
+    );
+}

@@ -10,9 +10,10 @@ use super::{ensure_finite, FloatGrasp3, V6};
 use crate::basis::{same_point, zero_threshold, Distinct};
 use crate::{FloatError, Tolerances};
 use std::collections::HashMap;
+use std::ops::ControlFlow;
 
 /// A distinct basic solution over the wrench set.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct FloatVertex3 {
     /// 0-based wrench vertex.
     pub wrench_vertex: usize,
@@ -50,53 +51,86 @@ pub fn vertices3(
     tol: &Tolerances,
 ) -> Result<Vec<FloatVertex3>, FloatError> {
     let eps = check_tolerance(tol)?;
-    let several = wrench_vertices.len() > 1;
-    // The lemma above needs ε ≤ 1/4, and 2ζ exact (ε zero or normal).
-    let separable = eps <= 0.25 && (eps == 0.0 || eps >= f64::MIN_POSITIVE);
-    let mut distinct = Distinct::new(3 * g.contacts.len(), eps);
+    let mut dedup = Dedup::new(3 * g.contacts.len(), eps, wrench_vertices.len() > 1);
     let mut out: Vec<FloatVertex3> = Vec::new();
-    // With several wrench vertices: the kept solutions whose support has r entries, by
-    // support (indices into `out`).
-    let mut by_support: HashMap<Vec<usize>, Vec<usize>> = HashMap::new();
     let mut user = Vec::with_capacity(3 * g.contacts.len());
-    let mut support = Vec::with_capacity(6);
     for (r, &w) in wrench_vertices.iter().enumerate() {
         let prep = prepare(g, Some(w))?;
         let rank = rank_and_balance(&prep, eps, true)?;
         for_each_basic_solution(&prep, rank, eps, |basis, y| {
             prep.to_user_units_into(y, &mut user);
-            support.clear();
-            support.extend(basis.iter().copied().filter(|&j| user[j] != 0.0));
-            let full = support.len() == rank;
-            let twice = 2.0 * zero_threshold(&user, eps);
-            let separated = separable && full && support.iter().all(|&j| user[j].abs() > twice);
-            let same_support = |out: &[FloatVertex3]| {
-                by_support
-                    .get(&support)
-                    .is_some_and(|qs| qs.iter().any(|&q| same_point(&user, &out[q].y, eps)))
-            };
-            let keep = match (separated, several) {
-                (true, false) => true,
-                (true, true) => !same_support(&out),
-                (false, _) => !(full && several && same_support(&out)) && distinct.offer(&user),
-            };
-            if keep {
-                if full && several {
-                    by_support
-                        .entry(support.clone())
-                        .or_default()
-                        .push(out.len());
-                }
+            if dedup.offer(basis, rank, &user) {
                 out.push(FloatVertex3 {
                     wrench_vertex: r,
                     basis: basis.to_vec(),
                     y: user.clone(),
                 });
             }
+            ControlFlow::Continue(())
         });
     }
     ensure_finite(out.iter().flat_map(|v| v.y.iter()))?;
     Ok(out)
+}
+
+/// The rule of [`vertices3`], one solution at a time, in enumeration order: what it holds
+/// is the kept solutions that are not separated (in `basis::Distinct`) and, with several
+/// wrench vertices, the kept ones whose support has r entries (by support) — with one
+/// wrench vertex nothing of a separated solution.
+pub(super) struct Dedup {
+    eps: f64,
+    /// The separation lemma applies: ε ≤ 1/4, and 2ζ exact (ε zero or normal).
+    separable: bool,
+    several: bool,
+    distinct: Distinct,
+    by_support: HashMap<Vec<usize>, Vec<Vec<f64>>>,
+    support: Vec<usize>,
+}
+
+impl Dedup {
+    /// For solutions of `n` coordinates; `several`: more than one wrench vertex.
+    pub(super) fn new(n: usize, eps: f64, several: bool) -> Dedup {
+        Dedup {
+            eps,
+            separable: eps <= 0.25 && (eps == 0.0 || eps >= f64::MIN_POSITIVE),
+            several,
+            distinct: Distinct::new(n, eps),
+            by_support: HashMap::new(),
+            support: Vec::with_capacity(6),
+        }
+    }
+
+    /// Whether the solution `user` (caller's units) of `basis` (rank entries) is kept,
+    /// i.e. equals no solution kept before it; a kept one is remembered as needed.
+    pub(super) fn offer(&mut self, basis: &[usize], rank: usize, user: &[f64]) -> bool {
+        let eps = self.eps;
+        self.support.clear();
+        self.support
+            .extend(basis.iter().copied().filter(|&j| user[j] != 0.0));
+        let full = self.support.len() == rank;
+        let twice = 2.0 * zero_threshold(user, eps);
+        let separated =
+            self.separable && full && self.support.iter().all(|&j| user[j].abs() > twice);
+        let same_support = |by: &HashMap<Vec<usize>, Vec<Vec<f64>>>, support: &Vec<usize>| {
+            by.get(support)
+                .is_some_and(|qs| qs.iter().any(|q| same_point(user, q, eps)))
+        };
+        let keep = match (separated, self.several) {
+            (true, false) => true,
+            (true, true) => !same_support(&self.by_support, &self.support),
+            (false, several) => {
+                !(full && several && same_support(&self.by_support, &self.support))
+                    && self.distinct.offer(user)
+            }
+        };
+        if keep && full && self.several {
+            self.by_support
+                .entry(self.support.clone())
+                .or_default()
+                .push(user.to_vec());
+        }
+        keep
+    }
 }
 
 /// The rule of [`vertices3`] by the plain route: each solution compared with every solution
