@@ -152,6 +152,39 @@ fn frictionless_contacts_have_zero_signs_and_no_tangential_bases() {
     }
 }
 
+/// A small LCG for the randomised tests: `next(m)` is uniform-ish in 0..m.
+fn lcg(seed: u64) -> impl FnMut(u64) -> u64 {
+    let mut state = seed;
+    move |m: u64| {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 33) % m
+    }
+}
+
+/// A contact with an axis normal (random axis and sign, u the next axis, v = n × u, so
+/// (u, v, n) is right-handed), at a grid point (ties) or in general position, frictionless
+/// one time in six.
+fn axis_contact(next: &mut impl FnMut(u64) -> u64, grid: bool) -> FloatContact3 {
+    let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let a = next(3) as usize;
+    let sign = if next(2) == 0 { 1.0 } else { -1.0 };
+    let normal = axes[a].map(|x| sign * x);
+    let u = axes[(a + 1) % 3];
+    let mut coordinate = || match grid {
+        true => next(5) as f64 - 2.0,
+        false => next(1 << 20) as f64 / (1 << 18) as f64 - 2.0,
+    };
+    let position = std::array::from_fn(|_| coordinate());
+    FloatContact3 {
+        position,
+        normal,
+        tangents: [u, cross(normal, u)],
+        frictionless: next(6) == 0,
+    }
+}
+
 /// Axis-aligned contacts at grid points (many equal and degenerate basic solutions, ties
 /// between bases and across wrench vertices) or in general position (separated solutions),
 /// with one wrench vertex, or several with one repeated, and a large ε: [`vertices3`] keeps
@@ -159,38 +192,13 @@ fn frictionless_contacts_have_zero_signs_and_no_tangential_bases() {
 /// with every kept one, bit for bit, and fails alike.
 #[test]
 fn vertices3_keeps_what_the_all_pairs_scan_keeps() {
-    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
-    let mut next = move |m: u64| {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 33) % m
-    };
-    let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut next = lcg(0x2545_f491_4f6c_dd1d);
     let (mut compared, mut kept_fewer) = (0, 0);
     for case in 0..60 {
         let k = 3 + (case % 3);
+        // Grid points (ties) in even cases, general position in odd ones.
         let contacts = (0..k)
-            .map(|_| {
-                let a = next(3) as usize;
-                let sign = if next(2) == 0 { 1.0 } else { -1.0 };
-                let normal = axes[a].map(|x| sign * x);
-                // (u, v, n) right-handed: u = the next axis, v = n × u.
-                let u = axes[(a + 1) % 3];
-                let v = cross(normal, u);
-                // Grid points (ties) in even cases, general position in odd ones.
-                let grid = case % 2 == 0;
-                let mut coordinate = || match grid {
-                    true => next(5) as f64 - 2.0,
-                    false => next(1 << 20) as f64 / (1 << 18) as f64 - 2.0,
-                };
-                FloatContact3 {
-                    position: std::array::from_fn(|_| coordinate()),
-                    normal,
-                    tangents: [u, v],
-                    frictionless: next(6) == 0,
-                }
-            })
+            .map(|_| axis_contact(&mut next, case % 2 == 0))
             .collect();
         let g = FloatGrasp3 { contacts };
         let w: V6 = std::array::from_fn(|_| next(3) as f64 - 1.0);
@@ -237,13 +245,7 @@ fn vertices3_keeps_what_the_all_pairs_scan_keeps() {
 /// volume test rejects).
 #[test]
 fn the_basis_sweep_equals_one_qr_per_basis_bit_for_bit() {
-    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut next = move |m: u64| {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 33) % m
-    };
+    let mut next = lcg(0x9e37_79b9_7f4a_7c15);
     let (mut bases, mut pruned_cases) = (0usize, 0usize);
     for case in 0..40 {
         let k = 2 + (case % 4);
@@ -314,36 +316,13 @@ fn the_basis_sweep_equals_one_qr_per_basis_bit_for_bit() {
 /// (one repeated), passing and failing.
 #[test]
 fn the_streamed_sign_off_equals_the_listed_one() {
-    let mut state: u64 = 0x1234_5678_9abc_def1;
-    let mut next = move |m: u64| {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 33) % m
-    };
-    let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut next = lcg(0x1234_5678_9abc_def1);
     let tol = Tolerances::default();
     let (mut compared, mut passed, mut second_pass, mut several) = (0, 0, 0, 0);
     for case in 0..80 {
         let k = 3 + (case % 4);
-        let grid = case % 2 == 0;
         let contacts: Vec<FloatContact3> = (0..k)
-            .map(|_| {
-                let a = next(3) as usize;
-                let sign = if next(2) == 0 { 1.0 } else { -1.0 };
-                let normal = axes[a].map(|x| sign * x);
-                let u = axes[(a + 1) % 3];
-                let mut coordinate = || match grid {
-                    true => next(5) as f64 - 2.0,
-                    false => next(1 << 20) as f64 / (1 << 18) as f64 - 2.0,
-                };
-                FloatContact3 {
-                    position: std::array::from_fn(|_| coordinate()),
-                    normal,
-                    tangents: [u, cross(normal, u)],
-                    frictionless: next(6) == 0,
-                }
-            })
+            .map(|_| axis_contact(&mut next, case % 2 == 0))
             .collect();
         let w: V6 = std::array::from_fn(|_| next(5) as f64 - 2.0);
         let w2: V6 = std::array::from_fn(|i| w[i] + if i == 2 { 1.0 } else { 0.0 });
