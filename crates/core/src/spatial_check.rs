@@ -18,7 +18,8 @@ use polybound_signoff::spatial::cones::{Frame, Prepared};
 use polybound_signoff::spatial::evaluate::{
     alpha_of, root_text, sign_off3, ScaleError, Setup3, Signoff3,
 };
-use polybound_signoff::spatial::stream::stream_sign_off3;
+use polybound_signoff::spatial::stream::stream_sign_off3_beside;
+use polybound_signoff::spatial::vertices::SetVertex;
 use polybound_signoff::witness::{stiffness_witness, StiffnessWitness};
 use serde::Serialize;
 
@@ -201,12 +202,22 @@ fn check_in<F: OrderedField>(
 ) -> Result<(CheckReport3, Option<Statistics>), CoreError> {
     let s = setup3(g)?;
     if let Some(positions) = stream {
-        let streamed = stream_sign_off3(&s, positions).map_err(|e| unbalanced_error3(file, &e))?;
-        if let Some(st) = streamed {
-            let witness = positions
-                .then(|| stiffness_witness3(&s, &st.signoff))
-                .flatten();
-            let r = report3_at(g, &s, &st.signoff, &st.index, st.vertex_count, witness)?;
+        // With positions (the full report) the witness's stiffness is found while the
+        // stream's second enumeration runs.
+        let witness = |vx: &SetVertex<F>| {
+            positions.then(|| stiffness_witness(&s.grasp, &vx.y, &s.wrenches[vx.wrench]))
+        };
+        let streamed = stream_sign_off3_beside(&s, positions, witness)
+            .map_err(|e| unbalanced_error3(file, &e))?;
+        if let Some((st, witness)) = streamed {
+            let r = report3_at(
+                g,
+                &s,
+                &st.signoff,
+                &st.index,
+                st.vertex_count,
+                witness.flatten(),
+            )?;
             return Ok((r, Some(crate::check::statistics(&st.stats))));
         }
     }

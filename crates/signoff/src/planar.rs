@@ -5,8 +5,8 @@
 
 use crate::cones::{lemma_5_1, overall_worst, Extremes, Inequality, PreloadScale, Violation};
 use crate::stream::{
-    requirement, sign_off as stream_sign_off, ConeModel, Declined, StreamOptions, StreamSetup,
-    StreamStats,
+    requirement, sign_off_beside, ConeModel, Declined, Named, StreamOptions, StreamSetup,
+    StreamStats, StreamViolation,
 };
 use crate::vertices::{Unbalanced, Vertex};
 use crate::{Evaluation, Setup, Signoff};
@@ -81,13 +81,21 @@ pub fn fast_sign_off_with<F: OrderedField>(
     opts: FastOptions,
 ) -> Result<Option<FastSignoff<F>>, Unbalanced> {
     let st = stream_setup(s);
-    let r = match stream_sign_off(
-        &st,
-        StreamOptions {
-            positions: opts.positions,
-            least_slacks: opts.requirements,
-        },
-    ) {
+    let stream_opts = StreamOptions {
+        positions: opts.positions,
+        least_slacks: opts.requirements,
+    };
+    // The witness's stiffness is found while the stream's second enumeration runs.
+    let beside = |named: &[Named<F>], per_contact: &[Option<StreamViolation<F>>]| {
+        let worst = overall_worst(&violations(per_contact)).filter(|_| opts.witness)?;
+        let vx = &named[worst.vertex];
+        Some(crate::witness::stiffness_witness(
+            &s.grasp,
+            &vx.y,
+            &s.wrench_vertices[vx.wrench],
+        ))
+    };
+    let (r, stiffness_witness) = match sign_off_beside(&st, stream_opts, beside) {
         Ok(r) => r,
         Err(Declined::Unbalanced(w)) => {
             return Err(Unbalanced {
@@ -116,19 +124,7 @@ pub fn fast_sign_off_with<F: OrderedField>(
             max_tangential_at: e.tangential_at,
         })
         .collect();
-    let per_contact: Vec<Option<Violation<F>>> = r
-        .per_contact
-        .iter()
-        .map(|v| {
-            v.as_ref().map(|v| Violation {
-                vertex: v.vertex,
-                contact: v.contact,
-                inequality: Inequality::ALL[v.inequality],
-                slack: v.slack.clone().expect("linear slacks are in the field"),
-                force: [v.force[0].clone(), v.force[1].clone()],
-            })
-        })
-        .collect();
+    let per_contact = violations(&r.per_contact);
     let evaluation = Evaluation {
         worst: overall_worst(&per_contact),
         per_contact,
@@ -157,10 +153,6 @@ pub fn fast_sign_off_with<F: OrderedField>(
             })
             .collect()
     });
-    let stiffness_witness = evaluation.worst.as_ref().filter(|_| opts.witness).map(|v| {
-        let vx = &vertices[v.vertex];
-        crate::witness::stiffness_witness(&s.grasp, &vx.y, &s.wrench_vertices[vx.wrench_vertex])
-    });
     Ok(Some(FastSignoff {
         signoff: Signoff {
             vertices,
@@ -175,4 +167,21 @@ pub fn fast_sign_off_with<F: OrderedField>(
         stats: r.stats,
         requirements,
     }))
+}
+
+/// The stream's per-contact worst violations as the planar sign-off's.
+fn violations<F: OrderedField>(
+    per_contact: &[Option<StreamViolation<F>>],
+) -> Vec<Option<Violation<F>>> {
+    (per_contact.iter())
+        .map(|v| {
+            v.as_ref().map(|v| Violation {
+                vertex: v.vertex,
+                contact: v.contact,
+                inequality: Inequality::ALL[v.inequality],
+                slack: v.slack.clone().expect("linear slacks are in the field"),
+                force: [v.force[0].clone(), v.force[1].clone()],
+            })
+        })
+        .collect()
 }

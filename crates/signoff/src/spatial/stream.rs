@@ -12,8 +12,8 @@ use crate::spatial::evaluate::{
 use crate::spatial::synthesis::LinearCone;
 use crate::spatial::vertices::{SetVertex, Unbalanced};
 use crate::stream::{
-    least_slack_bounds, requirement, sign_off, ConeModel, Declined, StreamOptions, StreamSetup,
-    StreamStats,
+    least_slack_bounds, requirement, sign_off, sign_off_beside, ConeModel, Declined, Named,
+    StreamOptions, StreamSetup, StreamStats, StreamViolation,
 };
 use polybound_exact::OrderedField;
 use polybound_geometry::GraspMatrix;
@@ -64,6 +64,20 @@ pub fn stream_sign_off3<F: OrderedField>(
     s: &Setup3<F>,
     positions: bool,
 ) -> Result<Option<StreamSignoff3<F>>, Unbalanced> {
+    Ok(stream_sign_off3_beside(s, positions, |_| ())?.map(|(r, _)| r))
+}
+
+/// A streamed 3-D sign-off with what its `at_worst` closure returned (`None`: no
+/// violation).
+pub type StreamedBeside3<F, T> = (StreamSignoff3<F>, Option<T>);
+
+/// [`stream_sign_off3`], calling `at_worst` with the vertex of the worst violation (if any)
+/// while the second enumeration finds the positions ([`sign_off_beside`]).
+pub fn stream_sign_off3_beside<F: OrderedField, T: Send>(
+    s: &Setup3<F>,
+    positions: bool,
+    at_worst: impl FnOnce(&SetVertex<F>) -> T + Send,
+) -> Result<Option<StreamedBeside3<F, T>>, Unbalanced> {
     let prepared = s.prepared();
     let cones: Vec<ConeModel<F>> = prepared
         .iter()
@@ -80,13 +94,20 @@ pub fn stream_sign_off3<F: OrderedField>(
             .map(|p| p.iter().flat_map(|a| a.iter().cloned()).collect()),
         wrenches: s.wrenches.clone(),
     };
-    let r = match sign_off(
-        &st,
-        StreamOptions {
-            positions,
-            least_slacks: false,
-        },
-    ) {
+    let opts = StreamOptions {
+        positions,
+        least_slacks: false,
+    };
+    let beside = |named: &[Named<F>], per_contact: &[Option<StreamViolation<F>>]| {
+        let worst = overall_worst3(&violations3(&cones, per_contact))?;
+        let v = &named[worst.vertex];
+        Some(at_worst(&SetVertex {
+            wrench: v.wrench,
+            basis: v.basis.clone(),
+            y: v.y.clone(),
+        }))
+    };
+    let (r, aside) = match sign_off_beside(&st, opts, beside) {
         Ok(r) => r,
         Err(Declined::Unbalanced(w)) => {
             return Err(Unbalanced {
@@ -115,19 +136,7 @@ pub fn stream_sign_off3<F: OrderedField>(
             max_tangential_squared_at: e.tangential_at,
         })
         .collect();
-    let per_contact: Vec<Option<Violation3<F>>> = r
-        .per_contact
-        .iter()
-        .map(|v| {
-            v.as_ref().map(|v| Violation3 {
-                vertex: v.vertex,
-                contact: v.contact,
-                inequality: violated(&cones[v.contact], v.inequality),
-                slack: v.slack.clone(),
-                force: [v.force[0].clone(), v.force[1].clone(), v.force[2].clone()],
-            })
-        })
-        .collect();
+    let per_contact = violations3(&cones, &r.per_contact);
     let evaluation = Evaluation3 {
         worst: overall_worst3(&per_contact),
         per_contact,
@@ -137,7 +146,7 @@ pub fn stream_sign_off3<F: OrderedField>(
         .preload_scale
         .map(|(least, greatest)| PreloadScale3 { least, greatest }));
     let lemma_5_1 = lemma_5_1_squared(&prepared, &extremes, s.preload.as_deref());
-    Ok(Some(StreamSignoff3 {
+    let signoff3 = StreamSignoff3 {
         signoff: Signoff3 {
             vertices,
             extremes,
@@ -148,7 +157,26 @@ pub fn stream_sign_off3<F: OrderedField>(
         index: r.named.iter().map(|v| v.index).collect(),
         vertex_count: r.vertex_count,
         stats: r.stats,
-    }))
+    };
+    Ok(Some((signoff3, aside)))
+}
+
+/// The stream's per-contact worst violations as the 3-D sign-off's.
+fn violations3<F: OrderedField>(
+    cones: &[ConeModel<F>],
+    per_contact: &[Option<StreamViolation<F>>],
+) -> Vec<Option<Violation3<F>>> {
+    (per_contact.iter())
+        .map(|v| {
+            v.as_ref().map(|v| Violation3 {
+                vertex: v.vertex,
+                contact: v.contact,
+                inequality: violated(&cones[v.contact], v.inequality),
+                slack: v.slack.clone(),
+                force: [v.force[0].clone(), v.force[1].clone(), v.force[2].clone()],
+            })
+        })
+        .collect()
 }
 
 /// Lower bounds on preload synthesis's requirements ([`stream_requirements3`]), from the

@@ -170,6 +170,18 @@ pub fn sign_off<F: OrderedField, const W: usize>(
     setup: &StreamSetup<F, W>,
     opts: StreamOptions,
 ) -> Result<StreamSignoff<F>, Declined> {
+    sign_off_beside(setup, opts, |_, _| ()).map(|(r, ())| r)
+}
+
+/// [`sign_off`], running `beside` on the named vertices (their `index` not yet set) and the
+/// per-contact worst violations while the second enumeration finds the positions: work
+/// that needs those results (the stiffness witness) overlaps the enumeration instead of
+/// following it.
+pub fn sign_off_beside<F: OrderedField, const W: usize, T: Send>(
+    setup: &StreamSetup<F, W>,
+    opts: StreamOptions,
+    beside: impl FnOnce(&[Named<F>], &[Option<StreamViolation<F>>]) -> T + Send,
+) -> Result<(StreamSignoff<F>, T), Declined> {
     let per = setup.per;
     let k = setup.cones.len();
     let n = k * per;
@@ -238,16 +250,17 @@ pub fn sign_off<F: OrderedField, const W: usize>(
     if state.count == 0 {
         return Err(Declined::NotApplicable);
     }
-    finish(setup, &ctx, state, &degenerate, opts)
+    finish(setup, &ctx, state, &degenerate, opts, beside)
 }
 
-fn finish<F: OrderedField, const W: usize>(
+fn finish<F: OrderedField, const W: usize, T: Send>(
     setup: &StreamSetup<F, W>,
     ctx: &Ctx<'_, F, W>,
     mut state: State<F, W>,
     degenerate: &[Vec<Sv<W>>],
     opts: StreamOptions,
-) -> Result<StreamSignoff<F>, Declined> {
+    beside: impl FnOnce(&[Named<F>], &[Option<StreamViolation<F>>]) -> T + Send,
+) -> Result<(StreamSignoff<F>, T), Declined> {
     let s = ctx.s;
     let per = Ctx::<F, W>::PER;
     let k = setup.cones.len();
@@ -376,19 +389,13 @@ fn finish<F: OrderedField, const W: usize>(
             .binary_search_by(|t| s.cmp_list(t, v))
             .expect("a target")
     };
-    let index = if opts.positions {
-        positions::positions(s, &targets, degenerate)
-    } else {
-        vec![0; targets.len()]
-    };
-    let named: Vec<Named<F>> = targets
+    let mut named: Vec<Named<F>> = targets
         .iter()
-        .zip(&index)
-        .map(|(v, &ix)| Named {
+        .map(|v| Named {
             wrench: v.r as usize,
             basis: v.basis().iter().map(|&j| j as usize).collect(),
             y: s.dense::<F>(v),
-            index: ix,
+            index: 0,
         })
         .collect();
     let extremes = ext_raw
@@ -418,6 +425,16 @@ fn finish<F: OrderedField, const W: usize>(
             })
         })
         .collect();
+    let (index, aside) = rayon::join(
+        || match opts.positions {
+            true => positions::positions(s, &targets, degenerate),
+            false => vec![0; targets.len()],
+        },
+        || beside(&named, &per_contact),
+    );
+    for (v, ix) in named.iter_mut().zip(index) {
+        v.index = ix;
+    }
     let least_slacks = if opts.least_slacks {
         (0..k)
             .map(|i| {
@@ -432,7 +449,7 @@ fn finish<F: OrderedField, const W: usize>(
     let base: i64 = ctx.contacts.iter().map(|c| c.base_fails as i64).sum();
     let violations = (state.count as i64 * base + state.fail_delta) as usize;
     let preload_scale = scale(ctx, &mut state);
-    Ok(StreamSignoff {
+    let signoff = StreamSignoff {
         named,
         vertex_count: state.count,
         extremes,
@@ -446,7 +463,8 @@ fn finish<F: OrderedField, const W: usize>(
             exact_comparisons: Stats::get(&s.stats.exact_comparisons),
             exact_values: Stats::get(&s.stats.exact_values),
         },
-    })
+    };
+    Ok((signoff, aside))
 }
 
 /// The set of preload scales: λ ≥ 0 met with every vertex's set (the kept ends) and, where
