@@ -20,7 +20,7 @@ use polybound_signoff::spatial::evaluate::{
 };
 use polybound_signoff::spatial::stream::stream_sign_off3_beside;
 use polybound_signoff::spatial::vertices::SetVertex;
-use polybound_signoff::witness::{stiffness_witness, StiffnessWitness};
+use polybound_signoff::witness::{stiffness_witness_of, StiffnessWitness};
 use serde::Serialize;
 
 /// `polybound check --json` for a three-dimensional file. The planar keys first (same
@@ -205,7 +205,8 @@ fn check_in<F: OrderedField>(
         // With positions (the full report) the witness's stiffness is found while the
         // stream's second enumeration runs.
         let witness = |vx: &SetVertex<F>| {
-            positions.then(|| stiffness_witness(&s.grasp, &vx.y, &s.wrenches[vx.wrench]))
+            positions
+                .then(|| stiffness_witness_of(&s.grasp, &vx.y, &s.wrenches[vx.wrench], &vx.basis))
         };
         let streamed = stream_sign_off3_beside(&s, positions, witness)
             .map_err(|e| unbalanced_error3(file, &e))?;
@@ -237,7 +238,12 @@ fn stiffness_witness3<F: OrderedField>(
 ) -> Option<StiffnessWitness<F>> {
     let v = r.evaluation.worst.as_ref()?;
     let vx = &r.vertices[v.vertex];
-    Some(stiffness_witness(&s.grasp, &vx.y, &s.wrenches[vx.wrench]))
+    Some(stiffness_witness_of(
+        &s.grasp,
+        &vx.y,
+        &s.wrenches[vx.wrench],
+        &vx.basis,
+    ))
 }
 
 /// Why a λ cannot be printed in a Q(√d) file.

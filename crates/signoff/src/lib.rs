@@ -38,7 +38,7 @@ pub use cones::{
 };
 pub use synthesis::{synthesize, synthesize_for, Objective, Synthesis, SynthesisFailure};
 pub use vertices::{vertices, Unbalanced, Vertex};
-pub use witness::{stiffness_witness, StiffnessWitness};
+pub use witness::{stiffness_witness, stiffness_witness_of, StiffnessWitness};
 
 use polybound_exact::OrderedField;
 use polybound_geometry::GraspMatrix;
@@ -99,7 +99,12 @@ pub fn sign_off<F: OrderedField>(s: &Setup<F>) -> Result<Signoff<F>, Unbalanced>
     let lemma = lemma_5_1(&ext, &s.friction, s.preload.as_deref());
     let stiffness_witness = evaluation.worst.as_ref().map(|v| {
         let vx = &vs[v.vertex];
-        stiffness_witness(&s.grasp, &vx.y, &s.wrench_vertices[vx.wrench_vertex])
+        stiffness_witness_of(
+            &s.grasp,
+            &vx.y,
+            &s.wrench_vertices[vx.wrench_vertex],
+            &vx.basis,
+        )
     });
     Ok(Signoff {
         vertices: vs,

@@ -89,10 +89,11 @@ pub fn fast_sign_off_with<F: OrderedField>(
     let beside = |named: &[Named<F>], per_contact: &[Option<StreamViolation<F>>]| {
         let worst = overall_worst(&violations(per_contact)).filter(|_| opts.witness)?;
         let vx = &named[worst.vertex];
-        Some(crate::witness::stiffness_witness(
+        Some(crate::witness::stiffness_witness_of(
             &s.grasp,
             &vx.y,
             &s.wrench_vertices[vx.wrench],
+            &vx.basis,
         ))
     };
     let (r, stiffness_witness) = match sign_off_beside(&st, stream_opts, beside) {

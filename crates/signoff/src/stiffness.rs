@@ -16,7 +16,7 @@
 
 use crate::cones::{evaluate, extremes, lemma_5_1, preload_scale};
 use crate::vertices::Vertex;
-use crate::witness::{stiffness_witness, StiffnessWitness};
+use crate::witness::{stiffness_witness_of, StiffnessWitness};
 use crate::{Setup, Signoff};
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::linalg::dot3;
@@ -160,7 +160,12 @@ pub fn sign_off_sharpened<F: OrderedField>(
     let witness = evaluation.worst.as_ref().map(|v| {
         exact_witness(s, iv, &att[v.vertex]).unwrap_or_else(|| {
             let vx = &vs[v.vertex];
-            stiffness_witness(&s.grasp, &vx.y, &s.wrench_vertices[vx.wrench_vertex])
+            stiffness_witness_of(
+                &s.grasp,
+                &vx.y,
+                &s.wrench_vertices[vx.wrench_vertex],
+                &vx.basis,
+            )
         })
     });
     Ok((

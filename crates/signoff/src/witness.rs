@@ -113,6 +113,19 @@ pub fn stiffness_witness<F: OrderedField, const W: usize>(
     y: &[F],
     w: &[F; W],
 ) -> StiffnessWitness<F> {
+    stiffness_witness_of(g, y, w, &[])
+}
+
+/// [`stiffness_witness`] for a vertex `y` produced by `basis`: W columns in a basis are W
+/// independent columns, so rank(Ḡ) = W and every row of Ḡ is independent — the rows are
+/// then not searched for (the same rows [`GraspMatrix::independent_rows`] finds, without
+/// its row reduction). Any other basis (or none) changes nothing.
+pub fn stiffness_witness_of<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
+    y: &[F],
+    w: &[F; W],
+    basis: &[usize],
+) -> StiffnessWitness<F> {
     let mut out = StiffnessWitness::unfound(y);
     let Some((x, p)) = cell_of(g, y) else {
         return out;
@@ -128,7 +141,7 @@ pub fn stiffness_witness<F: OrderedField, const W: usize>(
         .iter()
         .map(|s| s.as_ref().map(F::from_rational))
         .collect();
-    let mut gram = SplitGram::new(g, &sigma_support);
+    let mut gram = SplitGram::new(g, &sigma_support, basis.len() == W);
     gram.integer = IntegerGram::new(g, &gram, &smallest, w);
     let mut eps = smallest;
     for e in 1..=MAX_EPSILON_EXPONENT {
@@ -366,9 +379,10 @@ impl IntegerGram {
 }
 
 impl<F: OrderedField> SplitGram<F> {
-    fn new<const W: usize>(g: &GraspMatrix<F, W>, sigma: &[Option<F>]) -> Self {
-        let rows = if W == 3 && g.rank() == 3 {
-            vec![0, 1, 2]
+    /// `full_rank`: rank(Ḡ) = W is known (every row independent).
+    fn new<const W: usize>(g: &GraspMatrix<F, W>, sigma: &[Option<F>], full_rank: bool) -> Self {
+        let rows = if full_rank || W == 3 && g.rank() == 3 {
+            (0..W).collect()
         } else {
             g.independent_rows()
         };

@@ -319,7 +319,7 @@ proptest! {
 #[test]
 fn every_vertex_of_example_3_has_a_stiffness() {
     use polybound_exact::{parse_number, Quadratic};
-    use polybound_signoff::stiffness_witness;
+    use polybound_signoff::{stiffness_witness, stiffness_witness_of};
     let q = |t: &str| parse_number(t).unwrap().value;
     let contacts: Vec<PointContact<Quadratic>> = [
         (["0", "-1"], ["0", "1"]),
@@ -341,6 +341,8 @@ fn every_vertex_of_example_3_has_a_stiffness() {
     for v in &vs {
         let s = stiffness_witness(&g, &v.y, &w);
         assert!(s.found(), "{:?}", v.y);
+        // Knowing the basis (rank 3 when it has 3 columns) changes nothing.
+        assert_eq!(stiffness_witness_of(&g, &v.y, &w, &v.basis), s);
         let d = s.distance.unwrap();
         assert!(d <= s.tolerance);
         // σ is exact and positive; the response lies in U.

@@ -304,7 +304,7 @@ fn frictionless_and_circular_mixed() {
 /// and the tope is one the vertex conforms to.
 #[test]
 fn stiffness_witness_reproduces_the_failing_vertex() {
-    use polybound_signoff::witness::stiffness_witness;
+    use polybound_signoff::witness::{stiffness_witness, stiffness_witness_of};
     let mut g = Rng(77);
     let (mut checked, mut found) = (0, 0);
     for _ in 0..300 {
@@ -325,6 +325,8 @@ fn stiffness_witness_reproduces_the_failing_vertex() {
         let vx = &st.signoff.vertices[v.vertex];
         let w = &s.wrenches[vx.wrench];
         let sw = stiffness_witness(&s.grasp, &vx.y, w);
+        // Knowing the basis (rank 6 when it has 6 columns) changes nothing.
+        assert_eq!(stiffness_witness_of(&s.grasp, &vx.y, w, &vx.basis), sw);
         checked += 1;
         let x = sw.tope.as_ref().expect("a tope");
         assert!(
