@@ -58,9 +58,10 @@ pub(crate) fn tope_pieces<F: OrderedField, const W: usize>(
 ) -> Vec<(SignVector, TopePiece<F>)> {
     let vertices = distinct_points(&basic_solutions(g, w));
     let index = VertexIndex::new(&vertices);
+    let rank = g.rank();
     let mut out = Vec::new();
     for x in topes {
-        let Some((members, d)) = index.describe(g, x) else {
+        let Some((members, d)) = index.describe(g, rank, x) else {
             continue; // U misses K̄_X: a nonempty bounded polytope has a vertex
         };
         let piece = TopePiece {
@@ -126,9 +127,11 @@ impl VertexIndex {
     }
 
     /// The piece U ∩ K̄_X: its member vertices and description, `None` when empty.
+    /// `rank` is rank(Ḡ) (computed once by the caller, not per tope).
     pub fn describe<F: OrderedField, const W: usize>(
         &self,
         g: &GraspMatrix<F, W>,
+        rank: usize,
         x: &SignVector,
     ) -> Option<(Vec<usize>, Description)> {
         let members = self.members(x);
@@ -149,7 +152,6 @@ impl VertexIndex {
                 .map(|j| if bit(&union, j) { x.0[j] } else { 0 })
                 .collect(),
         );
-        let rank = g.rank();
         // dim U ∩ {y_Z = 0} = |free| − rank(Ḡ on the free columns). A vertex's support lies
         // in a basis, so its columns are independent: when some vertex of the face has
         // rank(Ḡ) nonzero coordinates, the free columns have full rank and no elimination

@@ -50,7 +50,9 @@ pub fn narrow(cols: &[[BigInt; 3]], max_bits: u64) -> Option<Vec<[i128; 3]>> {
 /// The columns scaled by positive integers (the lcm of each column's denominators) to
 /// unbounded integers, or `None` for a value with √d. The sweep on these decides the same
 /// signs as on the field's columns without a gcd per operation.
-pub fn big_integer_columns<F: OrderedField>(cols: &[[F; 3]]) -> Option<Vec<[BigInt; 3]>> {
+pub fn big_integer_columns<F: OrderedField, const W: usize>(
+    cols: &[[F; W]],
+) -> Option<Vec<[BigInt; W]>> {
     let mut out = Vec::with_capacity(cols.len());
     for c in cols {
         let q: Vec<_> = c.iter().map(|x| x.to_quadratic()).collect();
@@ -66,10 +68,10 @@ pub fn big_integer_columns<F: OrderedField>(cols: &[[F; 3]]) -> Option<Vec<[BigI
 
 /// The columns of a Q(√d) grasp scaled by positive integers (the lcm of each column's
 /// denominators) into Z[√d], or `None` when some entry is outside Q(√d) for one d.
-pub fn surd_integer_columns<F: OrderedField>(
-    cols: &[[F; 3]],
-) -> Option<Vec<[crate::sweep::InZSqrt; 3]>> {
-    let qs: Vec<[polybound_exact::Quadratic; 3]> = cols
+pub fn surd_integer_columns<F: OrderedField, const W: usize>(
+    cols: &[[F; W]],
+) -> Option<Vec<[crate::sweep::InZSqrt; W]>> {
+    let qs: Vec<[polybound_exact::Quadratic; W]> = cols
         .iter()
         .map(|c| c.clone().map(|x| x.to_quadratic()))
         .collect();

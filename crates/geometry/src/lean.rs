@@ -80,9 +80,9 @@ impl<F: OrderedField> LeanBound<F> {
 }
 
 /// P̄ for the wrench `w` by basic solutions, pieces described but not listed.
-pub fn lean_bound<F: OrderedField>(
-    g: &GraspMatrix<F>,
-    w: &[F; 3],
+pub fn lean_bound<F: OrderedField, const W: usize>(
+    g: &GraspMatrix<F, W>,
+    w: &[F; W],
 ) -> Result<LeanBound<F>, BoundError> {
     let rank = g.rank();
     if !g.balances(w) {
@@ -94,6 +94,9 @@ pub fn lean_bound<F: OrderedField>(
     let topes = topes(g);
     let vertices = distinct_points(&basic_solutions(g, w));
     let index = VertexIndex::new(&vertices);
+    // U meets the open orthant iff the piece is nonzero on every hyperplane coordinate (as
+    // in `crate::bound`: a spatial frictionless contact's inactive coordinates are always 0).
+    let hyperplanes = g.hyperplanes();
     let mut interior_quadrants = 0;
     // Keyed by the sign string, first tope wins: the order and choice of `maximal_pieces`.
     let mut by_signs: BTreeMap<String, LeanPiece> = BTreeMap::new();
@@ -105,11 +108,11 @@ pub fn lean_bound<F: OrderedField>(
                 dimension,
                 facets,
             },
-        )) = index.describe(g, x)
+        )) = index.describe(g, rank, x)
         else {
             continue;
         };
-        interior_quadrants += usize::from(!signs.has_zero());
+        interior_quadrants += usize::from(hyperplanes.iter().all(|&j| signs.0[j] != 0));
         by_signs.entry(signs.to_string()).or_insert(LeanPiece {
             signs,
             dimension,
@@ -124,7 +127,7 @@ pub fn lean_bound<F: OrderedField>(
         .collect();
     Ok(LeanBound {
         rank,
-        kernel_dimension: g.dim() - rank,
+        kernel_dimension: g.active_dim() - rank,
         topes,
         interior_quadrants,
         pieces,

@@ -5,7 +5,8 @@
 //!
 //! - [`grasp`]: the grasp matrix Ḡ, its rank and kernel, −Ḡ†w, eq. (25) responses.
 //! - [`topes`]: the topes of the arrangement ḡ_j·p = 0 (the orthants V occupies): the
-//!   planar sweep ([`sweep`]), the incremental LPs in any dimension ([`incremental`]).
+//!   planar sweep ([`sweep`]), the rays of the arrangement in any dimension ([`cocircuits`];
+//!   the incremental LPs of [`incremental`] are its reference and fallback).
 //! - [`basic`]: basic solutions, the vertices of P̄ (docs/math.md fact 3).
 //! - [`bound`]: pieces, facets and vertices of P̄ by two independent routes.
 //! - [`response`]: the unique force change for a known stiffness Σ (eq. 25).
@@ -16,6 +17,7 @@ pub mod basic;
 pub mod bound;
 mod by_basis;
 mod by_simplex;
+pub mod cocircuits;
 pub mod fast;
 pub mod grasp;
 pub mod incremental;

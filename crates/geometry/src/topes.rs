@@ -37,7 +37,9 @@ fn as_planar<F: OrderedField, const W: usize>(g: &GraspMatrix<F, W>) -> Option<G
 /// The sorted tope sign vectors (0 on inactive coordinates; a planar grasp has none).
 ///
 /// Planar: by the great-circle sweep ([`crate::sweep`]): O(k² log k) predicates, then Θ(k)
-/// per tope written out. Otherwise by incremental LPs ([`crate::incremental`]).
+/// per tope written out. Otherwise from the arrangement's rays ([`crate::cocircuits`],
+/// which falls back to the incremental LPs of [`crate::incremental`] when the normals do
+/// not span R^W).
 pub fn topes<F: OrderedField, const W: usize>(g: &GraspMatrix<F, W>) -> Vec<SignVector> {
     match as_planar(g) {
         Some(p) => crate::sweep::sweep_of(&p)
@@ -45,7 +47,7 @@ pub fn topes<F: OrderedField, const W: usize>(g: &GraspMatrix<F, W>) -> Vec<Sign
             .into_iter()
             .map(SignVector)
             .collect(),
-        None => crate::incremental::topes(g),
+        None => crate::cocircuits::topes(g),
     }
 }
 

@@ -1,5 +1,6 @@
 //! `lean_bound` (pieces described, vertices listed on demand) gives exactly the pieces,
-//! order and values of `bound(…, Algorithm::Basis)`, on random and degenerate grasps.
+//! order and values of `bound(…, Algorithm::Basis)`, on random and degenerate grasps, planar
+//! and spatial (frictionless contacts included).
 
 use polybound_exact::{OrderedField, Rational};
 use polybound_geometry::lean::lean_bound;
@@ -26,17 +27,14 @@ fn contacts() -> impl Strategy<Value = Vec<PointContact<Rational>>> {
     })
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
-    #[test]
-    fn lean_bound_equals_the_basis_route(
-        cs in contacts(),
-        w in (-2i64..=2, -2i64..=2, -2i64..=2),
-    ) {
-        let g = GraspMatrix::new(&cs);
-        let w = [r(w.0), r(w.1), r(w.2)];
-        let full = bound(&g, &w, Algorithm::Basis);
-        let lean = lean_bound(&g, &w);
+/// The two routes give the same answer: the same error, or the same bound.
+fn same<const W: usize>(
+    g: &GraspMatrix<Rational, W>,
+    w: &[Rational; W],
+) -> Result<(), TestCaseError> {
+    let full = bound(g, w, Algorithm::Basis);
+    let lean = lean_bound(g, w);
+    {
         match (full, lean) {
             (Err(a), Err(b)) => prop_assert_eq!(a, b),
             (Ok(full), Ok(lean)) => {
@@ -51,7 +49,32 @@ proptest! {
                 let pieces: Vec<_> = lean.pieces.iter().map(|p| lean.piece(p)).collect();
                 prop_assert_eq!(full.pieces, pieces);
             }
-            (a, b) => prop_assert!(false, "one route failed: {:?} vs {:?}", a.is_ok(), b.is_ok()),
+            (a, b) => prop_assert!(
+                false,
+                "one route failed: {:?} vs {:?}",
+                a.is_ok(),
+                b.is_ok()
+            ),
         }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    #[test]
+    fn lean_bound_equals_the_basis_route(
+        cs in contacts(),
+        w in (-2i64..=2, -2i64..=2, -2i64..=2),
+    ) {
+        same(&GraspMatrix::new(&cs), &[r(w.0), r(w.1), r(w.2)])?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(12))]
+    #[test]
+    fn spatial_lean_bound_equals_the_basis_route((g, w) in crate::spatial_common::random_grasp(2..=3)) {
+        same(&g, &w)?;
     }
 }

@@ -1,9 +1,12 @@
 //! Topes of the arrangement in R⁶: the incremental construction against the brute force,
-//! the general-position count, the product structure of triangle-embedded, rank 5.
+//! the rays route (`cocircuits`, the default) against the incremental one on generic and
+//! degenerate arrangements, the general-position count, the product structure of
+//! triangle-embedded, rank 5.
 
 use crate::spatial_common as common;
 use common::*;
 use polybound_exact::OrderedField;
+use polybound_geometry::cocircuits;
 use polybound_geometry::incremental::{topes, topes_brute_force, topes_with_points};
 use polybound_geometry::linalg::rank;
 use polybound_geometry::signs::sign_of;
@@ -53,8 +56,52 @@ fn general_position(g: &GraspMatrix<polybound_exact::Rational, 6>) -> bool {
     }
 }
 
+/// Columns in R⁶ with many hyperplanes through one line: `ortho` of them orthogonal to
+/// e₆ (so they meet in the e₆ axis when they span five dimensions), a repeated column and
+/// a negated one, and the rest generic — the rays route's local (Z-arrangement) case.
+fn degenerate_columns() -> impl Strategy<Value = GraspMatrix<polybound_exact::Rational, 6>> {
+    (
+        prop::collection::vec(prop::array::uniform5(-2i64..=2), 6..=7),
+        prop::collection::vec(prop::array::uniform6(-2i64..=2), 1..=3),
+        0usize..6,
+    )
+        .prop_map(|(flat, free, rep)| {
+            let mut cols: Vec<[polybound_exact::Rational; 6]> = flat
+                .iter()
+                .map(|c| std::array::from_fn(|i| if i < 5 { r(c[i]) } else { r(0) }))
+                .chain(free.iter().map(|c| std::array::from_fn(|i| r(c[i]))))
+                .collect();
+            let again = cols[rep % cols.len()].clone();
+            cols.push(again.clone());
+            cols.push(std::array::from_fn(|i| -again[i].clone()));
+            GraspMatrix {
+                active: vec![true; cols.len()],
+                columns: cols,
+            }
+        })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
+
+    /// The default spatial route (the rays of the arrangement) lists exactly the
+    /// incremental LPs' topes: grasps (frictionless contacts give inactive coordinates),
+    /// arrangements of small integer columns (repeated and dependent ones are frequent), and
+    /// arrangements with many hyperplanes through one line.
+    #[test]
+    fn rays_equal_the_incremental_route_on_grasps((g, _w) in random_grasp(1..=4)) {
+        prop_assert_eq!(cocircuits::topes(&g), topes(&g));
+    }
+
+    #[test]
+    fn rays_equal_the_incremental_route_on_arrangements(g in random_columns(1..=11)) {
+        prop_assert_eq!(cocircuits::topes(&g), topes(&g));
+    }
+
+    #[test]
+    fn rays_equal_the_incremental_route_through_one_line(g in degenerate_columns()) {
+        prop_assert_eq!(cocircuits::topes(&g), topes(&g));
+    }
 
     #[test]
     fn incremental_equals_brute_force_on_grasps((g, _w) in random_grasp(1..=3)) {
