@@ -5,6 +5,7 @@
 mod support;
 
 mod architecture;
+mod bound3_stream;
 mod bound_text_stream;
 mod cli_bound;
 mod degenerate;

@@ -100,7 +100,6 @@ pub fn run(a: BoundArgs) -> Result<u8, String> {
 /// in-memory report. A closed pipe ends the output quietly, as [`crate::cmd::emit`] does.
 fn stream(a: &BoundArgs, g: &Grasp<Quadratic>, opts: &BoundOptions) -> Result<u8, String> {
     use polybound_core::bound_stream::{lean_report, write_json, StreamError};
-    use std::io::Write;
     let mut out = std::io::BufWriter::with_capacity(1 << 16, crate::io::stdout());
     let written = if a.common.json {
         write_json(g, opts, &mut out)
@@ -109,9 +108,21 @@ fn stream(a: &BoundArgs, g: &Grasp<Quadratic>, opts: &BoundOptions) -> Result<u8
         let lean = lean_report(g, opts, true).map_err(core_err(&a.common.file))?;
         render::write_bound_text(g, &lean, &mut out).map_err(StreamError::Io)
     };
+    finish(&a.common.file, written, &mut out)
+}
+
+/// The end of a streamed report (planar or 3-D): flushed, an input error named by its file,
+/// a closed pipe ending the output quietly (as [`crate::cmd::emit`] does), any other write
+/// error reported.
+pub(super) fn finish(
+    file: &std::path::Path,
+    written: Result<(), polybound_core::bound_stream::StreamError>,
+    out: &mut dyn std::io::Write,
+) -> Result<u8, String> {
+    use polybound_core::bound_stream::StreamError;
     match written.and_then(|()| out.flush().map_err(StreamError::Io)) {
         Ok(()) => Ok(0),
-        Err(StreamError::Core(e)) => Err(core_err(&a.common.file)(e)),
+        Err(StreamError::Core(e)) => Err(core_err(file)(e)),
         Err(StreamError::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {
             std::process::exit(0)
         }

@@ -5,7 +5,7 @@
 //! same helpers here, and a test compares the two on every fixture and on random grasps
 //! (`tests/bound_text_stream.rs`).
 
-use polybound_core::bound_stream::{LeanBody, LeanReport};
+use polybound_core::bound_stream::{LeanBody, LeanPieceReport, LeanReport};
 use polybound_core::BoundOutput;
 use polybound_exact::Quadratic;
 use polybound_model::report::{BoundReport, PieceReport};
@@ -59,20 +59,8 @@ pub fn write_bound_text(
             decimals,
         } => {
             exact_head(&mut s, skeleton, &lean.wrench);
-            let _ = writeln!(s, "\n{} pieces:", lean.pieces.len());
             out.write_all(s.as_bytes())?;
-            let texts: Vec<String> = vertices.iter().map(|v| vertex_text(v)).collect();
-            for p in &lean.pieces {
-                let line = exact_piece_line(&p.signs, p.dimension, &facets(&p.facets));
-                out.write_all(line.as_bytes())?;
-                for &m in &p.members {
-                    writeln!(out, "      {}", texts[m])?;
-                }
-            }
-            writeln!(out, "{}", listing_head(vertices.len()))?;
-            for (t, d) in texts.iter().zip(decimals) {
-                writeln!(out, "  {t}  ≈ {}", vertex_text(d))?;
-            }
+            write_pieces_and_vertices(out, &lean.pieces, &labels, vertices, decimals)?;
         }
         LeanBody::Float { skeleton, vertices } => {
             float_head(&mut s, skeleton);
@@ -87,6 +75,31 @@ pub fn write_bound_text(
                 out.write_all(float_vertex_line(v).as_bytes())?;
             }
         }
+    }
+    Ok(())
+}
+
+/// [`pieces_and_vertices`] written to `out` from pieces by vertex index (the same bytes),
+/// each vertex's text made once: the streamed readable report of both dimensions.
+pub fn write_pieces_and_vertices(
+    out: &mut dyn Write,
+    pieces: &[LeanPieceReport],
+    labels: &[String],
+    vertices: &[Vec<String>],
+    decimals: &[Vec<String>],
+) -> io::Result<()> {
+    writeln!(out, "\n{} pieces:", pieces.len())?;
+    let texts: Vec<String> = vertices.iter().map(|v| vertex_text(v)).collect();
+    for p in pieces {
+        let facets: Vec<String> = p.facets.iter().map(|&j| labels[j].clone()).collect();
+        out.write_all(exact_piece_line(&p.signs, p.dimension, &facets).as_bytes())?;
+        for &m in &p.members {
+            writeln!(out, "      {}", texts[m])?;
+        }
+    }
+    writeln!(out, "{}", listing_head(vertices.len()))?;
+    for (t, d) in texts.iter().zip(decimals) {
+        writeln!(out, "  {t}  ≈ {}", vertex_text(d))?;
     }
     Ok(())
 }

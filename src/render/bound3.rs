@@ -1,9 +1,13 @@
-//! The readable `bound` report of a three-dimensional file, and its `--summary`.
+//! The readable `bound` report of a three-dimensional file (from the in-memory report, or
+//! streamed from the lean one: the same bytes), and its `--summary`.
 
 use polybound_core::spatial::{BoundReport3, BoundSummary3, CONJECTURE};
+use polybound_core::spatial_stream::{LeanBody3, LeanReport3};
 use polybound_exact::Quadratic;
 use polybound_model::spatial::Grasp3;
+use std::borrow::Cow;
 use std::fmt::Write;
+use std::io;
 
 /// The readable `bound --summary` of a three-dimensional file.
 pub fn summary_text3(g: &Grasp3<Quadratic>, s: &BoundSummary3) -> String {
@@ -32,6 +36,51 @@ pub fn summary_text3(g: &Grasp3<Quadratic>, s: &BoundSummary3) -> String {
 
 /// The readable report: counts, tangent frames, pieces, vertices, the conjecture.
 pub fn text_report(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
+    let mut s = head(g, r);
+    super::pieces_and_vertices(&mut s, &r.pieces, &r.vertices, &r.vertex_decimals);
+    let _ = writeln!(s, "\n{CONJECTURE}");
+    s
+}
+
+/// [`text_report`] written piece by piece from the streamed report (the same bytes as on
+/// the in-memory report of the same request), each vertex's text made once.
+pub fn write_text3(
+    g: &Grasp3<Quadratic>,
+    lean: &LeanReport3,
+    out: &mut dyn io::Write,
+) -> io::Result<()> {
+    let (skeleton, vertices, decimals) = match &lean.body {
+        LeanBody3::Exact {
+            skeleton,
+            vertices,
+            decimals,
+        } => (
+            skeleton.clone(),
+            Cow::Borrowed(vertices),
+            Cow::Borrowed(decimals),
+        ),
+        LeanBody3::Float { skeleton, vertices } => {
+            // As [`as_text`] prints a float report: each value by Display, its "decimals" the
+            // same text.
+            let texts: Vec<Vec<String>> = vertices
+                .iter()
+                .map(|v| v.iter().map(|x| format!("{x}")).collect())
+                .collect();
+            (
+                as_text(skeleton.clone()),
+                Cow::Owned(texts.clone()),
+                Cow::Owned(texts),
+            )
+        }
+    };
+    out.write_all(head(g, &skeleton).as_bytes())?;
+    let labels = &skeleton.coordinates;
+    super::bound::write_pieces_and_vertices(out, &lean.pieces, labels, &vertices, &decimals)?;
+    writeln!(out, "\n{CONJECTURE}")
+}
+
+/// The report up to its pieces: name, counts, tangent frames.
+fn head(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
     let mut s = String::new();
     if let Some(n) = &g.name {
         let _ = writeln!(s, "{n}");
@@ -80,8 +129,6 @@ pub fn text_report(g: &Grasp3<Quadratic>, r: &BoundReport3) -> String {
             }
         );
     }
-    super::pieces_and_vertices(&mut s, &r.pieces, &r.vertices, &r.vertex_decimals);
-    let _ = writeln!(s, "\n{CONJECTURE}");
     s
 }
 

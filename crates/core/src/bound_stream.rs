@@ -229,7 +229,12 @@ fn float_body(
 }
 
 /// A piece's pretty text with an empty vertex list, where [`write_around`] puts them.
-fn piece_header(signs: String, dimension: usize, facets: &[usize], labels: &[String]) -> String {
+pub(crate) fn piece_header(
+    signs: String,
+    dimension: usize,
+    facets: &[usize],
+    labels: &[String],
+) -> String {
     pretty(&PieceReport::<String> {
         signs,
         dimension,
@@ -238,7 +243,7 @@ fn piece_header(signs: String, dimension: usize, facets: &[usize], labels: &[Str
     })
 }
 
-fn pretty<T: serde::Serialize>(x: &T) -> String {
+pub(crate) fn pretty<T: serde::Serialize>(x: &T) -> String {
     serde_json::to_string_pretty(x).expect("reports serialize")
 }
 
@@ -246,7 +251,7 @@ fn pretty<T: serde::Serialize>(x: &T) -> String {
 /// its `]`, the entries at ten spaces), made once: a vertex belongs to many pieces (at
 /// k = 20, 9 880 vertices make 916 002 piece entries), so formatting it per piece was most of
 /// the writing time. O(V · 2k) texts held, a few times the vertices' own size.
-fn vertex_blocks<T>(
+pub(crate) fn vertex_blocks<T>(
     vertices: &[Vec<T>],
     text: impl for<'a> Fn(&'a T) -> Cow<'a, str>,
 ) -> Vec<String> {
@@ -273,7 +278,7 @@ fn vertex_blocks<T>(
 /// vertices (`"vertices": []`) and its members' blocks, the report's `vertices` from the
 /// blocks moved four spaces left. The bytes of serde_json's pretty printer on the whole
 /// report (tested against it).
-fn write_around<M: AsRef<[usize]>>(
+pub(crate) fn write_around<M: AsRef<[usize]>>(
     text: &str,
     pieces: impl Iterator<Item = (String, M)>,
     blocks: &[String],

@@ -26,6 +26,7 @@ pub mod spatial_check;
 pub mod spatial_common;
 pub mod spatial_float;
 pub mod spatial_preload;
+pub mod spatial_stream;
 pub mod stiffness;
 
 pub use bound::{bound_report, BoundOptions, BoundOutput, ExactBound};

@@ -20,13 +20,25 @@
 //! itself still streams. [`Route::Stream`] falls back to the listed route inside the engine
 //! where the stream has no basis at all (a grasp of rank < 2).
 //!
-//! ## `bound` (planar; a 3-D file has its own report, `core::spatial`)
+//! ## `bound` (planar: [`BoundRoute::choose`])
 //!
 //! | request | route |
 //! |---|---|
 //! | `--summary` | [`BoundRoute::Summary`] (exact only: the float engine is refused there) |
 //! | exact with `--algorithm basis` or float, one wrench, no stiffness knowledge | [`BoundRoute::Stream`] (text or `--json`) |
 //! | otherwise | [`BoundRoute::InMemory`] (the report built, then rendered) |
+//!
+//! ## `bound` of a 3-D file ([`BoundRoute::choose3`]; its report is `core::spatial`'s)
+//!
+//! | request | route |
+//! |---|---|
+//! | float with `--summary` or `--algorithm simplex` | error: the mirror has the basis route's full report only |
+//! | `--summary` | [`BoundRoute::Summary`] (`core::spatial::bound_summary3`) |
+//! | `--algorithm basis` (either engine) | [`BoundRoute::Stream`] (`core::spatial_stream`) |
+//! | `--algorithm simplex` | [`BoundRoute::InMemory`] (`core::spatial::bound_report3_with`) |
+//!
+//! (`--whole-set` is refused for 3-D files by the command before any route: the 3-D
+//! bound is for one wrench.)
 
 use crate::{BoundOptions, CoreError, Engine};
 use polybound_exact::Quadratic;
@@ -59,6 +71,23 @@ impl BoundRoute {
         } else {
             BoundRoute::InMemory
         }
+    }
+
+    /// The route of `bound` for a three-dimensional file.
+    pub fn choose3(engine: Engine, algorithm: Algorithm, summary: bool) -> Result<Self, CoreError> {
+        if engine == Engine::Float && (summary || algorithm == Algorithm::Simplex) {
+            return Err(CoreError::at(
+                "",
+                "--engine float: the float mirror gives the full report by basic solutions only: drop --summary / --algorithm simplex, or use --engine exact",
+            ));
+        }
+        Ok(if summary {
+            BoundRoute::Summary
+        } else if algorithm == Algorithm::Basis {
+            BoundRoute::Stream
+        } else {
+            BoundRoute::InMemory
+        })
     }
 }
 
@@ -183,6 +212,31 @@ mod tests {
         let stiff = planar(STIFF);
         for o in &streamed {
             assert_eq!(BoundRoute::choose(&stiff, o, false), BoundRoute::InMemory);
+        }
+    }
+
+    /// Every row of the 3-D `bound` table.
+    #[test]
+    fn bound_of_a_3d_file_routes_by_its_table() {
+        use Algorithm::{Basis, Simplex};
+        for summary in [false, true] {
+            for algorithm in [Basis, Simplex] {
+                let float = BoundRoute::choose3(Engine::Float, algorithm, summary);
+                let exact = BoundRoute::choose3(Engine::Exact, algorithm, summary);
+                let expect = match (summary, algorithm) {
+                    (true, _) => BoundRoute::Summary,
+                    (false, Basis) => BoundRoute::Stream,
+                    (false, Simplex) => BoundRoute::InMemory,
+                };
+                assert_eq!(exact.unwrap(), expect);
+                match (summary, algorithm) {
+                    (false, Basis) => assert_eq!(float.unwrap(), BoundRoute::Stream),
+                    _ => assert!(float
+                        .unwrap_err()
+                        .to_string()
+                        .contains("basic solutions only")),
+                }
+            }
         }
     }
 

@@ -222,54 +222,75 @@ pub fn bound_report3_float(
     g: &Grasp3<Quadratic>,
     wrench_vertex: Option<usize>,
 ) -> Result<crate::spatial::BoundReport3<f64>, CoreError> {
+    let (mut report, lean) = lean_bound3_float(g, wrench_vertex)?;
+    let labels = crate::spatial_common::labels3(g.contacts.len());
+    report.pieces = lean
+        .pieces
+        .iter()
+        .map(|p| polybound_model::report::PieceReport {
+            signs: p.signs.clone(),
+            dimension: p.dimension,
+            facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
+            vertices: lean.piece_vertices(p).cloned().collect(),
+        })
+        .collect();
+    report.vertex_decimals = lean
+        .vertices
+        .iter()
+        .map(|v| {
+            v.iter()
+                .map(|&x| crate::float_signoff::decimal(x))
+                .collect()
+        })
+        .collect();
+    report.vertices = lean.vertices;
+    Ok(report)
+}
+
+/// The float mirror's P̄ of a 3-D file with its pieces by vertex index
+/// (`polybound_float::spatial::lean_bound3`), and the report without pieces, vertices and
+/// their decimals: what [`bound_report3_float`] and the streamed report are made of.
+pub fn lean_bound3_float(
+    g: &Grasp3<Quadratic>,
+    wrench_vertex: Option<usize>,
+) -> Result<
+    (
+        crate::spatial::BoundReport3<f64>,
+        polybound_float::FloatLeanBound,
+    ),
+    CoreError,
+> {
     let (w, field, choice) = crate::spatial::chosen_wrench3(g, wrench_vertex)?;
     let grasp = float_grasp3(g)?;
     let mut fw = [0.0; 6];
     for (o, x) in fw.iter_mut().zip(&w) {
         *o = convert(x, || field.clone())?;
     }
-    let b =
-        fsp::bound3(&grasp, fw, &Tolerances::default()).map_err(|e| engine_error(g, e, &field))?;
+    let (lean, min_norm_solution) = fsp::lean_bound3(&grasp, fw, &Tolerances::default())
+        .map_err(|e| engine_error(g, e, &field))?;
     let k = g.contacts.len();
-    let labels = crate::spatial_common::labels3(k);
     let s3 = |v: &[Quadratic; 3]| -> [String; 3] { std::array::from_fn(|i| v[i].exact_string()) };
-    Ok(crate::spatial::BoundReport3 {
+    let report = crate::spatial::BoundReport3 {
         dimension: 3,
         contacts: k,
         field: "f64".into(),
-        coordinates: labels.clone(),
-        kernel_dimension: b.kernel_dimension,
-        topes: b.topes.len(),
-        interior_quadrants: b.interior_quadrants,
-        pieces: b
-            .pieces
-            .iter()
-            .map(|p| polybound_model::report::PieceReport {
-                signs: p.signs.clone(),
-                dimension: p.dimension,
-                facets: p.facets.iter().map(|&j| labels[j].clone()).collect(),
-                vertices: p.vertices.clone(),
-            })
-            .collect(),
-        vertices: b.vertices.clone(),
+        coordinates: crate::spatial_common::labels3(k),
+        kernel_dimension: lean.kernel_dimension,
+        topes: lean.topes.len(),
+        interior_quadrants: lean.interior_quadrants,
+        pieces: Vec::new(),
+        vertices: Vec::new(),
         engine: "float".into(),
-        rank: b.rank,
-        min_norm_solution: b.min_norm_solution.clone(),
+        rank: lean.rank,
+        min_norm_solution,
         wrenches: vec![fw.to_vec()],
         wrench_choice: choice,
         tangent_frames: grasp.contacts.iter().map(|c| c.tangents).collect(),
-        vertex_decimals: b
-            .vertices
-            .iter()
-            .map(|v| {
-                v.iter()
-                    .map(|&x| crate::float_signoff::decimal(x))
-                    .collect()
-            })
-            .collect(),
+        vertex_decimals: Vec::new(),
         tangents_given: g.contacts.iter().map(|c| c.tangents_given).collect(),
         normals: g.contacts.iter().map(|c| s3(&c.normal)).collect(),
-    })
+    };
+    Ok((report, lean))
 }
 
 /// `check --engine float` for a 3-D file, as the exact engine's `CheckReport3` with every

@@ -98,7 +98,7 @@ pub use topes::topes3;
 pub use vertices::{vertices3, FloatVertex3};
 
 use crate::basis::{distinct_points, lexicographic};
-use crate::{FloatError, Tolerances};
+use crate::{FloatError, FloatLeanBound, FloatLeanPiece, Tolerances};
 use basic::basic_solutions_prepared;
 use grasp::{check_tolerance, min_norm_prepared, prepare, rank_and_balance};
 use pieces::pieces_prepared;
@@ -169,56 +169,120 @@ pub struct FloatPiece3 {
     pub vertices: Vec<Vec<f64>>,
 }
 
-/// Rank, topes, basic solutions and distinct vertices of P̄ for one wrench.
+/// Rank, topes, basic solutions and distinct vertices of P̄ for one wrench: [`lean_bound3`]
+/// with every piece's vertex list written out and the basic solutions kept.
 pub fn bound3(g: &FloatGrasp3, wrench: V6, tol: &Tolerances) -> Result<FloatBound3, FloatError> {
+    let mut basic_solutions = Vec::new();
+    let (lean, min_norm_solution) = lean_parts3(g, wrench, tol, Some(&mut basic_solutions))?;
+    let pieces = lean
+        .pieces
+        .iter()
+        .map(|p| FloatPiece3 {
+            signs: p.signs.clone(),
+            dimension: p.dimension,
+            facets: p.facets.clone(),
+            vertices: lean.piece_vertices(p).cloned().collect(),
+        })
+        .collect();
+    Ok(FloatBound3 {
+        contacts: lean.contacts,
+        rank: lean.rank,
+        kernel_dimension: lean.kernel_dimension,
+        topes: lean.topes,
+        basic_solutions,
+        vertices: lean.vertices,
+        interior_quadrants: lean.interior_quadrants,
+        pieces,
+        min_norm_solution,
+    })
+}
+
+/// P̄ with each piece's vertices as indices into the sorted distinct vertices, held once
+/// (the planar [`crate::lean_bound`]'s shape), and −Ḡ†w: what a report too large to hold
+/// is written from, one piece at a time. The topes, pieces and values of [`bound3`]
+/// without the basic solutions and without a vertex list per piece.
+pub fn lean_bound3(
+    g: &FloatGrasp3,
+    wrench: V6,
+    tol: &Tolerances,
+) -> Result<(FloatLeanBound, Vec<f64>), FloatError> {
+    lean_parts3(g, wrench, tol, None)
+}
+
+/// [`lean_bound3`], and the basic solutions in user units into `keep` when given. Errors
+/// in one order for both: −Ḡ†w, the vertices, then the basic solutions overflowing f64.
+fn lean_parts3(
+    g: &FloatGrasp3,
+    wrench: V6,
+    tol: &Tolerances,
+    keep: Option<&mut Vec<BasisSolution3>>,
+) -> Result<(FloatLeanBound, Vec<f64>), FloatError> {
     let eps = check_tolerance(tol)?;
     let prep = prepare(g, Some(wrench))?;
     let rank = rank_and_balance(&prep, eps, true)?;
     let topes = topes_prepared(&prep, eps);
     let solutions = basic_solutions_prepared(&prep, rank, eps);
     let engine_vertices = distinct_points(&solutions, eps);
-    let user: Vec<Vec<f64>> = engine_vertices
+    let mut user: Vec<Vec<f64>> = engine_vertices
         .iter()
         .map(|v| prep.to_user_units(v))
         .collect();
     let (interior_quadrants, raw_pieces) = pieces_prepared(&prep, &engine_vertices, &topes, eps);
+    // One lexicographic sort of the V distinct vertices gives each its rank; a piece's
+    // list is its ranks sorted — the order of sorting copies of its vertices by value
+    // (distinct vertices are never bit-identical).
+    let mut order: Vec<usize> = (0..user.len()).collect();
+    order.sort_by(|&a, &b| lexicographic(&user[a], &user[b]));
+    let mut rank_of = vec![0usize; order.len()];
+    for (r, &i) in order.iter().enumerate() {
+        rank_of[i] = r;
+    }
     let pieces = raw_pieces
         .into_iter()
         .map(|(signs, dimension, facets, ids)| {
-            let mut vertices: Vec<Vec<f64>> = ids.iter().map(|&i| user[i].clone()).collect();
-            vertices.sort_by(|a, b| lexicographic(a, b));
-            FloatPiece3 {
+            let mut members: Vec<usize> = ids.iter().map(|&i| rank_of[i]).collect();
+            members.sort_unstable();
+            FloatLeanPiece {
                 signs,
                 dimension,
                 facets,
-                vertices,
+                members,
             }
         })
         .collect();
-    let mut vertices = user;
-    vertices.sort_by(|a, b| lexicographic(a, b));
+    // `order` is a permutation: each vertex is moved out once.
+    let vertices: Vec<Vec<f64>> = order
+        .iter()
+        .map(|&i| std::mem::take(&mut user[i]))
+        .collect();
     let min_norm_solution = min_norm_prepared(&prep, rank)?;
     ensure_finite(min_norm_solution.iter())?;
-    let basic_solutions: Vec<BasisSolution3> = solutions
-        .into_iter()
-        .map(|s| {
-            let y = prep.to_user_units(&s.y);
-            (s.basis, y)
-        })
-        .collect();
     ensure_finite(vertices.iter().flatten())?;
-    ensure_finite(basic_solutions.iter().flat_map(|(_, y)| y.iter()))?;
-    Ok(FloatBound3 {
+    match keep {
+        Some(keep) => {
+            keep.extend(
+                solutions
+                    .into_iter()
+                    .map(|s| (s.basis, prep.to_user_units(&s.y))),
+            );
+            ensure_finite(keep.iter().flat_map(|(_, y)| y.iter()))?;
+        }
+        None => {
+            for s in &solutions {
+                ensure_finite(prep.to_user_units(&s.y).iter())?;
+            }
+        }
+    }
+    let lean = FloatLeanBound {
         contacts: prep.k,
         rank,
         kernel_dimension: prep.active.iter().filter(|a| **a).count() - rank,
         topes,
-        basic_solutions,
-        vertices,
         interior_quadrants,
         pieces,
-        min_norm_solution,
-    })
+        vertices,
+    };
+    Ok((lean, min_norm_solution))
 }
 
 fn ensure_finite<'a>(mut values: impl Iterator<Item = &'a f64>) -> Result<(), FloatError> {
