@@ -1,7 +1,7 @@
 //! `bound` on three-dimensional files end to end (docs/spatial.md "bound"): JSON reports
 //! of the fixtures (insta snapshots, reviewed line by line), equilibrium of every reported
 //! vertex checked exactly, triangle-embedded against the planar report of the same grasp,
-//! `--summary`, the float mirror's counts, and the errors (unbalanced wrench).
+//! `--summary`, the float mirror's counts, the errors (unbalanced wrench) and the size guard.
 
 use crate::support;
 
@@ -310,4 +310,43 @@ fn float_engine_gives_the_exact_counts_for_3d_bound() {
         "{}",
         stdout(&o)
     );
+}
+
+/// The size guard of planar `bound` holds for 3-D files too, with the same message: a
+/// report whose distinct vertices (counted by the stream once the bases' bound C(12, 6) =
+/// 924 does not fit) would not fit in half of the available memory exits 2 before any of it
+/// is written. box4 has 20 vertices of 12 coordinates: 20 × 12 × 64 bytes = 15 360 bytes for
+/// the streamed JSON (one `Rational` per value).
+#[test]
+fn size_guard_refuses_a_3d_report_beyond_memory() {
+    let run = |memory: &str, args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_polybound"))
+            .args(["bound", "fixtures3d/box4.json"])
+            .args(args)
+            .env("POLYBOUND_AVAILABLE_MEMORY", memory)
+            .current_dir(support::root())
+            .output()
+            .unwrap()
+    };
+    // Half of 30 000 bytes is below 15 360: refused, from the exact count.
+    let o = run("30000", &["--json"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        support::stderr(&o).trim_end(),
+        "polybound: fixtures3d/box4.json: contacts: the full report would list 20 vertices of P̄ with 12 coordinates each, at least 0 MiB in memory (20 × 12 × 64 bytes), more than half of the 0 MiB available; pass --summary for counts and extremes"
+    );
+    assert!(o.stdout.is_empty(), "nothing written before the refusal");
+    // Half of 40 000 bytes holds them: the bases' bound (924 × 12 × 64 bytes) did not fit,
+    // the count does, and the report is the uncapped one.
+    let (capped, free) = (run("40000", &["--json"]), run("1000000000000", &["--json"]));
+    assert_eq!(capped.status.code(), Some(0));
+    assert_eq!(capped.stdout, free.stdout);
+    // The readable report also holds each vertex's two texts: refused at 40 000 bytes.
+    assert_eq!(run("40000", &[]).status.code(), Some(2));
+    // The float engine has no guard, as for planar files; --summary needs none.
+    assert_eq!(
+        run("1000", &["--engine", "float", "--json"]).status.code(),
+        Some(0)
+    );
+    assert_eq!(run("1000", &["--summary"]).status.code(), Some(0));
 }

@@ -4,6 +4,7 @@
 
 use super::bound::{AlgorithmArg, BoundArgs};
 use super::core_err;
+use super::guard::{self, Held};
 use crate::render::bound3 as render;
 use polybound_core::route::BoundRoute;
 use polybound_core::spatial::{bound_report3_with, bound_summary3, BoundOptions3};
@@ -34,8 +35,19 @@ pub fn run(a: &BoundArgs, g: &Grasp3<Quadratic>) -> Result<u8, String> {
             });
             Ok(0)
         }
-        BoundRoute::Stream => stream(a, g, engine),
+        BoundRoute::Stream => {
+            // As for planar files, the float engine has no guard.
+            if engine == Engine::Exact {
+                let held = match a.common.json {
+                    true => Held::VerticesOnce,
+                    false => Held::VerticesWithDecimals,
+                };
+                guard::bound3(&a.common.file, g, a.wrench_vertex, held)?;
+            }
+            stream(a, g, engine)
+        }
         BoundRoute::InMemory => {
+            guard::bound3(&a.common.file, g, a.wrench_vertex, Held::EveryPiece)?;
             let opts = BoundOptions3 {
                 algorithm,
                 wrench_vertex: a.wrench_vertex,

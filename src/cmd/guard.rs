@@ -109,14 +109,13 @@ fn vertices_guard(
 ) -> Result<(), String> {
     let n = 2 * g.contacts.len() as u64;
     let bases = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
-    let limit = available() / 2;
     let per = match held {
         Held::VerticesOnce => BYTES_PER_COORDINATE_STREAMED,
         Held::VerticesWithDecimals => BYTES_PER_COORDINATE_STREAMED_TEXT,
         Held::EveryPiece => BYTES_PER_COORDINATE,
     };
     let need = |v: u64| v.saturating_mul(n).saturating_mul(per);
-    if need(bases) <= limit || polybound_core::stiffness::is_known(g) {
+    if need(bases) <= available() / 2 || polybound_core::stiffness::is_known(g) {
         return Ok(());
     }
     let Ok((w, _)) = summary_wrench(g, Engine::Exact, wrench_vertex) else {
@@ -127,7 +126,15 @@ fn vertices_guard(
         Some(c) => (c as u64, true),
         None => (bases, false),
     };
-    if need(count) <= limit {
+    vertices_refusal(file, count, exact, n, per)
+}
+
+/// The refusal of a report whose `count` distinct vertices of `n` coordinates at `per`
+/// bytes each exceed half of the available memory (`exact`: counted, else an upper bound),
+/// or `Ok` when they fit. Both dimensions.
+fn vertices_refusal(file: &Path, count: u64, exact: bool, n: u64, per: u64) -> Result<(), String> {
+    let need = count.saturating_mul(n).saturating_mul(per);
+    if need <= available() / 2 {
         return Ok(());
     }
     let mib = |b: u64| b >> 20;
@@ -136,9 +143,40 @@ fn vertices_guard(
         "{}: contacts: the full report would list {}{count} vertices of P̄ with {n} coordinates each, at least {} MiB in memory ({count} × {n} × {per} bytes), more than half of the {} MiB available; pass --summary for counts and extremes",
         file.display(),
         if exact { "" } else { "up to " },
-        mib(need(count)),
+        mib(need),
         mib(available()),
     ))
+}
+
+/// [`bound`] for a three-dimensional file: the distinct vertices (3k coordinates each, at
+/// `held`'s bytes per value) must fit, with V bounded by the C(a, r) bases (a active
+/// coordinates, r ≤ 6) and, where that bound does not fit, counted by the stream
+/// (`core::spatial::bound_summary3`). Input errors are left to the report.
+pub fn bound3(
+    file: &Path,
+    g: &polybound_model::spatial::Grasp3<Quadratic>,
+    wrench_vertex: Option<usize>,
+    held: Held,
+) -> Result<(), String> {
+    let n = 3 * g.contacts.len() as u64;
+    let active: u64 = g
+        .contacts
+        .iter()
+        .map(|c| if c.frictionless { 1 } else { 3 })
+        .sum();
+    let bases = (0..active.min(6)).fold(1u64, |b, i| b.saturating_mul(active - i) / (i + 1));
+    let per = match held {
+        Held::VerticesOnce => BYTES_PER_COORDINATE_STREAMED,
+        Held::VerticesWithDecimals => BYTES_PER_COORDINATE_STREAMED_TEXT,
+        Held::EveryPiece => BYTES_PER_COORDINATE,
+    };
+    if bases.saturating_mul(n).saturating_mul(per) <= available() / 2 {
+        return Ok(());
+    }
+    let Ok(s) = polybound_core::spatial::bound_summary3(g, wrench_vertex) else {
+        return Ok(()); // the report names the input error itself
+    };
+    vertices_refusal(file, s.vertex_count as u64, true, n, per)
 }
 
 // ---------------------------------------------------------------------------------------
