@@ -24,7 +24,7 @@ use crate::bound::{
 use crate::floats::{float_json, float_text};
 use crate::{grasp_matrix, CoreError, Engine};
 use polybound_exact::{OrderedField, Quadratic, Rational};
-use polybound_geometry::lean::lean_bound;
+use polybound_geometry::lean::{lean_bound, LeanBound};
 use polybound_geometry::Bound;
 use polybound_model::report::{BoundReport, PieceReport};
 use polybound_model::{coordinate_labels, Grasp};
@@ -76,11 +76,13 @@ pub struct LeanPieceReport {
     pub members: Vec<usize>,
 }
 
-/// The engine's part of a [`LeanReport`].
+/// The engine's part of a [`LeanReport`] (`E`, `L`: the exact and the float report
+/// skeletons; the 3-D report uses its own, `core::spatial_stream`).
 #[derive(Clone, Debug)]
-pub enum LeanBody {
+pub enum LeanBody<E = BoundReport<String>, L = BoundReport<f64>> {
     Exact {
-        skeleton: BoundReport<String>,
+        /// `pieces` and `vertices` empty.
+        skeleton: E,
         /// Each distinct vertex as exact strings, sorted as the in-memory report's.
         vertices: Vec<Vec<String>>,
         /// The same vertices to six decimals, when asked for (the readable report prints
@@ -88,9 +90,21 @@ pub enum LeanBody {
         decimals: Vec<Vec<String>>,
     },
     Float {
-        skeleton: BoundReport<f64>,
+        /// `pieces` and `vertices` empty.
+        skeleton: L,
         vertices: Vec<Vec<f64>>,
     },
+}
+
+impl From<polybound_float::FloatLeanPiece> for LeanPieceReport {
+    fn from(p: polybound_float::FloatLeanPiece) -> Self {
+        LeanPieceReport {
+            signs: p.signs,
+            dimension: p.dimension,
+            facets: p.facets,
+            members: p.members,
+        }
+    }
 }
 
 impl LeanBody {
@@ -138,25 +152,42 @@ pub fn write_json(
 ) -> Result<(), StreamError> {
     let lean = lean_report(g, opts, false).map_err(StreamError::Core)?;
     let labels = coordinate_labels(lean.body.contacts());
-    let pieces = lean.pieces.iter().map(|p| {
-        let header = piece_header(p.signs.clone(), p.dimension, &p.facets, &labels);
-        (header, &p.members)
-    });
-    match &lean.body {
+    let (text, blocks) = match &lean.body {
         LeanBody::Exact {
             skeleton, vertices, ..
-        } => {
-            let blocks = vertex_blocks(vertices, |x: &String| Cow::Borrowed(x));
-            write_around(&pretty(skeleton), pieces, &blocks, out)
-        }
-        // Each value written as [`float_json`] writes it ([`crate::floats::float_text`]: the
-        // rewrite changes each number where it stands, so writing the values' texts directly
-        // gives the whole report's bytes).
-        LeanBody::Float { skeleton, vertices } => {
-            let blocks = vertex_blocks(vertices, |&x| Cow::Owned(float_text(x)));
-            write_around(&float_json(skeleton), pieces, &blocks, out)
-        }
-    }
+        } => (pretty(skeleton), exact_blocks(vertices)),
+        LeanBody::Float { skeleton, vertices } => (float_json(skeleton), float_blocks(vertices)),
+    };
+    write_lean_json(&text, &lean.pieces, &labels, &blocks, out)
+}
+
+/// The JSON report of both dimensions from its skeleton's text (`pieces` and `vertices`
+/// empty), its pieces by vertex index and each vertex's block ([`exact_blocks`],
+/// [`float_blocks`]).
+pub(crate) fn write_lean_json(
+    skeleton: &str,
+    pieces: &[LeanPieceReport],
+    labels: &[String],
+    blocks: &[String],
+    out: &mut dyn Write,
+) -> Result<(), StreamError> {
+    let pieces = pieces.iter().map(|p| {
+        let header = piece_header(p.signs.clone(), p.dimension, &p.facets, labels);
+        (header, &p.members)
+    });
+    write_around(skeleton, pieces, blocks, out)
+}
+
+/// The exact vertices' blocks: each value's text as it stands.
+pub(crate) fn exact_blocks(vertices: &[Vec<String>]) -> Vec<String> {
+    vertex_blocks(vertices, |x: &String| Cow::Borrowed(x))
+}
+
+/// The float vertices' blocks: each value written as [`float_json`] writes it
+/// ([`crate::floats::float_text`]: the rewrite changes each number where it stands, so
+/// writing the values' texts directly gives the whole report's bytes).
+pub(crate) fn float_blocks(vertices: &[Vec<f64>]) -> Vec<String> {
+    vertex_blocks(vertices, |&x| Cow::Owned(float_text(x)))
 }
 
 fn exact_body<F: OrderedField>(
@@ -171,28 +202,10 @@ fn exact_body<F: OrderedField>(
     let gm = grasp_matrix(&gf);
     let mut lean = lean_bound(&gm, &wf).map_err(|e| CoreError::at("wrench", e.to_string()))?;
     // The report without pieces and vertices, from the same function as the in-memory one.
-    let skeleton = Bound {
-        rank: lean.rank,
-        kernel_dimension: lean.kernel_dimension,
-        topes: std::mem::take(&mut lean.topes),
-        interior_quadrants: lean.interior_quadrants,
-        pieces: Vec::new(),
-        vertices: Vec::new(),
-        min_norm_solution: std::mem::take(&mut lean.min_norm_solution),
-    };
+    let (skeleton, pieces) = split_lean(&mut lean);
     let mut report = exact_report(&skeleton, gf.contacts.len(), &g.field_name());
     report.wrenches = vec![crate::strings(w)];
     report.wrench_choice = choice.to_string();
-    let pieces = lean
-        .pieces
-        .iter()
-        .map(|p| LeanPieceReport {
-            signs: p.signs.to_string(),
-            dimension: p.dimension,
-            facets: p.facets.clone(),
-            members: lean.piece_members(p),
-        })
-        .collect();
     let decimals = match decimals {
         true => vertex_decimals(&lean.vertices),
         false => Vec::new(),
@@ -214,12 +227,7 @@ fn float_body(
     let skeleton = float_skeleton(&lean, mns, wf, choice);
     let pieces = std::mem::take(&mut lean.pieces)
         .into_iter()
-        .map(|p| LeanPieceReport {
-            signs: p.signs,
-            dimension: p.dimension,
-            facets: p.facets,
-            members: p.members,
-        })
+        .map(LeanPieceReport::from)
         .collect();
     let body = LeanBody::Float {
         skeleton,
@@ -228,13 +236,36 @@ fn float_body(
     Ok((body, pieces))
 }
 
+/// A lean bound as the report's parts: the bound without pieces and vertices (what the
+/// in-memory report's function makes the skeleton from; the topes and −Ḡ†w are moved out
+/// of `lean`) and the pieces by vertex index. Both dimensions.
+pub(crate) fn split_lean<F: OrderedField>(
+    lean: &mut LeanBound<F>,
+) -> (Bound<F>, Vec<LeanPieceReport>) {
+    let skeleton = Bound {
+        rank: lean.rank,
+        kernel_dimension: lean.kernel_dimension,
+        topes: std::mem::take(&mut lean.topes),
+        interior_quadrants: lean.interior_quadrants,
+        pieces: Vec::new(),
+        vertices: Vec::new(),
+        min_norm_solution: std::mem::take(&mut lean.min_norm_solution),
+    };
+    let pieces = lean
+        .pieces
+        .iter()
+        .map(|p| LeanPieceReport {
+            signs: p.signs.to_string(),
+            dimension: p.dimension,
+            facets: p.facets.clone(),
+            members: lean.piece_members(p),
+        })
+        .collect();
+    (skeleton, pieces)
+}
+
 /// A piece's pretty text with an empty vertex list, where [`write_around`] puts them.
-pub(crate) fn piece_header(
-    signs: String,
-    dimension: usize,
-    facets: &[usize],
-    labels: &[String],
-) -> String {
+fn piece_header(signs: String, dimension: usize, facets: &[usize], labels: &[String]) -> String {
     pretty(&PieceReport::<String> {
         signs,
         dimension,
@@ -251,7 +282,7 @@ pub(crate) fn pretty<T: serde::Serialize>(x: &T) -> String {
 /// its `]`, the entries at ten spaces), made once: a vertex belongs to many pieces (at
 /// k = 20, 9 880 vertices make 916 002 piece entries), so formatting it per piece was most of
 /// the writing time. O(V · 2k) texts held, a few times the vertices' own size.
-pub(crate) fn vertex_blocks<T>(
+fn vertex_blocks<T>(
     vertices: &[Vec<T>],
     text: impl for<'a> Fn(&'a T) -> Cow<'a, str>,
 ) -> Vec<String> {
@@ -278,7 +309,7 @@ pub(crate) fn vertex_blocks<T>(
 /// vertices (`"vertices": []`) and its members' blocks, the report's `vertices` from the
 /// blocks moved four spaces left. The bytes of serde_json's pretty printer on the whole
 /// report (tested against it).
-pub(crate) fn write_around<M: AsRef<[usize]>>(
+fn write_around<M: AsRef<[usize]>>(
     text: &str,
     pieces: impl Iterator<Item = (String, M)>,
     blocks: &[String],

@@ -7,7 +7,7 @@
 //! C(n, r) basic solutions); the report adds O(V·k) strings.
 
 use crate::bound::piece_reports;
-use crate::spatial_common::{grasp_matrix3, labels3, require_balanced};
+use crate::spatial_common::{balanced_in, labels3};
 use crate::CoreError;
 use polybound_exact::{approx_decimal, OrderedField, Quadratic, Rational};
 use polybound_geometry::{bound, Algorithm, Bound};
@@ -137,12 +137,7 @@ fn exact_in<F: OrderedField>(
     choice: &str,
     algorithm: Algorithm,
 ) -> Result<BoundReport3, CoreError> {
-    let gf: Grasp3<F> = g
-        .convert()
-        .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
-    let wf: [F; 6] = std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field"));
-    let gm = grasp_matrix3(&gf);
-    require_balanced(&gm, &wf, field)?;
+    let (gm, wf) = balanced_in::<F>(g, w, field)?;
     let b = bound(&gm, &wf, algorithm).map_err(|e| CoreError::at(field, e.to_string()))?;
     Ok(exact_report3(&b, g, w, choice))
 }
@@ -219,12 +214,7 @@ pub fn bound_summary3(
         w: &Wrench6<Quadratic>,
         field: &str,
     ) -> Result<(usize, usize, usize, usize), CoreError> {
-        let gf: Grasp3<F> = g
-            .convert()
-            .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
-        let wf: [F; 6] = std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field"));
-        let gm = grasp_matrix3(&gf);
-        require_balanced(&gm, &wf, field)?;
+        let (gm, wf) = balanced_in::<F>(g, w, field)?;
         let rank = gm.rank();
         // Topes counted as NBC sets (docs/kernel.md, "Counting topes without listing
         // them"), vertices by the stream: nothing is listed.

@@ -2,9 +2,9 @@
 //! [`Grasp3`], coordinate labels, the balance test with its error.
 
 use crate::CoreError;
-use polybound_exact::OrderedField;
+use polybound_exact::{OrderedField, Quadratic};
 use polybound_geometry::{GraspMatrix, SpatialContact};
-use polybound_model::spatial::Grasp3;
+use polybound_model::spatial::{Grasp3, Wrench6};
 
 /// The engine's view of the contacts.
 pub fn engine_contacts<F: OrderedField>(g: &Grasp3<F>) -> Vec<SpatialContact<F>> {
@@ -50,4 +50,21 @@ pub fn require_balanced<F: OrderedField>(
             ),
         ))
     }
+}
+
+/// Ḡ and the wrench `w` in the field F (the file's field, chosen by the caller), `w`
+/// balanced (else the error names `field`): what every exact 3-D `bound` computation starts
+/// from.
+pub fn balanced_in<F: OrderedField>(
+    g: &Grasp3<Quadratic>,
+    w: &Wrench6<Quadratic>,
+    field: &str,
+) -> Result<(GraspMatrix<F, 6>, [F; 6]), CoreError> {
+    let gf: Grasp3<F> = g
+        .convert()
+        .ok_or_else(|| CoreError::at("", "internal: value outside the file's field"))?;
+    let wf: [F; 6] = std::array::from_fn(|i| F::from_quadratic(&w[i]).expect("same field"));
+    let gm = grasp_matrix3(&gf);
+    require_balanced(&gm, &wf, field)?;
+    Ok((gm, wf))
 }
