@@ -34,7 +34,7 @@ use crate::grasp::GraspMatrix;
 use crate::signs::SignVector;
 use crate::sweep::{Exact, InField};
 use polybound_exact::OrderedField;
-use std::collections::{HashMap, HashSet};
+use std::collections::HashSet;
 
 /// The sorted tope sign vectors (0 on inactive coordinates and zero columns), as
 /// [`crate::incremental::topes`] gives them.
@@ -88,7 +88,7 @@ fn rays<T: Exact, const W: usize>(
     let zero = cols[0][0].sub(&cols[0][0]);
     let powers = Powers::new(W, zero);
     let mut found: HashSet<Vec<i8>> = HashSet::new();
-    let mut seen: HashMap<Vec<usize>, ()> = HashMap::new();
+    let mut seen: HashSet<Vec<usize>> = HashSet::new();
     let mut signs = vec![0i8; cols.len()];
     let mut visit = |minors: &[T], chosen: &[usize]| {
         // ḡ · d = Σ_i (−1)^i ḡ_i m_i = det[ḡ | S], with m_i the minor without row i.
@@ -107,7 +107,7 @@ fn rays<T: Exact, const W: usize>(
                 .collect()
         } else {
             // More than W − 1 hyperplanes through this ray: once per distinct Z.
-            if seen.insert(zero.clone(), ()).is_some() {
+            if !seen.insert(zero.clone()) {
                 return;
             }
             local(&zero)
