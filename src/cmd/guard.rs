@@ -39,6 +39,17 @@ pub enum Held {
     EveryPiece,
 }
 
+impl Held {
+    /// Bytes held per vertex coordinate, at the least.
+    fn bytes_per_coordinate(self) -> u64 {
+        match self {
+            Held::VerticesOnce => BYTES_PER_COORDINATE_STREAMED,
+            Held::VerticesWithDecimals => BYTES_PER_COORDINATE_STREAMED_TEXT,
+            Held::EveryPiece => BYTES_PER_COORDINATE,
+        }
+    }
+}
+
 /// The in-memory report (`--algorithm simplex`) holds every piece's
 /// vertex list: Σ_pieces |vertices| entries of 2k values. Bounded by #topes × #bases
 /// (2 + 2k(2k − 1) topes, C(2k, 3) bases); where that bound does not fit, the entries
@@ -109,11 +120,7 @@ fn vertices_guard(
 ) -> Result<(), String> {
     let n = 2 * g.contacts.len() as u64;
     let bases = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
-    let per = match held {
-        Held::VerticesOnce => BYTES_PER_COORDINATE_STREAMED,
-        Held::VerticesWithDecimals => BYTES_PER_COORDINATE_STREAMED_TEXT,
-        Held::EveryPiece => BYTES_PER_COORDINATE,
-    };
+    let per = held.bytes_per_coordinate();
     let need = |v: u64| v.saturating_mul(n).saturating_mul(per);
     if need(bases) <= available() / 2 || polybound_core::stiffness::is_known(g) {
         return Ok(());
@@ -165,11 +172,7 @@ pub fn bound3(
         .map(|c| if c.frictionless { 1 } else { 3 })
         .sum();
     let bases = (0..active.min(6)).fold(1u64, |b, i| b.saturating_mul(active - i) / (i + 1));
-    let per = match held {
-        Held::VerticesOnce => BYTES_PER_COORDINATE_STREAMED,
-        Held::VerticesWithDecimals => BYTES_PER_COORDINATE_STREAMED_TEXT,
-        Held::EveryPiece => BYTES_PER_COORDINATE,
-    };
+    let per = held.bytes_per_coordinate();
     if bases.saturating_mul(n).saturating_mul(per) <= available() / 2 {
         return Ok(());
     }

@@ -55,7 +55,7 @@ pub fn write_text3(
             vertices,
             decimals,
         } => (
-            skeleton.clone(),
+            Cow::Borrowed(skeleton),
             Cow::Borrowed(vertices),
             Cow::Borrowed(decimals),
         ),
@@ -67,7 +67,7 @@ pub fn write_text3(
                 .map(|v| v.iter().map(|x| format!("{x}")).collect())
                 .collect();
             (
-                as_text(skeleton.clone()),
+                Cow::Owned(as_text(skeleton.clone())),
                 Cow::Owned(texts.clone()),
                 Cow::Owned(texts),
             )

@@ -301,6 +301,32 @@ pub(crate) fn lexicographic(a: &[f64], b: &[f64]) -> std::cmp::Ordering {
     a.len().cmp(&b.len())
 }
 
+/// The vertices sorted lexicographically by value, and each one's position in that order
+/// (by its index in `vertices`): one O(V log V · n) sort, after which a piece's vertex list
+/// is its members' positions sorted — the order of sorting copies of its vertices by value
+/// (distinct vertices are never bit-identical). Each vertex is moved, not copied.
+pub(crate) fn sorted_with_ranks(mut vertices: Vec<Vec<f64>>) -> (Vec<Vec<f64>>, Vec<usize>) {
+    let mut order: Vec<usize> = (0..vertices.len()).collect();
+    order.sort_by(|&a, &b| lexicographic(&vertices[a], &vertices[b]));
+    let mut rank_of = vec![0usize; order.len()];
+    for (rank, &i) in order.iter().enumerate() {
+        rank_of[i] = rank;
+    }
+    let sorted = order
+        .iter()
+        .map(|&i| std::mem::take(&mut vertices[i]))
+        .collect();
+    (sorted, rank_of)
+}
+
+/// A piece's members (indices into the unsorted vertices) as positions in the sorted list,
+/// increasing.
+pub(crate) fn ranked_members(ids: &[usize], rank_of: &[usize]) -> Vec<usize> {
+    let mut members: Vec<usize> = ids.iter().map(|&i| rank_of[i]).collect();
+    members.sort_unstable();
+    members
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

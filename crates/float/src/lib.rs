@@ -306,39 +306,22 @@ pub fn lean_bound(
     let engine_vertices = basis::distinct_points(&solutions, eps);
     let piece_set = pieces::build(&prep.cols, &engine_vertices, &topes, eps);
 
-    let mut user_vertices: Vec<Vec<f64>> = engine_vertices
+    let user_vertices: Vec<Vec<f64>> = engine_vertices
         .iter()
         .map(|v| prep.to_user_units(v))
         .collect();
     ensure_finite(user_vertices.iter().flatten())?;
-    // Pieces hold vertex indices. One lexicographic sort of the V distinct vertices,
-    // O(V log V · 2k), gives each its rank; a piece's list is then its ranks sorted,
-    // O(V_X log V_X) — the same order as sorting copies of its vertices by value (ties are
-    // bit-identical vectors).
-    let mut order: Vec<usize> = (0..user_vertices.len()).collect();
-    order.sort_by(|&a, &b| basis::lexicographic(&user_vertices[a], &user_vertices[b]));
-    let mut rank_of = vec![0usize; order.len()];
-    for (rank, &i) in order.iter().enumerate() {
-        rank_of[i] = rank;
-    }
+    // Pieces hold vertex indices: their ranks in the sorted vertex list.
+    let (vertices, rank_of) = basis::sorted_with_ranks(user_vertices);
     let pieces = piece_set
         .pieces
         .into_iter()
-        .map(|p| {
-            let mut members: Vec<usize> = p.vertex_ids.iter().map(|&i| rank_of[i]).collect();
-            members.sort_unstable();
-            FloatLeanPiece {
-                signs: p.signs,
-                dimension: p.dimension,
-                facets: p.facets,
-                members,
-            }
+        .map(|p| FloatLeanPiece {
+            members: basis::ranked_members(&p.vertex_ids, &rank_of),
+            signs: p.signs,
+            dimension: p.dimension,
+            facets: p.facets,
         })
-        .collect();
-    // `order` is a permutation: each vertex is moved out once.
-    let vertices = order
-        .iter()
-        .map(|&i| std::mem::take(&mut user_vertices[i]))
         .collect();
     Ok(FloatLeanBound {
         contacts: prep.k,

@@ -97,7 +97,7 @@ pub use stream::{stream_sign_off3, FloatStreamSignoff3};
 pub use topes::topes3;
 pub use vertices::{vertices3, FloatVertex3};
 
-use crate::basis::{distinct_points, lexicographic};
+use crate::basis::{distinct_points, ranked_members, sorted_with_ranks};
 use crate::{FloatError, FloatLeanBound, FloatLeanPiece, Tolerances};
 use basic::basic_solutions_prepared;
 use grasp::{check_tolerance, min_norm_prepared, prepare, rank_and_balance};
@@ -223,37 +223,20 @@ fn lean_parts3(
     let topes = topes_prepared(&prep, eps);
     let solutions = basic_solutions_prepared(&prep, rank, eps);
     let engine_vertices = distinct_points(&solutions, eps);
-    let mut user: Vec<Vec<f64>> = engine_vertices
+    let user: Vec<Vec<f64>> = engine_vertices
         .iter()
         .map(|v| prep.to_user_units(v))
         .collect();
     let (interior_quadrants, raw_pieces) = pieces_prepared(&prep, &engine_vertices, &topes, eps);
-    // One lexicographic sort of the V distinct vertices gives each its rank; a piece's
-    // list is its ranks sorted — the order of sorting copies of its vertices by value
-    // (distinct vertices are never bit-identical).
-    let mut order: Vec<usize> = (0..user.len()).collect();
-    order.sort_by(|&a, &b| lexicographic(&user[a], &user[b]));
-    let mut rank_of = vec![0usize; order.len()];
-    for (r, &i) in order.iter().enumerate() {
-        rank_of[i] = r;
-    }
+    let (vertices, rank_of) = sorted_with_ranks(user);
     let pieces = raw_pieces
         .into_iter()
-        .map(|(signs, dimension, facets, ids)| {
-            let mut members: Vec<usize> = ids.iter().map(|&i| rank_of[i]).collect();
-            members.sort_unstable();
-            FloatLeanPiece {
-                signs,
-                dimension,
-                facets,
-                members,
-            }
+        .map(|(signs, dimension, facets, ids)| FloatLeanPiece {
+            signs,
+            dimension,
+            facets,
+            members: ranked_members(&ids, &rank_of),
         })
-        .collect();
-    // `order` is a permutation: each vertex is moved out once.
-    let vertices: Vec<Vec<f64>> = order
-        .iter()
-        .map(|&i| std::mem::take(&mut user[i]))
         .collect();
     let min_norm_solution = min_norm_prepared(&prep, rank)?;
     ensure_finite(min_norm_solution.iter())?;
